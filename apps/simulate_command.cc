@@ -1,0 +1,122 @@
+// `sinav simulate`: run episodes of a scenario with a robot policy that needs no learning.
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "commands.h"
+#include "sinav/episode.h"
+#include "sinav/io/trajectory_csv.h"
+#include "sinav/rng.h"
+#include "sinav/scenario.h"
+
+namespace sinav::cli {
+namespace {
+
+struct SimulateArgs {
+  std::string scenario = "circle_crossing_ho";
+  std::string robot = "orca";
+  int episodes = 10;
+  uint64_t seed = 0;
+  int humans = -1;
+  bool json = false;
+  std::string trajectories;
+};
+
+int run_simulate(const SimulateArgs& args) {
+  if (args.episodes <= 0) throw UsageError("--episodes must be positive");
+  if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
+  ScenarioSpec spec;
+  BaselinePolicy policy;
+  try {
+    policy = parse_baseline_policy(args.robot);
+    // A scene file's problems are runtime errors (exit 1); an unknown name is a usage error.
+    const bool is_file = args.scenario.find(".yaml") != std::string::npos ||
+                         args.scenario.find(".yml") != std::string::npos;
+    if (is_file) {
+      try {
+        spec = scenario_by_name(args.scenario, args.humans);
+      } catch (const std::invalid_argument& e) {
+        throw std::runtime_error(e.what());
+      }
+    } else {
+      spec = scenario_by_name(args.scenario, args.humans);
+    }
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+
+  std::unique_ptr<TrajectoryWriter> traj;
+  if (!args.trajectories.empty()) traj = std::make_unique<TrajectoryWriter>(args.trajectories);
+
+  SimWorkspace ws;
+  int success = 0, collisions = 0, timeouts = 0;
+  long long violations = 0, hh_collisions = 0, hh_violations = 0;
+  double success_time_sum = 0.0;
+  for (int e = 0; e < args.episodes; ++e) {
+    const Scene scene = make_scene(spec, mix_seed(args.seed, static_cast<uint64_t>(e)));
+    StepObserver observer;
+    if (traj) observer = [&](const World& w, const StepEvents*) { traj->write(scene, w, e); };
+    const EpisodeStats s = run_baseline_episode(scene, policy, ws, observer);
+    success += s.end == EpisodeEnd::kSuccess;
+    collisions += s.end == EpisodeEnd::kCollision;
+    timeouts += s.end == EpisodeEnd::kTimeout;
+    if (s.end == EpisodeEnd::kSuccess) success_time_sum += s.robot_time;
+    violations += s.proxemic_violations;
+    hh_collisions += s.human_human_collisions;
+    hh_violations += s.human_human_violations;
+  }
+  if (traj) traj->close();
+  const double time_mean = success > 0 ? success_time_sum / success : 0.0;
+
+  if (args.json) {
+    nlohmann::json j = {{"scenario", args.scenario},
+                        {"robot", args.robot},
+                        {"episodes", args.episodes},
+                        {"seed", args.seed},
+                        {"humans", scenario_num_humans(spec)},
+                        {"success", success},
+                        {"collisions", collisions},
+                        {"timeouts", timeouts},
+                        {"proxemic_violations", violations},
+                        {"human_human_collisions", hh_collisions},
+                        {"human_human_violations", hh_violations},
+                        {"robot_time_mean", time_mean}};
+    std::cout << j.dump(2) << "\n";
+  } else {
+    std::printf("scenario %s, robot %s, %d episodes, seed %llu, %d humans\n",
+                args.scenario.c_str(), args.robot.c_str(), args.episodes,
+                static_cast<unsigned long long>(args.seed), scenario_num_humans(spec));
+    std::printf("  success              %d\n", success);
+    std::printf("  collisions           %d\n", collisions);
+    std::printf("  timeouts             %d\n", timeouts);
+    std::printf("  proxemic violations  %lld  (robot into a human's personal space, step x human)\n",
+                violations);
+    std::printf("  human-human          %lld collisions, %lld violations (step x pair)\n",
+                hh_collisions, hh_violations);
+    std::printf("  robot time (success) %.2f s mean\n", time_mean);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_simulate(CLI::App& app) {
+  auto args = std::make_shared<SimulateArgs>();
+  CLI::App* sub = app.add_subcommand("simulate", "Run episodes with a non-learning robot policy");
+  sub->add_option("--scenario", args->scenario,
+                  "circle_crossing[_ho|_he], passing_prox, passing_noprox, square_crossing, or "
+                  "FILE.yaml")
+      ->capture_default_str();
+  sub->add_option("--robot", args->robot, "orca or straight")->capture_default_str();
+  sub->add_option("--episodes", args->episodes, "number of episodes (> 0)")->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed (episode e uses a stream derived from it)")
+      ->capture_default_str();
+  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_flag("--json", args->json, "print one JSON object");
+  sub->add_option("--trajectories", args->trajectories,
+                  "write step,episode,agent,x,y,vx,vy,r_prox to this CSV");
+  register_command(sub, [args] { return run_simulate(*args); });
+}
+
+}  // namespace sinav::cli

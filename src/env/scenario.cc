@@ -1,0 +1,224 @@
+#include "sinav/scenario.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include "sinav/io/scenario_yaml.h"
+#include "sinav/rng.h"
+
+namespace sinav {
+namespace {
+
+constexpr int kMaxPlacementTries = 10000;
+
+AgentParams make_robot(const RobotSpec& spec, Vec2 start, Vec2 goal) {
+  AgentParams r;
+  r.start = start;
+  r.goal = goal;
+  r.radius = spec.radius;
+  r.v_pref = spec.v_pref;
+  r.cooperation = 0.0;  // unused: the robot's policy decides
+  r.r_prox = 0.0;       // the robot has no personal space
+  const Vec2 d = goal - start;
+  r.start_heading = std::atan2(d.y, d.x);  // facing the goal
+  return r;
+}
+
+AgentParams draw_human(const HumanDistribution& dist, Rng& rng, Vec2 start, Vec2 goal) {
+  AgentParams h;
+  h.start = start;
+  h.goal = goal;
+  h.radius = dist.radius;
+  h.v_pref = rng.uniform(dist.v_pref_min, dist.v_pref_max);
+  h.cooperation = rng.uniform(dist.cooperation_min, dist.cooperation_max);
+  h.r_prox = rng.uniform(dist.r_prox_min, dist.r_prox_max);
+  const Vec2 d = goal - start;
+  h.start_heading = std::atan2(d.y, d.x);
+  return h;
+}
+
+bool far_from_all(const std::vector<Vec2>& points, Vec2 p, double min_dist) {
+  for (const Vec2& q : points) {
+    if (abs_sq(p - q) < min_dist * min_dist) return false;
+  }
+  return true;
+}
+
+// Every agent (robot first) on a circle, heading for the antipode plus noise.
+void place_circle(const CircleCrossing& cc, int n_agents, Rng& rng, std::vector<Vec2>* starts,
+                  std::vector<Vec2>* goals) {
+  // Grow the circle when n agents cannot keep min_separation on it (about 1.2x the arc needed).
+  const double radius =
+      std::max(cc.radius, 1.2 * n_agents * cc.min_separation / (2.0 * kPi));
+  for (int i = 0; i < n_agents; ++i) {
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == kMaxPlacementTries) {
+        throw std::runtime_error("circle_crossing: cannot place agent " + std::to_string(i) +
+                                 " with min_separation " + std::to_string(cc.min_separation));
+      }
+      const double angle = rng.uniform(0.0, 2.0 * kPi);
+      const Vec2 start{radius * std::cos(angle), radius * std::sin(angle)};
+      const Vec2 goal = -start + Vec2{rng.uniform(-cc.goal_noise, cc.goal_noise),
+                                      rng.uniform(-cc.goal_noise, cc.goal_noise)};
+      if (far_from_all(*starts, start, cc.min_separation) &&
+          far_from_all(*goals, goal, cc.min_separation)) {
+        starts->push_back(start);
+        goals->push_back(goal);
+        break;
+      }
+    }
+  }
+}
+
+Scene build(const ScenarioSpec& spec, const CircleCrossing& cc, Rng& rng) {
+  std::vector<Vec2> starts, goals;
+  place_circle(cc, cc.num_humans + 1, rng, &starts, &goals);
+  bool homogeneous = cc.proxemics == ProxemicMode::kHomogeneous;
+  if (cc.proxemics == ProxemicMode::kMixed) homogeneous = rng.bernoulli(0.5);
+  const double shared_r_prox = rng.uniform(spec.humans.r_prox_min, spec.humans.r_prox_max);
+  Scene scene;
+  scene.agents.push_back(make_robot(spec.robot, starts[0], goals[0]));
+  for (int i = 1; i <= cc.num_humans; ++i) {
+    AgentParams h = draw_human(spec.humans, rng, starts[i], goals[i]);
+    if (homogeneous) h.r_prox = shared_r_prox;
+    scene.agents.push_back(h);
+  }
+  return scene;
+}
+
+Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
+  Scene scene;
+  scene.agents.push_back(make_robot(spec.robot, {-5.0, 0.0}, {5.0, 0.0}));
+  // Two humans walking the other way, the second 3 m behind the first, on either side of the axis.
+  const struct { Vec2 start, goal; double v_pref; } humans[] = {
+      {{3.0, 0.25}, {-7.0, 0.25}, 0.8},
+      {{6.0, -0.25}, {-4.0, -0.25}, 0.8},
+  };
+  for (const auto& hd : humans) {
+    AgentParams h;
+    h.start = hd.start;
+    h.goal = hd.goal;
+    h.radius = spec.humans.radius;
+    h.v_pref = hd.v_pref;
+    h.cooperation = 0.5;
+    h.r_prox = p.r_prox;
+    h.start_heading = kPi;
+    scene.agents.push_back(h);
+  }
+  return scene;
+}
+
+Scene build(const ScenarioSpec& spec, const SquareCrossing& sq, Rng& rng) {
+  const Vec2 robot_start{0.0, -4.0}, robot_goal{0.0, 4.0};
+  std::vector<Vec2> starts{robot_start}, goals{robot_goal};
+  Scene scene;
+  scene.agents.push_back(make_robot(spec.robot, robot_start, robot_goal));
+  const double half = sq.width * 0.5;
+  for (int i = 0; i < sq.num_humans; ++i) {
+    for (int attempt = 0;; ++attempt) {
+      if (attempt == kMaxPlacementTries) {
+        throw std::runtime_error("square_crossing: cannot place human " + std::to_string(i + 1) +
+                                 " in a " + std::to_string(sq.width) + " m square");
+      }
+      const double side = rng.bernoulli(0.5) ? 1.0 : -1.0;
+      const Vec2 start{rng.uniform() * half * side, (rng.uniform() - 0.5) * sq.width};
+      const Vec2 goal{rng.uniform() * half * -side, (rng.uniform() - 0.5) * sq.width};
+      if (far_from_all(starts, start, sq.min_separation) &&
+          far_from_all(goals, goal, sq.min_separation)) {
+        starts.push_back(start);
+        goals.push_back(goal);
+        break;
+      }
+    }
+    scene.agents.push_back(draw_human(spec.humans, rng, starts.back(), goals.back()));
+  }
+  return scene;
+}
+
+Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) { return *f.scene; }
+
+}  // namespace
+
+const std::vector<std::string>& scenario_names() {
+  static const std::vector<std::string> names = {
+      "circle_crossing", "circle_crossing_ho", "circle_crossing_he",
+      "passing_prox",    "passing_noprox",     "square_crossing"};
+  return names;
+}
+
+ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
+  ScenarioSpec spec;
+  spec.name = name;
+  auto ends_with = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  if (ends_with(".yaml") || ends_with(".yml")) {
+    auto scene = std::make_shared<Scene>(load_scene_yaml(name));
+    spec.sim = scene->config;
+    if (num_humans >= 0 && num_humans != scene->num_humans()) {
+      throw std::invalid_argument("scenario file " + name + " has " +
+                                  std::to_string(scene->num_humans()) +
+                                  " humans; --humans cannot change that");
+    }
+    spec.kind = FileScenario{name, std::move(scene)};
+    return spec;
+  }
+  if (name.rfind("circle_crossing", 0) == 0) {
+    CircleCrossing cc;
+    if (name == "circle_crossing_ho") {
+      cc.proxemics = ProxemicMode::kHomogeneous;
+    } else if (name == "circle_crossing_he") {
+      cc.proxemics = ProxemicMode::kHeterogeneous;
+    } else if (name != "circle_crossing") {
+      cc.num_humans = -1;  // unknown: falls through to the error below
+    }
+    if (cc.num_humans >= 0) {
+      if (num_humans >= 0) cc.num_humans = num_humans;
+      spec.kind = cc;
+      return spec;
+    }
+  }
+  if (name == "passing_prox" || name == "passing_noprox") {
+    if (num_humans >= 0 && num_humans != 2) {
+      throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
+    }
+    spec.kind = Passing{name == "passing_prox" ? 0.8 : 0.0};
+    return spec;
+  }
+  if (name == "square_crossing") {
+    SquareCrossing sq;
+    if (num_humans >= 0) sq.num_humans = num_humans;
+    spec.kind = sq;
+    return spec;
+  }
+  std::string valid;
+  for (const std::string& n : scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid +
+                              ", or a path ending in .yaml)");
+}
+
+int scenario_num_humans(const ScenarioSpec& spec) {
+  struct Visitor {
+    int operator()(const CircleCrossing& c) const { return c.num_humans; }
+    int operator()(const Passing&) const { return 2; }
+    int operator()(const SquareCrossing& s) const { return s.num_humans; }
+    int operator()(const FileScenario& f) const { return f.scene->num_humans(); }
+  };
+  return std::visit(Visitor{}, spec.kind);
+}
+
+double robot_time_limit(const AgentParams& robot) {
+  return 2.0 * norm(robot.goal - robot.start) / robot.v_pref + 10.0;
+}
+
+Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
+  Rng rng(seed);
+  Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);
+  scene.name = spec.name;
+  if (!std::holds_alternative<FileScenario>(spec.kind)) scene.config = spec.sim;
+  if (scene.time_limit <= 0.0) scene.time_limit = robot_time_limit(scene.agents[0]);
+  return scene;
+}
+
+}  // namespace sinav

@@ -1,0 +1,154 @@
+#include "yaml_strict.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace sinav::io {
+
+std::string located(const std::string& file, const YAML::Node& at, const std::string& message) {
+  std::ostringstream s;
+  s << file;
+  if (at.IsDefined() && at.Mark().line >= 0) s << ":" << at.Mark().line + 1;
+  s << ": " << message;
+  return s.str();
+}
+
+YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    std::ostringstream s;
+    s << file << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
+    throw std::invalid_argument(s.str());
+  }
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot open file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path)
+    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+  if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
+    throw std::invalid_argument(
+        located(file_, node_, "'" + (path_.empty() ? std::string("<top>") : path_) +
+                                   "' must be a map of key: value"));
+  }
+}
+
+std::string StrictMap::key_path(const std::string& key) const {
+  return path_.empty() ? key : path_ + "." + key;
+}
+
+bool StrictMap::has(const std::string& key) const {
+  return node_.IsMap() && node_[key].IsDefined() && !node_[key].IsNull();
+}
+
+YAML::Node StrictMap::node(const std::string& key) const {
+  known_.insert(key);
+  if (!node_.IsMap()) return YAML::Node();
+  return node_[key];
+}
+
+void StrictMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
+  throw std::invalid_argument(
+      located(file_, at.IsDefined() ? at : node_, "key '" + key_path(key) + "': " + what));
+}
+
+double StrictMap::number(const std::string& key, double fallback, double lo, double hi,
+                         const char* allowed) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  double v;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v)) {
+    fail(n, key, "expected a number, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") + "'");
+  }
+  if (v < lo || v > hi) {
+    std::ostringstream s;
+    s << v << " is out of range (allowed: " << allowed << ")";
+    fail(n, key, s.str());
+  }
+  return v;
+}
+
+int StrictMap::integer(const std::string& key, int fallback, int lo, int hi) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  long long v;
+  if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
+    fail(n, key,
+         "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") + "'");
+  }
+  if (v < lo || v > hi) {
+    fail(n, key,
+         std::to_string(v) + " is out of range (allowed: " + std::to_string(lo) + " to " +
+             std::to_string(hi) + ")");
+  }
+  return static_cast<int>(v);
+}
+
+bool StrictMap::boolean(const std::string& key, bool fallback) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  bool v;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    fail(n, key, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") +
+                     "'");
+  }
+  return v;
+}
+
+std::string StrictMap::text(const std::string& key, const std::string& fallback,
+                            const std::vector<std::string>& choices) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  if (!n.IsScalar()) fail(n, key, "expected a string");
+  const std::string v = n.Scalar();
+  if (!choices.empty()) {
+    bool ok = false;
+    std::string list;
+    for (const std::string& c : choices) {
+      ok = ok || c == v;
+      list += (list.empty() ? "" : ", ") + c;
+    }
+    if (!ok) fail(n, key, "'" + v + "' is not allowed (allowed: " + list + ")");
+  }
+  return v;
+}
+
+Vec2 StrictMap::vec2(const std::string& key) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) fail(n, key, "is required (a list [x, y] in metres)");
+  double x, y;
+  if (!n.IsSequence() || n.size() != 2 || !YAML::convert<double>::decode(n[0], x) ||
+      !YAML::convert<double>::decode(n[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+    fail(n, key, "expected a list [x, y] of two numbers");
+  }
+  return {x, y};
+}
+
+StrictMap StrictMap::child(const std::string& key) {
+  return StrictMap(node(key), file_, key_path(key));
+}
+
+void StrictMap::finish() const {
+  if (!node_.IsMap()) return;
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (known_.count(key) == 0) {
+      std::string list;
+      for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
+      throw std::invalid_argument(located(file_, kv.first,
+                                          "unknown key '" + key_path(key) + "' (allowed: " + list +
+                                              ")"));
+    }
+  }
+}
+
+}  // namespace sinav::io

@@ -1,0 +1,14 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+
+add_executable(sinav_core_tests
+  sim/orca_test.cc
+)
+target_include_directories(sinav_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(sinav_core_tests PRIVATE sinav_core GTest::gtest_main rapidcheck)
+target_compile_definitions(sinav_core_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+include(GoogleTest)
+gtest_discover_tests(sinav_core_tests DISCOVERY_TIMEOUT 60)
+
+# The CLI, run as a user would.
+add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
