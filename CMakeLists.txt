@@ -26,28 +26,13 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # The core: simulator, environment, configs and files. No libtorch here.
-add_library(sinav_core
-  src/sim/orca.cc
-  src/sim/neighbors.cc
-  src/sim/sim.cc
-  src/sim/robot.cc
-  src/sim/events.cc
-  src/sim/world.cc
-  src/sim/thread_pool.cc
-  src/env/scenario.cc
-  src/env/episode.cc
-  src/io/yaml_strict.cc
-  src/io/scenario_yaml.cc
-  src/io/trajectory_csv.cc
-)
+file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/sim/*.cc src/env/*.cc src/io/*.cc)
+add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp)
 
-add_executable(sinav
-  apps/sinav.cc
-  apps/commands.cc
-  apps/simulate_command.cc
-)
+file(GLOB SINAV_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cc)
+add_executable(sinav ${SINAV_CLI_SOURCES})
 target_link_libraries(sinav PRIVATE sinav_core nlohmann_json::nlohmann_json CLI11::CLI11)
 
 if(SINAV_BUILD_TESTS)

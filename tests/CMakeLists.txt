@@ -1,9 +1,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 
-add_executable(sinav_core_tests
-  sim/orca_test.cc
-)
+# Every *_test.cc under sim/, env/ and io/ is a core test (no libtorch).
+file(GLOB SINAV_CORE_TEST_SOURCES CONFIGURE_DEPENDS sim/*_test.cc env/*_test.cc io/*_test.cc)
+add_executable(sinav_core_tests ${SINAV_CORE_TEST_SOURCES})
 target_include_directories(sinav_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sinav_core_tests PRIVATE sinav_core GTest::gtest_main rapidcheck)
 target_compile_definitions(sinav_core_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,100 @@
+// One episode state machine with the Gymnasium-style interface (SPEC §4-6):
+//   reset(seed) -> observation;  step(action) -> observation, reward, terminated, truncated, info.
+// Env::step is a pipeline: validate action -> robot motion -> humans' ORCA (two-phase) ->
+// commit -> events -> end state -> reward terms -> observation.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sinav/episode.h"
+#include "sinav/events.h"
+#include "sinav/observation.h"
+#include "sinav/reward.h"
+#include "sinav/scenario.h"
+#include "sinav/sim.h"
+
+namespace sinav {
+
+// What to do with a non-finite action component.
+enum class InvalidActionPolicy {
+  kReject,  // throw std::invalid_argument (default): the caller has a bug
+  kZero,    // replace NaN/inf components by 0 and count them in info
+};
+
+struct EnvConfig {
+  ScenarioSpec scenario = scenario_by_name("circle_crossing");
+  ObservationConfig observation;
+  RewardModel reward_model = RewardModel::kSociallyIntegrated;
+  RewardWeights reward;
+  InvalidActionPolicy invalid_action = InvalidActionPolicy::kReject;
+
+  void validate() const;  // throws std::invalid_argument naming the field
+};
+
+// Running totals of an episode, complete when it ends.
+struct EpisodeSummary {
+  EpisodeEnd end = EpisodeEnd::kRunning;
+  int steps = 0;
+  double ep_return = 0.0;            // undiscounted sum of rewards
+  double human_return = 0.0;         // undiscounted sum of the socially integrated R_SA
+  double robot_time = 0.0;           // s
+  double robot_path_length = 0.0;    // m
+  double straight_distance = 0.0;    // m, |goal - start| of the robot
+  int proxemic_violations = 0;       // (step, human) pairs
+  int human_human_collisions = 0;
+  int human_human_violations = 0;
+};
+
+struct StepInfo {
+  RewardTerms reward;
+  StepEvents events;
+  EpisodeEnd end = EpisodeEnd::kRunning;
+  int invalid_action_components = 0;  // replaced by 0 under InvalidActionPolicy::kZero
+  EpisodeSummary episode;             // running totals; final when end != kRunning
+};
+
+struct StepResult {
+  double reward = 0.0;
+  bool terminated = false;  // success, collision or timeout (SPEC §4: all terminal, no bootstrap)
+  bool truncated = false;   // never set by the env itself; reserved for external limits
+};
+
+class Env {
+ public:
+  explicit Env(EnvConfig config);
+
+  int obs_size() const { return config_.observation.obs_size(); }
+  int max_humans() const { return config_.observation.max_humans; }
+  int row_size() const { return config_.observation.row_size(); }
+  static constexpr int kActionSize = 2;
+
+  // Draws a new scene from `seed` and writes the first observation (obs: obs_size floats, mask:
+  // max_humans floats).
+  void reset(uint64_t seed, float* obs, float* mask);
+  // Starts an episode on a given scene (tests, YAML scenes, evaluation).
+  void reset_scene(const Scene& scene, float* obs, float* mask);
+  // Advances one step with a normalised action in [-1, 1]^2 (clipped). Must not be called after
+  // the episode ended without a reset (throws std::logic_error).
+  StepResult step(const float* action, float* obs, float* mask);
+
+  const StepInfo& info() const { return info_; }
+  const Scene& scene() const { return scene_; }
+  const World& world() const { return world_; }
+  const EnvConfig& config() const { return config_; }
+  bool done() const { return info_.end != EpisodeEnd::kRunning; }
+
+ private:
+  void begin_episode(float* obs, float* mask);
+
+  EnvConfig config_;
+  Scene scene_;
+  World world_;
+  SimWorkspace ws_;
+  ObservationBuilder observation_;
+  StepInfo info_;
+  double goal_dist_ = 0.0;
+};
+
+}  // namespace sinav

@@ -1,0 +1,52 @@
+// An experiment: the environment plus the policy network and PPO settings (SPEC §7, Table I).
+// Read strictly from YAML by io/config_yaml.h; every field has a default, a unit and a range.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sinav/env.h"
+
+namespace sinav {
+
+struct PolicyConfig {
+  int lstm_hidden = 64;                     // LSTM hidden size over the human rows
+  std::vector<int> policy_layers{256, 256}; // actor MLP
+  std::vector<int> value_layers{256, 256};  // critic MLP
+  std::string activation = "relu";          // relu | tanh
+  double log_std_init = 0.0;                // initial log standard deviation of the Gaussian
+};
+
+struct PpoConfig {
+  double learning_rate = 3e-4;      // Adam
+  int n_steps = 2048;               // env steps per update, over all parallel envs
+  int batch_size = 64;              // minibatch size
+  int n_epochs = 2;
+  double gamma = 0.99;
+  double gae_lambda = 0.95;
+  double clip_range = 0.2;
+  double vf_coef = 0.5;
+  double ent_coef = 0.0;
+  double max_grad_norm = 0.5;
+  bool normalize_advantage = true;  // per minibatch
+};
+
+struct TrainConfig {
+  int64_t total_steps = 2'000'000;  // env steps
+  int num_envs = 16;                // parallel envs (n_steps must be divisible by it)
+  int threads = 2;                  // env stepping threads
+  uint64_t seed = 0;
+  int64_t checkpoint_every = 100'000;  // env steps between checkpoints
+};
+
+struct ExperimentConfig {
+  EnvConfig env;
+  PolicyConfig policy;
+  PpoConfig ppo;
+  TrainConfig train;
+
+  void validate() const;  // cross-field checks (e.g. n_steps divisible by num_envs)
+};
+
+}  // namespace sinav

@@ -1,0 +1,60 @@
+// The robot's observation (SPEC §5, layout index by index in docs/observation.md).
+//
+// One row per human, [o_0, o_i]:
+//   o_0 (6)   robot part     d_g, dp_g.x, dp_g.y, theta, v_pref, r_0          (dp_g = p_g - p_0)
+//   (2)       human constant r_i, r_i + r_0
+//   (5)(k+1)  human temporal d, dp.x, dp.y, dv.x, dv.y for t, t-1, ..., t-k   (dp = p_0 - p_i,
+//                                                                             dv = v_0 - v_i)
+// Rows are sorted by centre distance, farthest first and closest last. With fewer humans than
+// max_humans the padding rows come first (all zero, mask 0), so the real rows always end at the
+// last row and an LSTM reading the rows in order finishes on the closest human.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sinav/world.h"
+
+namespace sinav {
+
+constexpr int kRobotFeatures = 6;
+constexpr int kHumanConstantFeatures = 2;
+constexpr int kTemporalFeatures = 5;
+
+struct ObservationConfig {
+  int history = 15;     // k >= 0: past temporal parts kept per human (paper: 0 or 15)
+  int max_humans = 7;   // rows per observation, >= 1; scenes with more humans keep the closest
+  bool ego_frame = false;  // rotate vectors into the robot's heading frame (default: world frame)
+
+  int row_size() const { return kRobotFeatures + kHumanConstantFeatures + kTemporalFeatures * (history + 1); }
+  int obs_size() const { return max_humans * row_size(); }
+  void validate() const;
+};
+
+// Keeps each human's temporal history and writes observations. One per env; no allocation after
+// reset for a given number of humans.
+class ObservationBuilder {
+ public:
+  explicit ObservationBuilder(const ObservationConfig& config) : config_(config) {}
+
+  // Starts an episode: the history is filled with copies of the first temporal part.
+  void reset(const Scene& scene, const World& world);
+  // Shifts the history by one step (call after every world step).
+  void update(const Scene& scene, const World& world);
+  // Writes obs (max_humans x row_size) and mask (max_humans), float32, for the current state.
+  void write(const Scene& scene, const World& world, float* obs, float* mask) const;
+
+  const ObservationConfig& config() const { return config_; }
+
+ private:
+  void temporal(const Scene& scene, const World& world, int human, float* out) const;
+
+  ObservationConfig config_;
+  int num_humans_ = 0;
+  int newest_ = 0;             // ring index of the newest temporal part
+  std::vector<float> history_; // (num_humans, history + 1, 5), ring over the middle axis
+  mutable std::vector<int> order_;
+  mutable std::vector<double> dist_;
+};
+
+}  // namespace sinav

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs every Debian package sinav needs. Idempotent; quiet when everything is present.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config
+  libgtest-dev libbenchmark-dev librapidcheck-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
+  libtorch-dev libopenblas0-pthread libgloo-dev
+  libcairo2-dev
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+echo "install-deps: installing ${missing[*]}" >&2
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

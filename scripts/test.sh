@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The test command: installs dependencies, builds, runs every test (CTest), then builds the core
+# with AddressSanitizer + UndefinedBehaviorSanitizer and runs the core tests again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/build.sh
+(cd build && ctest --output-on-failure -j"$(nproc)")
+if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
+  cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINAV_SANITIZE=ON \
+    -DSINAV_WITH_TORCH=OFF -DSINAV_WITH_PYTHON=OFF >/dev/null
+  cmake --build build-asan -j"$(nproc)" --target sinav_core_tests sinav
+  (cd build-asan && ctest --output-on-failure -j"$(nproc)")
+fi
