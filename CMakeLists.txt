@@ -12,6 +12,8 @@ endif()
 option(SINAV_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(SINAV_BUILD_TESTS "Build the tests" ON)
 option(SINAV_BUILD_BENCH "Build the benchmarks" ON)
+option(SINAV_WITH_TORCH "Build the PPO trainer and policy inference (libtorch)" ON)
+option(SINAV_WITH_PYTHON "Build the Python module (pybind11)" ON)
 
 # Bit-for-bit determinism: no fused multiply-add contraction, no fast-math.
 add_compile_options(-Wall -Wextra -ffp-contract=off)
@@ -31,9 +33,22 @@ add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp)
 
+# Learning: the policy network, PPO, the trainer, checkpoints. The only part that sees libtorch.
+if(SINAV_WITH_TORCH)
+  find_package(Torch REQUIRED)
+  file(GLOB SINAV_RL_SOURCES CONFIGURE_DEPENDS src/rl/*.cc)
+  add_library(sinav_rl ${SINAV_RL_SOURCES})
+  target_include_directories(sinav_rl PUBLIC include PRIVATE src)
+  target_link_libraries(sinav_rl PUBLIC sinav_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  target_compile_definitions(sinav_rl PUBLIC SINAV_WITH_TORCH=1)
+endif()
+
 file(GLOB SINAV_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cc)
 add_executable(sinav ${SINAV_CLI_SOURCES})
 target_link_libraries(sinav PRIVATE sinav_core nlohmann_json::nlohmann_json CLI11::CLI11)
+if(SINAV_WITH_TORCH)
+  target_link_libraries(sinav PRIVATE sinav_rl)
+endif()
 
 if(SINAV_BUILD_TESTS)
   enable_testing()

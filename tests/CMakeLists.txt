@@ -12,3 +12,15 @@ gtest_discover_tests(sinav_core_tests DISCOVERY_TIMEOUT 60)
 
 # The CLI, run as a user would.
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
+
+# Learning tests (libtorch): tests/rl/*_test.cc.
+if(SINAV_WITH_TORCH)
+  file(GLOB SINAV_RL_TEST_SOURCES CONFIGURE_DEPENDS rl/*_test.cc)
+  if(SINAV_RL_TEST_SOURCES)
+    add_executable(sinav_rl_tests ${SINAV_RL_TEST_SOURCES})
+    target_include_directories(sinav_rl_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+    target_link_libraries(sinav_rl_tests PRIVATE sinav_rl ${TORCH_LIBRARIES} GTest::gtest_main)
+    target_compile_definitions(sinav_rl_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(sinav_rl_tests DISCOVERY_TIMEOUT 120)
+  endif()
+endif()

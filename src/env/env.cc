@@ -1,0 +1,87 @@
+#include "sinav/env.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "sinav/robot.h"
+
+namespace sinav {
+
+Env::Env(EnvConfig config) : config_(std::move(config)), observation_(config_.observation) {
+  config_.validate();
+  ws_.per_thread.resize(1);
+}
+
+void Env::reset(uint64_t seed, float* obs, float* mask) {
+  scene_ = make_scene(config_.scenario, seed);
+  begin_episode(obs, mask);
+}
+
+void Env::reset_scene(const Scene& scene, float* obs, float* mask) {
+  if (scene.num_agents() < 1) throw std::invalid_argument("a scene needs at least the robot");
+  scene_ = scene;
+  if (scene_.time_limit <= 0.0) scene_.time_limit = robot_time_limit(scene_.agents[0]);
+  begin_episode(obs, mask);
+}
+
+void Env::begin_episode(float* obs, float* mask) {
+  world_ = initial_world(scene_);
+  observation_.reset(scene_, world_);
+  goal_dist_ = norm(scene_.agents[0].goal - world_.pos[0]);
+  info_ = StepInfo{};
+  info_.events.clear();
+  info_.episode.straight_distance = norm(scene_.agents[0].goal - scene_.agents[0].start);
+  observation_.write(scene_, world_, obs, mask);
+}
+
+StepResult Env::step(const float* action, float* obs, float* mask) {
+  if (done()) throw std::logic_error("Env::step called after the episode ended; call reset first");
+  // Validate the action: non-finite values never reach the world.
+  Vec2 a{action[0], action[1]};
+  int invalid = 0;
+  for (int k = 0; k < kActionSize; ++k) {
+    const double v = k == 0 ? a.x : a.y;
+    if (std::isfinite(v)) continue;
+    if (config_.invalid_action == InvalidActionPolicy::kReject) {
+      throw std::invalid_argument("action[" + std::to_string(k) + "] = " + std::to_string(v) +
+                                  " is not finite (env.invalid_action: reject)");
+    }
+    ++invalid;
+    (k == 0 ? a.x : a.y) = 0.0;
+  }
+
+  // Pipeline: robot motion -> humans (two-phase) -> events -> end -> reward -> observation.
+  const RobotMotion motion = robot_motion_from_action(scene_, world_, a);
+  step_world(scene_, world_, motion, ws_);
+  compute_events(scene_, world_, &info_.events);
+  info_.end = robot_episode_end(scene_, world_, info_.events);
+  info_.invalid_action_components = invalid;
+  const double prev_goal_dist = goal_dist_;
+  goal_dist_ = norm(scene_.agents[0].goal - world_.pos[0]);
+  info_.reward = compute_reward(config_.reward_model, config_.reward, scene_, world_,
+                                info_.events, info_.end, prev_goal_dist, goal_dist_);
+
+  EpisodeSummary& ep = info_.episode;
+  ep.steps += 1;
+  ep.ep_return += info_.reward.total;
+  ep.human_return += config_.reward_model == RewardModel::kSociallyIntegrated
+                         ? info_.reward.social
+                         : socially_adaptive_reward(config_.reward, scene_, world_);
+  ep.proxemic_violations += static_cast<int>(info_.events.robot_violations.size());
+  ep.human_human_collisions += info_.events.human_collisions;
+  ep.human_human_violations += info_.events.human_violations;
+  ep.robot_time = world_.time;
+  ep.robot_path_length = world_.path_length[0];
+  ep.end = info_.end;
+
+  observation_.update(scene_, world_);
+  observation_.write(scene_, world_, obs, mask);
+
+  StepResult r;
+  r.reward = info_.reward.total;
+  r.terminated = info_.end != EpisodeEnd::kRunning;
+  return r;
+}
+
+}  // namespace sinav

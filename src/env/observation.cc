@@ -1,0 +1,107 @@
+#include "sinav/observation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace sinav {
+
+void ObservationBuilder::temporal(const Scene&, const World& world, int human, float* out) const {
+  const Vec2 dp = world.pos[0] - world.pos[human];
+  const Vec2 dv = world.vel[0] - world.vel[human];
+  out[0] = static_cast<float>(norm(dp));
+  out[1] = static_cast<float>(dp.x);
+  out[2] = static_cast<float>(dp.y);
+  out[3] = static_cast<float>(dv.x);
+  out[4] = static_cast<float>(dv.y);
+}
+
+void ObservationBuilder::reset(const Scene& scene, const World& world) {
+  num_humans_ = scene.num_humans();
+  const int slots = config_.history + 1;
+  history_.assign(static_cast<size_t>(num_humans_) * slots * kTemporalFeatures, 0.0f);
+  newest_ = 0;
+  for (int h = 0; h < num_humans_; ++h) {
+    float* base = &history_[static_cast<size_t>(h) * slots * kTemporalFeatures];
+    temporal(scene, world, h + 1, base);
+    // The history starts as copies of the first observation.
+    for (int s = 1; s < slots; ++s) {
+      std::memcpy(base + s * kTemporalFeatures, base, kTemporalFeatures * sizeof(float));
+    }
+  }
+  order_.resize(num_humans_);
+  dist_.resize(num_humans_);
+}
+
+void ObservationBuilder::update(const Scene& scene, const World& world) {
+  const int slots = config_.history + 1;
+  newest_ = (newest_ + 1) % slots;  // overwrite the oldest slot
+  for (int h = 0; h < num_humans_; ++h) {
+    temporal(scene, world, h + 1,
+             &history_[(static_cast<size_t>(h) * slots + newest_) * kTemporalFeatures]);
+  }
+}
+
+void ObservationBuilder::write(const Scene& scene, const World& world, float* obs,
+                               float* mask) const {
+  const int slots = config_.history + 1;
+  const int row = config_.row_size();
+  const int max_rows = config_.max_humans;
+  const AgentParams& robot = scene.agents[0];
+  const double theta = world.robot_heading;
+  // Ego frame: every vector rotated by -theta into the robot's current heading frame.
+  const double c = std::cos(-theta), s = std::sin(-theta);
+  const bool ego = config_.ego_frame;
+  auto frame = [&](float x, float y, float* out) {
+    if (ego) {
+      out[0] = static_cast<float>(c * x - s * y);
+      out[1] = static_cast<float>(s * x + c * y);
+    } else {
+      out[0] = x;
+      out[1] = y;
+    }
+  };
+
+  // Farthest first, closest last; ties by index so the order is deterministic.
+  for (int h = 0; h < num_humans_; ++h) {
+    order_[h] = h;
+    dist_[h] = abs_sq(world.pos[0] - world.pos[h + 1]);
+  }
+  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+    return dist_[a] != dist_[b] ? dist_[a] > dist_[b] : a < b;
+  });
+  const int used = std::min(num_humans_, max_rows);
+  const int skipped = num_humans_ - used;  // the farthest humans beyond max_humans
+  const int pad = max_rows - used;
+
+  std::memset(obs, 0, sizeof(float) * static_cast<size_t>(pad) * row);
+  std::fill(mask, mask + pad, 0.0f);
+  const Vec2 dp_goal = robot.goal - world.pos[0];
+  float robot_part[kRobotFeatures];
+  robot_part[0] = static_cast<float>(norm(dp_goal));
+  frame(static_cast<float>(dp_goal.x), static_cast<float>(dp_goal.y), &robot_part[1]);
+  robot_part[3] = static_cast<float>(theta);
+  robot_part[4] = static_cast<float>(robot.v_pref);
+  robot_part[5] = static_cast<float>(robot.radius);
+
+  for (int r = 0; r < used; ++r) {
+    const int h = order_[skipped + r];
+    float* out = obs + static_cast<size_t>(pad + r) * row;
+    mask[pad + r] = 1.0f;
+    std::memcpy(out, robot_part, sizeof(robot_part));
+    const double r_i = scene.agents[h + 1].radius;
+    out[kRobotFeatures] = static_cast<float>(r_i);
+    out[kRobotFeatures + 1] = static_cast<float>(r_i + robot.radius);
+    float* t = out + kRobotFeatures + kHumanConstantFeatures;
+    const float* hist = &history_[static_cast<size_t>(h) * slots * kTemporalFeatures];
+    for (int j = 0; j < slots; ++j) {  // newest first: t, t-1, ..., t-k
+      const float* src = hist + ((newest_ - j + slots) % slots) * kTemporalFeatures;
+      t[0] = src[0];
+      frame(src[1], src[2], &t[1]);
+      frame(src[3], src[4], &t[3]);
+      t += kTemporalFeatures;
+    }
+  }
+}
+
+}  // namespace sinav

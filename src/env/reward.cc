@@ -1,0 +1,99 @@
+#include "sinav/reward.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sinav {
+
+const std::vector<std::string>& reward_model_names() {
+  static const std::vector<std::string> names = {"socially_integrated", "socially_aware",
+                                                 "collision_avoidance"};
+  return names;
+}
+
+RewardModel parse_reward_model(const std::string& name) {
+  if (name == "socially_integrated") return RewardModel::kSociallyIntegrated;
+  if (name == "socially_aware") return RewardModel::kSociallyAware;
+  if (name == "collision_avoidance") return RewardModel::kCollisionAvoidance;
+  throw std::invalid_argument("unknown reward model '" + name +
+                              "' (valid: socially_integrated, socially_aware, collision_avoidance)");
+}
+
+const char* reward_model_name(RewardModel model) {
+  switch (model) {
+    case RewardModel::kSociallyIntegrated: return "socially_integrated";
+    case RewardModel::kSociallyAware: return "socially_aware";
+    case RewardModel::kCollisionAvoidance: return "collision_avoidance";
+  }
+  return "?";
+}
+
+double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
+                                int* humans_in_range) {
+  const int n = world.num_agents();
+  const double robot_speed = norm(world.vel[0]);
+  int m = 0;
+  double inv_dist_sum = 0.0;
+  for (int i = 1; i < n; ++i) {
+    const double d = center_distance(world, 0, i);
+    if (d < w.r_si) {
+      ++m;
+      inv_dist_sum += 1.0 / std::max(d, 1e-6);
+    }
+  }
+  if (humans_in_range != nullptr) *humans_in_range = m;
+  if (m == 0) return 0.0;
+  double sum = 0.0;
+  for (int i = 1; i < n; ++i) {
+    const double d = center_distance(world, 0, i);
+    if (d >= w.r_si) continue;
+    // Human i's reward for the robot: speed mismatch and intrusion into its personal space.
+    const double speed_gap = std::fabs(norm(world.vel[i]) - robot_speed);
+    const bool violated = surface_distance(scene, world, 0, i) < scene.agents[i].r_prox;
+    const double r_i = -w.velocity * speed_gap - (violated ? w.proxemic : 0.0);
+    const double lambda = w.weighting == SocialWeighting::kUniform
+                              ? 1.0
+                              : m * (1.0 / std::max(d, 1e-6)) / inv_dist_sum;
+    sum += lambda * r_i;
+  }
+  return sum / m;
+}
+
+RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scene& scene,
+                           const World& world, const StepEvents&, EpisodeEnd end,
+                           double prev_goal_dist, double goal_dist) {
+  RewardTerms t;
+  // Navigation: a terminal reward, otherwise the dense progress toward the goal.
+  switch (end) {
+    case EpisodeEnd::kSuccess: t.terminal = w.goal; break;
+    case EpisodeEnd::kCollision: t.terminal = -w.collision; break;
+    case EpisodeEnd::kTimeout: t.terminal = -w.timeout; break;
+    case EpisodeEnd::kRunning: {
+      const double progress = prev_goal_dist - goal_dist;  // > 0: closer to the goal
+      t.progress = progress > 0.0 ? w.progress_gain * progress : w.progress_loss * progress;
+      break;
+    }
+  }
+  if (model == RewardModel::kSociallyIntegrated) {
+    t.social = socially_adaptive_reward(w, scene, world, &t.humans_in_range);
+  } else {
+    // The baselines: one preferred speed for the robot...
+    t.velocity = -w.velocity * std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
+    if (model == RewardModel::kSociallyAware) {
+      // ...and one fixed personal space around it, the same for every human.
+      int m = 0, intrusions = 0;
+      for (int i = 1; i < world.num_agents(); ++i) {
+        if (center_distance(world, 0, i) >= w.r_si) continue;
+        ++m;
+        if (surface_distance(scene, world, 0, i) < w.robot_r_prox) ++intrusions;
+      }
+      t.humans_in_range = m;
+      if (m > 0) t.proxemic = -w.proxemic * intrusions / m;
+    }
+  }
+  t.total = t.terminal + t.progress + t.social + t.velocity + t.proxemic;
+  return t;
+}
+
+}  // namespace sinav

@@ -1,0 +1,81 @@
+#include "sinav/vec_env.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "sinav/rng.h"
+
+namespace sinav {
+
+VecEnv::VecEnv(const EnvConfig& config, int num_envs, uint64_t seed, int threads) {
+  if (num_envs < 1) throw std::invalid_argument("num_envs must be >= 1");
+  if (threads < 1) throw std::invalid_argument("threads must be >= 1");
+  envs_.reserve(num_envs);
+  for (int i = 0; i < num_envs; ++i) {
+    envs_.emplace_back(config);
+    seeds_.push_back(seed + static_cast<uint64_t>(i));
+  }
+  episodes_.assign(num_envs, 0);
+  const size_t obs = static_cast<size_t>(num_envs) * obs_size();
+  const size_t rows = static_cast<size_t>(num_envs) * max_humans();
+  obs_.assign(obs, 0.0f);
+  final_obs_.assign(obs, 0.0f);
+  mask_.assign(rows, 0.0f);
+  final_mask_.assign(rows, 0.0f);
+  reward_.assign(num_envs, 0.0f);
+  terminated_.assign(num_envs, 0);
+  truncated_.assign(num_envs, 0);
+  infos_.resize(num_envs);
+  pool_ = std::make_unique<ThreadPool>(std::min(threads, num_envs));
+}
+
+void VecEnv::reset_env(int i) {
+  const uint64_t episode_seed = mix_seed(seeds_[i], episodes_[i]++);
+  envs_[i].reset(episode_seed, &obs_[static_cast<size_t>(i) * obs_size()],
+                 &mask_[static_cast<size_t>(i) * max_humans()]);
+}
+
+void VecEnv::reset() {
+  pool_->parallel_for(num_envs(), [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      episodes_[i] = 0;
+      reset_env(i);
+      infos_[i] = envs_[i].info();
+      reward_[i] = 0.0f;
+      terminated_[i] = truncated_[i] = 0;
+    }
+  });
+}
+
+void VecEnv::step(const float* actions) {
+  // Reject bad actions here, on the caller's thread, before any env moves.
+  if (envs_[0].config().invalid_action == InvalidActionPolicy::kReject) {
+    for (int k = 0; k < 2 * num_envs(); ++k) {
+      if (!std::isfinite(actions[k])) {
+        throw std::invalid_argument("action of env " + std::to_string(k / 2) + " component " +
+                                    std::to_string(k % 2) + " is not finite");
+      }
+    }
+  }
+  const int obs = obs_size(), rows = max_humans();
+  pool_->parallel_for(num_envs(), [&](int begin, int end, int) {
+    for (int i = begin; i < end; ++i) {
+      float* o = &obs_[static_cast<size_t>(i) * obs];
+      float* m = &mask_[static_cast<size_t>(i) * rows];
+      const StepResult r = envs_[i].step(actions + 2 * i, o, m);
+      reward_[i] = static_cast<float>(r.reward);
+      terminated_[i] = r.terminated;
+      truncated_[i] = r.truncated;
+      infos_[i] = envs_[i].info();
+      if (r.terminated || r.truncated) {
+        std::memcpy(&final_obs_[static_cast<size_t>(i) * obs], o, sizeof(float) * obs);
+        std::memcpy(&final_mask_[static_cast<size_t>(i) * rows], m, sizeof(float) * rows);
+        reset_env(i);  // auto-reset in the same step
+      }
+    }
+  });
+}
+
+}  // namespace sinav
