@@ -10,6 +10,7 @@
 
 #include "sinav/episode.h"
 #include "sinav/events.h"
+#include "sinav/io/binary.h"
 #include "sinav/observation.h"
 #include "sinav/reward.h"
 #include "sinav/scenario.h"
@@ -84,6 +85,11 @@ class Env {
   const World& world() const { return world_; }
   const EnvConfig& config() const { return config_; }
   bool done() const { return info_.end != EpisodeEnd::kRunning; }
+
+  // The whole episode state (scene, world, history, info), for checkpoints. load_state throws
+  // std::runtime_error on corrupt data or data saved under another observation config.
+  void save_state(BinaryWriter& out) const;
+  void load_state(BinaryReader& in);
 
  private:
   void begin_episode(float* obs, float* mask);

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "sinav/io/binary.h"
 #include "sinav/world.h"
 
 namespace sinav {
@@ -45,6 +46,10 @@ class ObservationBuilder {
   void write(const Scene& scene, const World& world, float* obs, float* mask) const;
 
   const ObservationConfig& config() const { return config_; }
+
+  // The history, for checkpoints.
+  void save(BinaryWriter& out) const;
+  void load(BinaryReader& in);
 
  private:
   void temporal(const Scene& scene, const World& world, int human, float* out) const;

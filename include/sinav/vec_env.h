@@ -41,6 +41,12 @@ class VecEnv {
   const StepInfo& info(int env) const { return infos_[env]; }
   const Env& env(int i) const { return envs_[i]; }
 
+  // Every env's state, the seeds' episode counters and the buffers, as one binary blob, so a
+  // training run resumes exactly where it stopped. load_state throws std::runtime_error on a
+  // blob from another configuration or number of envs, or on corrupt data.
+  std::string save_state() const;
+  void load_state(const std::string& state);
+
  private:
   void reset_env(int i);
 

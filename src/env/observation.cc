@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace sinav {
 
@@ -102,6 +103,25 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
       t += kTemporalFeatures;
     }
   }
+}
+
+void ObservationBuilder::save(BinaryWriter& out) const {
+  out.put<int32_t>(num_humans_);
+  out.put<int32_t>(newest_);
+  out.put_vector(history_);
+}
+
+void ObservationBuilder::load(BinaryReader& in) {
+  num_humans_ = in.get<int32_t>();
+  newest_ = in.get<int32_t>();
+  in.get_vector(&history_);
+  const size_t expected =
+      static_cast<size_t>(num_humans_) * (config_.history + 1) * kTemporalFeatures;
+  if (num_humans_ < 0 || newest_ < 0 || newest_ > config_.history || history_.size() != expected) {
+    throw std::runtime_error("observation state does not match the observation config");
+  }
+  order_.resize(num_humans_);
+  dist_.resize(num_humans_);
 }
 
 }  // namespace sinav
