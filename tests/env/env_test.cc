@@ -1,0 +1,152 @@
+#include "sinav/env.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "fixtures.h"
+#include "sinav/rng.h"
+#include "sinav/vec_env.h"
+
+namespace sinav {
+namespace {
+
+EnvConfig circle_config(int history = 15) {
+  EnvConfig cfg;
+  cfg.scenario = scenario_by_name("circle_crossing");
+  cfg.observation.history = history;
+  cfg.observation.max_humans = 7;
+  return cfg;
+}
+
+// A deterministic pseudo-random policy so episodes contain all kinds of endings.
+void random_action(Rng& rng, float* a) {
+  a[0] = static_cast<float>(rng.uniform(-1.0, 1.0));
+  a[1] = static_cast<float>(rng.uniform(-1.0, 1.0));
+}
+
+TEST(Env, SameSeedSameEpisode) {
+  Env a(circle_config()), b(circle_config());
+  std::vector<float> oa(a.obs_size()), ob(b.obs_size()), ma(7), mb(7);
+  a.reset(42, oa.data(), ma.data());
+  b.reset(42, ob.data(), mb.data());
+  EXPECT_EQ(oa, ob);
+  Rng ra(1), rb(1);
+  for (int t = 0; t < 50 && !a.done(); ++t) {
+    float act_a[2], act_b[2];
+    random_action(ra, act_a);
+    random_action(rb, act_b);
+    const StepResult sa = a.step(act_a, oa.data(), ma.data());
+    const StepResult sb = b.step(act_b, ob.data(), mb.data());
+    EXPECT_EQ(sa.reward, sb.reward);
+    EXPECT_EQ(oa, ob);
+  }
+  EXPECT_EQ(hash_world(a.world()), hash_world(b.world()));
+}
+
+TEST(Env, RewardTermsSumToTheRewardAndEpisodeEnds) {
+  Env env(circle_config(0));
+  std::vector<float> obs(env.obs_size()), mask(7);
+  env.reset(7, obs.data(), mask.data());
+  const float straight[2] = {1.0f, 0.0f};  // full speed along the initial heading (toward the goal)
+  double ret = 0.0;
+  int steps = 0;
+  StepResult r;
+  do {
+    r = env.step(straight, obs.data(), mask.data());
+    const RewardTerms& t = env.info().reward;
+    EXPECT_NEAR(t.terminal + t.progress + t.social + t.velocity + t.proxemic, r.reward, 1e-12);
+    ret += r.reward;
+    ++steps;
+  } while (!r.terminated && steps < 1000);
+  EXPECT_TRUE(r.terminated);
+  EXPECT_FALSE(r.truncated);
+  EXPECT_NE(env.info().end, EpisodeEnd::kRunning);
+  EXPECT_EQ(env.info().episode.steps, steps);
+  EXPECT_NEAR(env.info().episode.ep_return, ret, 1e-9);
+  EXPECT_THROW(env.step(straight, obs.data(), mask.data()), std::logic_error);
+}
+
+TEST(Env, RobotAloneDrivingStraightSucceedsWithTheGoalReward) {
+  EnvConfig cfg = circle_config(0);
+  Env env(cfg);
+  Scene scene = test::scene_of({test::agent({0, 0}, {3, 0})});
+  scene.time_limit = robot_time_limit(scene.agents[0]);
+  std::vector<float> obs(env.obs_size()), mask(7);
+  env.reset_scene(scene, obs.data(), mask.data());
+  for (float m : mask) EXPECT_EQ(m, 0.0f);  // no humans: all padding
+  const float full[2] = {1.0f, 0.0f};
+  StepResult r;
+  int steps = 0;
+  do {
+    r = env.step(full, obs.data(), mask.data());
+    ++steps;
+  } while (!r.terminated);
+  // 3 m at 1 m/s, 0.2 m per step, done within 0.2 m of the goal: 14 steps reach 2.8 m.
+  EXPECT_EQ(steps, 14);
+  EXPECT_EQ(env.info().end, EpisodeEnd::kSuccess);
+  EXPECT_EQ(env.info().reward.terminal, 4.0);
+  // 13 progress steps of 0.2 m at R_gd1 = 0.1 plus the goal reward; speed = v_pref (R_SA = 0).
+  EXPECT_NEAR(env.info().episode.ep_return, 13 * 0.02 + 4.0, 1e-9);
+}
+
+TEST(Env, NonFiniteActionIsRejectedOrZeroed) {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float bad[2] = {nan, 0.5f};
+  {
+    Env env(circle_config(0));
+    std::vector<float> obs(env.obs_size()), mask(7);
+    env.reset(3, obs.data(), mask.data());
+    const uint64_t before = hash_world(env.world());
+    EXPECT_THROW(env.step(bad, obs.data(), mask.data()), std::invalid_argument);
+    EXPECT_EQ(hash_world(env.world()), before);  // the world did not move
+  }
+  {
+    EnvConfig cfg = circle_config(0);
+    cfg.invalid_action = InvalidActionPolicy::kZero;
+    Env env(cfg), ref(circle_config(0));
+    std::vector<float> obs(env.obs_size()), mask(7);
+    env.reset(3, obs.data(), mask.data());
+    ref.reset(3, obs.data(), mask.data());
+    env.step(bad, obs.data(), mask.data());
+    const float zeroed[2] = {0.0f, 0.5f};
+    ref.step(zeroed, obs.data(), mask.data());
+    EXPECT_EQ(env.info().invalid_action_components, 1);
+    EXPECT_EQ(hash_world(env.world()), hash_world(ref.world()));
+    for (const Vec2& p : env.world().pos) EXPECT_TRUE(is_finite(p));
+  }
+}
+
+TEST(Env, SaveAndLoadStateContinuesBitForBit) {
+  Env a(circle_config()), b(circle_config());
+  std::vector<float> oa(a.obs_size()), ob(b.obs_size()), ma(7), mb(7);
+  a.reset(11, oa.data(), ma.data());
+  b.reset(99, ob.data(), mb.data());  // b starts elsewhere; loading must overwrite everything
+  Rng rng(5);
+  float act[2];
+  for (int t = 0; t < 10; ++t) {
+    random_action(rng, act);
+    a.step(act, oa.data(), ma.data());
+  }
+  BinaryWriter w;
+  a.save_state(w);
+  BinaryReader r(w.data());
+  b.load_state(r);
+  Rng rng_b = rng;
+  for (int t = 0; t < 20 && !a.done(); ++t) {
+    random_action(rng, act);
+    a.step(act, oa.data(), ma.data());
+    random_action(rng_b, act);
+    b.step(act, ob.data(), mb.data());
+    EXPECT_EQ(oa, ob);
+  }
+  EXPECT_EQ(hash_world(a.world()), hash_world(b.world()));
+  // A truncated blob is an error, not a crash.
+  const std::string cut = w.data().substr(0, w.data().size() / 2);
+  BinaryReader bad(cut);
+  EXPECT_THROW(b.load_state(bad), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace sinav

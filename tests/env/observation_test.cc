@@ -1,0 +1,139 @@
+#include "sinav/observation.h"
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+
+namespace sinav {
+namespace {
+
+using test::agent;
+using test::scene_of;
+
+TEST(ObservationLayout, RowSizes) {
+  ObservationConfig k15;
+  k15.history = 15;
+  EXPECT_EQ(k15.row_size(), 88);  // 6 + 2 + 5 * 16, the paper's 88
+  ObservationConfig k0;
+  k0.history = 0;
+  EXPECT_EQ(k0.row_size(), 13);   // 6 + 2 + 5
+  k0.max_humans = 7;
+  EXPECT_EQ(k0.obs_size(), 7 * 13);
+}
+
+// Robot at the origin heading 0.3 rad at (0.5, 0) m/s, goal (3, 4); human A at (2, 0) moving
+// (0, -0.5), human B at (0, 1) standing.
+struct Hand {
+  Scene scene = scene_of({agent({0, 0}, {3, 4}), agent({2, 0}, {2, -5}, 0.5, 0.5, 0.4),
+                          agent({0, 1}, {0, 1})});
+  World world = initial_world(scene);
+  Hand() {
+    scene.agents[2].radius = 0.25;
+    world.robot_heading = 0.3;
+    world.vel[0] = {0.5, 0.0};
+    world.vel[1] = {0.0, -0.5};
+  }
+};
+
+TEST(Observation, ValuesForHandPlacedWorld) {
+  Hand h;
+  ObservationConfig cfg;
+  cfg.history = 0;
+  cfg.max_humans = 2;
+  ObservationBuilder b(cfg);
+  b.reset(h.scene, h.world);
+  std::vector<float> obs(cfg.obs_size()), mask(2);
+  b.write(h.scene, h.world, obs.data(), mask.data());
+  // Row 0: the farther human A (d = 2); row 1: the closest, B (d = 1).
+  const std::vector<float> row_a = {5, 3, 4, 0.3f, 1.0f, 0.3f, 0.3f, 0.6f, 2, -2, 0, 0.5f, 0.5f};
+  const std::vector<float> row_b = {5, 3, 4, 0.3f, 1.0f, 0.3f, 0.25f, 0.55f, 1, 0, -1, 0.5f, 0};
+  for (int k = 0; k < 13; ++k) {
+    EXPECT_FLOAT_EQ(obs[k], row_a[k]) << "row A index " << k;
+    EXPECT_FLOAT_EQ(obs[13 + k], row_b[k]) << "row B index " << k;
+  }
+  EXPECT_EQ(mask[0], 1.0f);
+  EXPECT_EQ(mask[1], 1.0f);
+}
+
+TEST(Observation, PaddingRowsComeFirstAndAreMasked) {
+  Hand h;
+  ObservationConfig cfg;
+  cfg.history = 2;
+  cfg.max_humans = 5;
+  ObservationBuilder b(cfg);
+  b.reset(h.scene, h.world);
+  std::vector<float> obs(cfg.obs_size(), -7.0f), mask(5, -7.0f);
+  b.write(h.scene, h.world, obs.data(), mask.data());
+  const int row = cfg.row_size();
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_EQ(mask[r], 0.0f);
+    for (int k = 0; k < row; ++k) EXPECT_EQ(obs[r * row + k], 0.0f);
+  }
+  EXPECT_EQ(mask[3], 1.0f);
+  EXPECT_EQ(mask[4], 1.0f);
+  EXPECT_FLOAT_EQ(obs[4 * row + 8], 1.0f);  // the last row is the closest human (d = 1)
+}
+
+TEST(Observation, KeepsTheClosestWhenThereAreMoreHumansThanRows) {
+  Hand h;
+  ObservationConfig cfg;
+  cfg.history = 0;
+  cfg.max_humans = 1;
+  ObservationBuilder b(cfg);
+  b.reset(h.scene, h.world);
+  std::vector<float> obs(cfg.obs_size()), mask(1);
+  b.write(h.scene, h.world, obs.data(), mask.data());
+  EXPECT_FLOAT_EQ(obs[8], 1.0f);  // B, the closest
+}
+
+TEST(Observation, HistoryStartsFilledAndShiftsNewestFirst) {
+  Hand h;
+  ObservationConfig cfg;
+  cfg.history = 3;
+  cfg.max_humans = 2;
+  ObservationBuilder b(cfg);
+  b.reset(h.scene, h.world);
+  const int row = cfg.row_size();
+  std::vector<float> obs(cfg.obs_size()), mask(2);
+  b.write(h.scene, h.world, obs.data(), mask.data());
+  const float* t = &obs[row + 8];  // closest human's temporal block
+  for (int j = 1; j <= 3; ++j) {
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(t[5 * j + k], t[k]) << "slot " << j;
+  }
+  // Move human B away step by step; its distance sequence must appear newest first.
+  std::vector<float> d_seen;
+  for (int step = 1; step <= 4; ++step) {
+    h.world.pos[2] = {0.0, 1.0 + 0.1 * step};
+    b.update(h.scene, h.world);
+    b.write(h.scene, h.world, obs.data(), mask.data());
+    d_seen.push_back(obs[row + 8]);
+  }
+  const float* latest = &obs[row + 8];
+  EXPECT_FLOAT_EQ(latest[0], 1.4f);   // t
+  EXPECT_FLOAT_EQ(latest[5], 1.3f);   // t-1
+  EXPECT_FLOAT_EQ(latest[10], 1.2f);  // t-2
+  EXPECT_FLOAT_EQ(latest[15], 1.1f);  // t-3: the initial 1.0 has left the window
+  EXPECT_FLOAT_EQ(d_seen[0], 1.1f);
+}
+
+TEST(Observation, EgoFrameRotatesVectorsButNotDistances) {
+  Hand h;
+  ObservationConfig world_cfg, ego_cfg;
+  world_cfg.history = ego_cfg.history = 0;
+  world_cfg.max_humans = ego_cfg.max_humans = 2;
+  ego_cfg.ego_frame = true;
+  ObservationBuilder bw(world_cfg), be(ego_cfg);
+  bw.reset(h.scene, h.world);
+  be.reset(h.scene, h.world);
+  std::vector<float> ow(26), oe(26), m(2);
+  bw.write(h.scene, h.world, ow.data(), m.data());
+  be.write(h.scene, h.world, oe.data(), m.data());
+  EXPECT_FLOAT_EQ(oe[0], ow[0]);  // d_g
+  EXPECT_FLOAT_EQ(oe[8], ow[8]);  // d
+  const Vec2 g = rotated({ow[1], ow[2]}, -0.3);
+  EXPECT_NEAR(oe[1], g.x, 1e-5);
+  EXPECT_NEAR(oe[2], g.y, 1e-5);
+}
+
+}  // namespace
+}  // namespace sinav

@@ -1,0 +1,160 @@
+// Golden reward tests on hand-built worlds: one per term and per model (SPEC §6).
+#include "sinav/reward.h"
+
+#include <gtest/gtest.h>
+
+#include "fixtures.h"
+
+namespace sinav {
+namespace {
+
+using test::agent;
+using test::scene_of;
+
+// The robot at the origin moving at `robot_vel`; humans at the given positions and velocities.
+struct HandWorld {
+  Scene scene;
+  World world;
+};
+
+HandWorld hand_world(Vec2 robot_vel, std::vector<std::pair<Vec2, Vec2>> humans,
+                     std::vector<double> r_prox) {
+  std::vector<AgentParams> agents{agent({0, 0}, {10, 0})};
+  for (size_t k = 0; k < humans.size(); ++k) {
+    agents.push_back(agent(humans[k].first, humans[k].first, 1.0, 0.5, r_prox[k]));
+  }
+  HandWorld hw{scene_of(agents), {}};
+  hw.world = initial_world(hw.scene);
+  hw.world.vel[0] = robot_vel;
+  for (size_t k = 0; k < humans.size(); ++k) hw.world.vel[k + 1] = humans[k].second;
+  return hw;
+}
+
+const StepEvents kNoEvents;
+
+TEST(SociallyIntegratedReward, OneHumanInsidePersonalSpace) {
+  // Surface distance 0.5 m (centre 1.1 m), r_prox 0.8: a violation; speeds 1.0 vs 0.5.
+  HandWorld hw = hand_world({1.0, 0.0}, {{{1.1, 0.0}, {0.0, 0.5}}}, {0.8});
+  RewardWeights w;
+  int m = 0;
+  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, &m);
+  EXPECT_EQ(m, 1);
+  EXPECT_NEAR(r_sa, -0.052 * 0.5 - 1.1, 1e-12);
+}
+
+TEST(SociallyIntegratedReward, AveragesOverHumansInRange) {
+  // Human 1 violated (as above); human 2 at centre 2.6 m (< r_SI), surface 2.0 > r_prox 0.3,
+  // same speed as the robot; human 3 at 3.5 m is outside r_SI and does not count.
+  HandWorld hw = hand_world({1.0, 0.0},
+                            {{{1.1, 0.0}, {0.0, 0.5}},
+                             {{0.0, 2.6}, {-1.0, 0.0}},
+                             {{-3.5, 0.0}, {0.0, 0.0}}},
+                            {0.8, 0.3, 0.8});
+  RewardWeights w;
+  int m = 0;
+  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, &m);
+  EXPECT_EQ(m, 2);
+  EXPECT_NEAR(r_sa, (-0.052 * 0.5 - 1.1 + 0.0) / 2.0, 1e-12);
+  const RewardTerms t = compute_reward(RewardModel::kSociallyIntegrated, w, hw.scene, hw.world,
+                                       kNoEvents, EpisodeEnd::kRunning, 5.0, 5.0);
+  EXPECT_NEAR(t.social, r_sa, 1e-15);
+  EXPECT_EQ(t.velocity, 0.0);
+  EXPECT_EQ(t.proxemic, 0.0);
+  EXPECT_NEAR(t.total, r_sa, 1e-15);
+}
+
+TEST(SociallyIntegratedReward, ZeroWhenNobodyWithinRadius) {
+  HandWorld hw = hand_world({1.0, 0.0}, {{{3.0, 0.0}, {0.0, 0.0}}, {{0.0, -4.0}, {1.0, 0.0}}},
+                            {0.8, 0.8});
+  RewardWeights w;
+  int m = -1;
+  EXPECT_EQ(socially_adaptive_reward(w, hw.scene, hw.world, &m), 0.0);  // d = 3.0 is not < 3.0
+  EXPECT_EQ(m, 0);
+}
+
+TEST(SociallyIntegratedReward, InverseDistanceWeighting) {
+  // Centres at 1 and 2 m: lambda = 2 (1/1) / 1.5 = 4/3 and 2 (1/2) / 1.5 = 2/3.
+  HandWorld hw = hand_world({1.0, 0.0}, {{{1.0, 0.0}, {0.0, 0.0}}, {{0.0, 2.0}, {0.0, 0.0}}},
+                            {0.0, 0.0});
+  RewardWeights w;
+  w.weighting = SocialWeighting::kInverseDistance;
+  const double r1 = -0.052 * 1.0, r2 = -0.052 * 1.0;
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world),
+              (4.0 / 3.0 * r1 + 2.0 / 3.0 * r2) / 2.0, 1e-12);
+  // Make only the close human differ: speed 1.0 like the robot.
+  hw.world.vel[1] = {1.0, 0.0};
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world), (2.0 / 3.0 * r2) / 2.0, 1e-12);
+}
+
+TEST(NavigationReward, ProgressSignConvention) {
+  HandWorld hw = hand_world({1.0, 0.0}, {}, {});
+  RewardWeights w;
+  const auto progress = [&](double before, double after) {
+    return compute_reward(RewardModel::kCollisionAvoidance, w, hw.scene, hw.world, kNoEvents,
+                          EpisodeEnd::kRunning, before, after)
+        .progress;
+  };
+  EXPECT_NEAR(progress(5.0, 4.8), 0.1 * 0.2, 1e-12);    // toward the goal: +R_gd1 |dd|
+  EXPECT_NEAR(progress(4.8, 5.0), -0.2 * 0.2, 1e-12);   // away: -R_gd2 |dd|
+  EXPECT_EQ(progress(4.0, 4.0), 0.0);
+}
+
+TEST(NavigationReward, TerminalTermsReplaceProgress) {
+  HandWorld hw = hand_world({1.0, 0.0}, {}, {});
+  RewardWeights w;
+  w.goal = 4.5;
+  w.collision = 3.5;
+  w.timeout = 2.5;
+  const auto at_end = [&](EpisodeEnd end) {
+    return compute_reward(RewardModel::kCollisionAvoidance, w, hw.scene, hw.world, kNoEvents, end,
+                          1.0, 0.1);
+  };
+  EXPECT_EQ(at_end(EpisodeEnd::kSuccess).terminal, 4.5);
+  EXPECT_EQ(at_end(EpisodeEnd::kCollision).terminal, -3.5);
+  EXPECT_EQ(at_end(EpisodeEnd::kTimeout).terminal, -2.5);
+  EXPECT_EQ(at_end(EpisodeEnd::kSuccess).progress, 0.0);
+}
+
+TEST(SociallyAwareReward, FixedPersonalSpaceAndPreferredSpeed) {
+  // Robot at 0.5 m/s (v_pref 1.0). Two humans in range: one at surface 0.1 < r_0prox 0.2 (its own
+  // r_prox 0 is irrelevant), one at surface 1.0; a third outside r_SI.
+  HandWorld hw = hand_world({0.5, 0.0},
+                            {{{0.7, 0.0}, {0.0, 0.0}},
+                             {{0.0, 1.6}, {0.0, 0.0}},
+                             {{0.0, -5.0}, {0.0, 0.0}}},
+                            {0.0, 0.8, 0.0});
+  RewardWeights w;
+  const RewardTerms t = compute_reward(RewardModel::kSociallyAware, w, hw.scene, hw.world,
+                                       kNoEvents, EpisodeEnd::kRunning, 5.0, 5.0);
+  EXPECT_NEAR(t.velocity, -0.052 * 0.5, 1e-12);
+  EXPECT_NEAR(t.proxemic, -1.1 * 1.0 / 2.0, 1e-12);
+  EXPECT_EQ(t.humans_in_range, 2);
+  EXPECT_EQ(t.social, 0.0);
+  EXPECT_NEAR(t.total, -0.052 * 0.5 - 0.55, 1e-12);
+}
+
+TEST(CollisionAvoidanceReward, OnlyNavigationAndSpeed) {
+  HandWorld hw = hand_world({0.25, 0.0}, {{{0.7, 0.0}, {0.0, 0.0}}}, {0.8});
+  RewardWeights w;
+  const RewardTerms t = compute_reward(RewardModel::kCollisionAvoidance, w, hw.scene, hw.world,
+                                       kNoEvents, EpisodeEnd::kRunning, 5.0, 4.9);
+  EXPECT_NEAR(t.velocity, -0.052 * 0.75, 1e-12);
+  EXPECT_EQ(t.proxemic, 0.0);
+  EXPECT_EQ(t.social, 0.0);
+  EXPECT_NEAR(t.total, 0.1 * 0.1 - 0.052 * 0.75, 1e-12);
+}
+
+TEST(RewardModelNames, ParseAndReject) {
+  for (const std::string& n : reward_model_names()) {
+    EXPECT_EQ(reward_model_name(parse_reward_model(n)), n);
+  }
+  try {
+    parse_reward_model("social");
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("socially_integrated"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sinav
