@@ -53,6 +53,31 @@ if(SINAV_WITH_TORCH)
   target_link_libraries(sinav PRIVATE sinav_rl)
 endif()
 
+# Figures and the HTML replay (cairo).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+file(GLOB SINAV_VIZ_SOURCES CONFIGURE_DEPENDS src/viz/*.cc)
+if(SINAV_VIZ_SOURCES)
+  add_library(sinav_viz ${SINAV_VIZ_SOURCES})
+  target_include_directories(sinav_viz PUBLIC include)
+  target_link_libraries(sinav_viz PUBLIC sinav_core PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
+  target_link_libraries(sinav PRIVATE sinav_viz)
+endif()
+
+# Evaluation: Table II metrics over episodes (no libtorch; a learned policy comes in as a callback).
+file(GLOB SINAV_EVAL_SOURCES CONFIGURE_DEPENDS src/eval/*.cc)
+if(SINAV_EVAL_SOURCES)
+  add_library(sinav_eval ${SINAV_EVAL_SOURCES})
+  target_include_directories(sinav_eval PUBLIC include)
+  target_link_libraries(sinav_eval PUBLIC sinav_core PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(sinav PRIVATE sinav_eval)
+endif()
+
+# The Python module (pybind11), python/.
+if(SINAV_WITH_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
+
 if(SINAV_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
