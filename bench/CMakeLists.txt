@@ -1,1 +1,9 @@
+find_package(benchmark REQUIRED)
 
+# One world step for 8 ... 2048 humans, and brute force vs grid (docs/simulator.md).
+add_executable(sinav_bench_sim sim_bench.cc)
+target_link_libraries(sinav_bench_sim PRIVATE sinav_core benchmark::benchmark)
+
+# Env steps/s, k = 0 and 15, single env and a 16-env VecEnv on 1 and 2 threads (README).
+add_executable(sinav_bench_env env_bench.cc)
+target_link_libraries(sinav_bench_env PRIVATE sinav_core benchmark::benchmark)

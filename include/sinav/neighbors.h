@@ -2,6 +2,7 @@
 // order. Brute force for small crowds, a uniform grid for large ones; both return the same lists.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "sinav/math.h"
@@ -18,6 +19,9 @@ class NeighborGrid {
  public:
   void build(const std::vector<Vec2>& pos, double radius);
   void query(const std::vector<Vec2>& pos, int i, std::vector<int>* out) const;
+  // The same with caller-owned scratch (one per thread), so the hot path does not allocate.
+  void query(const std::vector<Vec2>& pos, int i, std::vector<int>* out,
+             std::vector<uint64_t>* scratch) const;
 
  private:
   int cell_of(Vec2 p, int* cx, int* cy) const;
@@ -26,10 +30,11 @@ class NeighborGrid {
   double inv_cell_ = 1.0;
   Vec2 origin_;
   int nx_ = 0, ny_ = 0;
-  std::vector<int> cell_start_;  // (nx*ny + 1), offsets into sorted_
-  std::vector<int> sorted_;      // agent indices grouped by cell, ascending within a cell
-  std::vector<int> agent_cell_;  // (n)
-  std::vector<int> cursor_;      // (nx*ny), fill positions while building
+  std::vector<int> cell_start_;   // (nx*ny + 1), offsets into sorted_
+  std::vector<int> sorted_;       // agent indices grouped by cell, ascending within a cell
+  std::vector<Vec2> sorted_pos_;  // m, positions in the order of sorted_ (contiguous scans)
+  std::vector<int> agent_cell_;   // (n)
+  std::vector<int> cursor_;       // (nx*ny), fill positions while building
 };
 
 }  // namespace sinav

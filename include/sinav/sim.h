@@ -3,6 +3,7 @@
 // of all agents, then all are committed — so results do not depend on agent order or threads.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "sinav/neighbors.h"
@@ -22,6 +23,7 @@ struct RobotMotion {
 // Per-thread scratch for the ORCA solves.
 struct AgentScratch {
   std::vector<int> neighbor_ids;
+  std::vector<uint64_t> sort_bits;  // NeighborGrid::query scratch
   std::vector<OrcaNeighbor> neighbors;
   OrcaScratch orca;
 };

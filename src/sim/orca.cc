@@ -2,11 +2,26 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 
 namespace sinav {
 namespace {
 
 constexpr double kEpsilon = 1e-9;
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// mask ? a : b for an all-ones or all-zeros mask, without a branch.
+inline double select(uint64_t mask, double a, double b) {
+  uint64_t ua, ub;
+  std::memcpy(&ua, &a, sizeof ua);
+  std::memcpy(&ub, &b, sizeof ub);
+  const uint64_t r = (ua & mask) | (ub & ~mask);
+  double out;
+  std::memcpy(&out, &r, sizeof out);
+  return out;
+}
 
 // Optimises on the line lines[line_no] subject to lines[0..line_no) and the speed disc.
 bool linear_program1(const std::vector<OrcaLine>& lines, size_t line_no, double radius, Vec2 opt,
@@ -29,13 +44,14 @@ bool linear_program1(const std::vector<OrcaLine>& lines, size_t line_no, double 
       continue;
     }
     const double t = numerator / denominator;
-    if (denominator >= 0.0) {
-      t_right = std::min(t_right, t);  // line i bounds line_no on the right
-    } else {
-      t_left = std::max(t_left, t);  // line i bounds line_no on the left
-    }
-    if (t_left > t_right) return false;
+    // denominator > 0: line i bounds line_no on the right; < 0: on the left. Written as selects
+    // (the sign is unpredictable); t_left only grows and t_right only shrinks, so testing
+    // t_left > t_right once after the loop gives the same answer as testing it every time.
+    const uint64_t right = denominator >= 0.0 ? ~uint64_t{0} : uint64_t{0};
+    t_right = std::min(t_right, select(right, t, kInfinity));
+    t_left = std::max(t_left, select(right, -kInfinity, t));
   }
+  if (t_left > t_right) return false;
 
   if (direction_opt) {
     // Go as far as possible along the optimisation direction.
@@ -46,6 +62,56 @@ bool linear_program1(const std::vector<OrcaLine>& lines, size_t line_no, double 
     *result = line.point + std::clamp(t, t_left, t_right) * line.direction;
   }
   return true;
+}
+
+// The half-plane of one neighbour (inv_tau = 1 / time_horizon, inv_dt = 1 / dt).
+inline OrcaLine half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double inv_tau,
+                           double inv_dt) {
+  const Vec2 rel_pos = other.pos - self.pos;
+  const Vec2 rel_vel = self.vel - other.vel;
+  const double dist_sq = abs_sq(rel_pos);
+  const double r = other.combined_radius;
+  const double r_sq = r * r;
+
+  OrcaLine line;
+  Vec2 u;
+  if (dist_sq > r_sq) {
+    // No overlap yet: the velocity obstacle is a cone truncated by a disc at time_horizon.
+    const Vec2 w = rel_vel - inv_tau * rel_pos;  // from the cut-off disc's centre to rel_vel
+    const double w_len_sq = abs_sq(w);
+    const double dot1 = dot(w, rel_pos);
+    if (dot1 < 0.0 && dot1 * dot1 > r_sq * w_len_sq) {
+      // Closest boundary point is on the cut-off circle.
+      const double w_len = std::sqrt(w_len_sq);
+      const Vec2 unit_w = w * (1.0 / w_len);
+      line.direction = {unit_w.y, -unit_w.x};
+      u = (r * inv_tau - w_len) * unit_w;
+    } else {
+      // Closest boundary point is on one of the cone's legs.
+      const double leg = std::sqrt(dist_sq - r_sq);
+      const double inv_dist_sq = 1.0 / dist_sq;
+      if (det(rel_pos, w) > 0.0) {
+        // Project on the left leg.
+        line.direction =
+            Vec2{rel_pos.x * leg - rel_pos.y * r, rel_pos.x * r + rel_pos.y * leg} * inv_dist_sq;
+      } else {
+        // Project on the right leg.
+        line.direction =
+            -Vec2{rel_pos.x * leg + rel_pos.y * r, -rel_pos.x * r + rel_pos.y * leg} * inv_dist_sq;
+      }
+      u = dot(rel_vel, line.direction) * line.direction - rel_vel;
+    }
+  } else {
+    // Already overlapping: leave the overlap within one time step (cut-off disc at dt).
+    const Vec2 w = rel_vel - inv_dt * rel_pos;
+    const double w_len = norm(w);
+    // Coincident centres with equal velocities leave no direction; pick a fixed one.
+    const Vec2 unit_w = w_len > 0.0 ? w * (1.0 / w_len) : Vec2{1.0, 0.0};
+    line.direction = {unit_w.y, -unit_w.x};
+    u = (r * inv_dt - w_len) * unit_w;
+  }
+  line.point = self.vel + self.cooperation * u;
+  return line;
 }
 
 }  // namespace
@@ -111,52 +177,7 @@ void linear_program3(const std::vector<OrcaLine>& lines, size_t begin_line, doub
 
 OrcaLine orca_half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double time_horizon,
                          double dt) {
-  const Vec2 rel_pos = other.pos - self.pos;
-  const Vec2 rel_vel = self.vel - other.vel;
-  const double dist_sq = abs_sq(rel_pos);
-  const double r = other.combined_radius;
-  const double r_sq = r * r;
-
-  OrcaLine line;
-  Vec2 u;
-  if (dist_sq > r_sq) {
-    // No overlap yet: the velocity obstacle is a cone truncated by a disc at time_horizon.
-    const double inv_tau = 1.0 / time_horizon;
-    const Vec2 w = rel_vel - inv_tau * rel_pos;  // from the cut-off disc's centre to rel_vel
-    const double w_len_sq = abs_sq(w);
-    const double dot1 = dot(w, rel_pos);
-    if (dot1 < 0.0 && dot1 * dot1 > r_sq * w_len_sq) {
-      // Closest boundary point is on the cut-off circle.
-      const double w_len = std::sqrt(w_len_sq);
-      const Vec2 unit_w = w / w_len;
-      line.direction = {unit_w.y, -unit_w.x};
-      u = (r * inv_tau - w_len) * unit_w;
-    } else {
-      // Closest boundary point is on one of the cone's legs.
-      const double leg = std::sqrt(dist_sq - r_sq);
-      if (det(rel_pos, w) > 0.0) {
-        // Project on the left leg.
-        line.direction =
-            Vec2{rel_pos.x * leg - rel_pos.y * r, rel_pos.x * r + rel_pos.y * leg} / dist_sq;
-      } else {
-        // Project on the right leg.
-        line.direction =
-            -Vec2{rel_pos.x * leg + rel_pos.y * r, -rel_pos.x * r + rel_pos.y * leg} / dist_sq;
-      }
-      u = dot(rel_vel, line.direction) * line.direction - rel_vel;
-    }
-  } else {
-    // Already overlapping: leave the overlap within one time step (cut-off disc at dt).
-    const double inv_dt = 1.0 / dt;
-    const Vec2 w = rel_vel - inv_dt * rel_pos;
-    const double w_len = norm(w);
-    // Coincident centres with equal velocities leave no direction; pick a fixed one.
-    const Vec2 unit_w = w_len > 0.0 ? w / w_len : Vec2{1.0, 0.0};
-    line.direction = {unit_w.y, -unit_w.x};
-    u = (r * inv_dt - w_len) * unit_w;
-  }
-  line.point = self.vel + self.cooperation * u;
-  return line;
+  return half_plane(self, other, 1.0 / time_horizon, 1.0 / dt);
 }
 
 Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t count,
@@ -165,9 +186,9 @@ Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t 
   lines.clear();
   // c = 0 ignores others entirely (a half-plane through v_i would still constrain it).
   if (self.cooperation <= 0.0) count = 0;
-  for (size_t k = 0; k < count; ++k) {
-    lines.push_back(orca_half_plane(self, neighbors[k], time_horizon, dt));
-  }
+  lines.resize(count);
+  const double inv_tau = 1.0 / time_horizon, inv_dt = 1.0 / dt;
+  for (size_t k = 0; k < count; ++k) lines[k] = half_plane(self, neighbors[k], inv_tau, inv_dt);
   Vec2 result;
   const size_t failed = linear_program2(lines, self.max_speed, self.pref_vel, false, &result);
   if (failed < lines.size()) {

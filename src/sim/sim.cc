@@ -25,8 +25,9 @@ double orca_combined_radius(const Scene& scene, int i, int j) {
     personal = std::max(a.r_prox, b.r_prox);  // a human respects its own space and the other's
   } else if (i != 0) {
     personal = a.r_prox;  // against the robot, a human keeps its own space
-  }  // the robot (i == 0) has no personal space and cannot see the humans'
-  return a.radius + b.radius + personal + 2.0 * scene.config.safety_margin;
+  }                       // the robot (i == 0) has no personal space and cannot see the humans'
+  // Summed in this order so that orca_agent_velocity's hoisted sum is bit-identical.
+  return a.radius + 2.0 * scene.config.safety_margin + b.radius + personal;
 }
 
 Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const NeighborGrid* grid,
@@ -35,13 +36,21 @@ Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const Ne
   const SimConfig& cfg = scene.config;
   scratch.neighbor_ids.clear();
   if (grid != nullptr) {
-    grid->query(world.pos, i, &scratch.neighbor_ids);
+    grid->query(world.pos, i, &scratch.neighbor_ids, &scratch.sort_bits);
   } else {
     neighbors_brute_force(world.pos, i, cfg.neighbor_dist, &scratch.neighbor_ids);
   }
-  scratch.neighbors.clear();
-  for (int j : scratch.neighbor_ids) {
-    scratch.neighbors.push_back({world.pos[j], world.vel[j], orca_combined_radius(scene, i, j)});
+  // orca_combined_radius(scene, i, j), with the parts that depend on i only hoisted.
+  const size_t count = scratch.neighbor_ids.size();
+  scratch.neighbors.resize(count);
+  const double base = agent.radius + 2.0 * cfg.safety_margin;
+  const bool human = i != 0;
+  for (size_t k = 0; k < count; ++k) {
+    const int j = scratch.neighbor_ids[k];
+    const AgentParams& other = scene.agents[j];
+    double personal = 0.0;
+    if (human) personal = j != 0 ? std::max(agent.r_prox, other.r_prox) : agent.r_prox;
+    scratch.neighbors[k] = {world.pos[j], world.vel[j], base + other.radius + personal};
   }
   OrcaAgent self;
   self.pos = world.pos[i];
@@ -72,9 +81,10 @@ void step_world(const Scene& scene, World& world, const RobotMotion& robot, SimW
     AgentScratch& scratch = ws.per_thread[worker];
     for (int k = begin; k < end; ++k) {
       const int i = k + 1;
-      ws.new_vel[i] = scene.agents[i].policy == HumanPolicy::kStatic
-                          ? Vec2{}
-                          : orca_agent_velocity(scene, world, i, grid ? &ws.grid : nullptr, scratch);
+      ws.new_vel[i] =
+          scene.agents[i].policy == HumanPolicy::kStatic
+              ? Vec2{}
+              : orca_agent_velocity(scene, world, i, grid ? &ws.grid : nullptr, scratch);
     }
   };
   if (used_pool != nullptr) {
@@ -92,7 +102,8 @@ void step_world(const Scene& scene, World& world, const RobotMotion& robot, SimW
     world.vel[i] = ws.new_vel[i];
     world.pos[i] += ws.new_vel[i] * dt;
     world.path_length[i] += norm(ws.new_vel[i]) * dt;
-    if (!world.at_goal[i] && norm(world.pos[i] - scene.agents[i].goal) <= scene.config.goal_tolerance) {
+    if (!world.at_goal[i] &&
+        norm(world.pos[i] - scene.agents[i].goal) <= scene.config.goal_tolerance) {
       world.at_goal[i] = 1;
       world.arrival_time[i] = world.time;
     }
