@@ -1,0 +1,56 @@
+// Evaluation (SPEC §8): runs a robot policy over fixed-seed episodes of a scenario and computes
+// the Table II metrics. After the robot succeeds, it parks at its goal and the humans keep walking
+// until they all arrive or time runs out, so every human's ratios are known.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "sinav/env.h"
+#include "sinav/metrics.h"
+#include "sinav/record.h"
+#include "sinav/robot.h"
+
+namespace sinav {
+
+// A robot policy as the evaluator sees it: the normalised action for one env, given the env (for
+// the baselines, which read the world) and its observation (for learned policies).
+struct RobotPolicy {
+  std::string name;
+  std::function<void(const Env& env, const float* obs, const float* mask, float* action)> act;
+  // Observation layout the policy needs (-1: any). The evaluator uses it for the env config.
+  int history = -1;
+  int max_humans = -1;
+};
+
+RobotPolicy baseline_robot_policy(BaselinePolicy policy);
+
+struct EvalOptions {
+  int episodes = 100;
+  uint64_t seed = 0;       // episode e uses mix_seed(seed, e)
+  int record_episodes = 0; // keep an EpisodeRecord of the first this many episodes
+};
+
+struct EvalResult {
+  ScenarioMetrics summary;
+  std::vector<EpisodeMetrics> episodes;
+  std::vector<EpisodeRecord> records;
+};
+
+// The env config evaluation uses for a scenario: its scenario, the policy's observation layout
+// (max_humans defaults to the scenario's number of humans). Throws std::invalid_argument when the
+// scenario has more humans than the policy's max_humans.
+EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& policy);
+
+// One episode; fills *record when not null.
+EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
+                                EpisodeRecord* record);
+
+EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const EvalOptions& options);
+
+// Time limit for the humans' walk after the robot's success: the largest of the robot's limit and
+// every human's 2 |goal - start| / v_pref + 10 s.
+double human_time_limit(const Scene& scene);
+
+}  // namespace sinav

@@ -1,0 +1,158 @@
+#include "sinav/evaluate.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "sinav/events.h"
+#include "sinav/rng.h"
+
+namespace sinav {
+namespace {
+
+// Tracks each human's first arrival and its path length at that moment (humans at their goal may
+// still step aside for others afterwards; that is not part of their path to the goal).
+struct ArrivalTracker {
+  std::vector<double> path_at_arrival;  // m, -1 before arrival
+  explicit ArrivalTracker(int n) : path_at_arrival(n, -1.0) {}
+  void update(const World& w) {
+    for (int i = 1; i < w.num_agents(); ++i) {
+      if (w.at_goal[i] && path_at_arrival[i] < 0.0) path_at_arrival[i] = w.path_length[i];
+    }
+  }
+};
+
+void record_step(EpisodeRecord* rec, const World& w, const StepEvents* events, bool active) {
+  if (rec == nullptr) return;
+  RecordedStep s;
+  s.world = w;
+  if (events != nullptr && active) s.robot_violations = events->robot_violations;
+  s.robot_active = active;
+  rec->steps.push_back(std::move(s));
+}
+
+}  // namespace
+
+RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
+  RobotPolicy p;
+  p.name = policy == BaselinePolicy::kOrca ? "orca" : "straight";
+  auto scratch = std::make_shared<AgentScratch>();
+  p.act = [policy, scratch](const Env& env, const float*, const float*, float* action) {
+    const Vec2 desired = baseline_desired_velocity(policy, env.scene(), env.world(), *scratch);
+    const Vec2 a = action_toward(env.scene(), env.world(), desired);
+    action[0] = static_cast<float>(a.x);
+    action[1] = static_cast<float>(a.y);
+  };
+  return p;
+}
+
+EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& policy) {
+  EnvConfig cfg;
+  cfg.scenario = scenario;
+  const int humans = scenario_num_humans(scenario);
+  cfg.observation.history = policy.history >= 0 ? policy.history : 0;
+  cfg.observation.max_humans = policy.max_humans > 0 ? policy.max_humans : std::max(humans, 1);
+  if (humans > cfg.observation.max_humans) {
+    throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +
+                                " humans but policy " + policy.name + " observes at most " +
+                                std::to_string(cfg.observation.max_humans));
+  }
+  return cfg;
+}
+
+double human_time_limit(const Scene& scene) {
+  double limit = scene.time_limit;
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    const AgentParams& h = scene.agents[i];
+    limit = std::max(limit, 2.0 * norm(h.goal - h.start) / h.v_pref + 10.0);
+  }
+  return limit;
+}
+
+EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
+                                EpisodeRecord* record) {
+  Env env(config);
+  std::vector<float> obs(env.obs_size()), mask(env.max_humans());
+  env.reset(seed, obs.data(), mask.data());
+  const Scene& scene = env.scene();
+  ArrivalTracker arrivals(scene.num_agents());
+  if (record != nullptr) {
+    record->scene = scene;
+    record->policy = policy.name;
+    record->steps.clear();
+  }
+  record_step(record, env.world(), nullptr, true);
+
+  // The robot's episode.
+  float action[2];
+  while (!env.done()) {
+    policy.act(env, obs.data(), mask.data(), action);
+    env.step(action, obs.data(), mask.data());
+    arrivals.update(env.world());
+    record_step(record, env.world(), &env.info().events, true);
+  }
+  const EpisodeSummary& ep = env.info().episode;
+  EpisodeMetrics m;
+  m.seed = seed;
+  m.end = ep.end;
+  m.steps = ep.steps;
+  m.robot_time = ep.robot_time;
+  m.proxemic_violations = ep.proxemic_violations;
+  m.human_return = ep.human_return;
+  m.human_human_collisions = ep.human_human_collisions;
+  m.human_human_violations = ep.human_human_violations;
+  const AgentParams& robot = scene.agents[0];
+  if (ep.end == EpisodeEnd::kSuccess) {
+    m.robot_distance_ratio = distance_ratio(ep.robot_path_length, robot.start, robot.goal);
+    m.robot_time_ratio = time_ratio(ep.robot_time, robot.start, robot.goal, robot.v_pref);
+  }
+
+  // After a success the robot parks at its goal and the humans walk on.
+  World world = env.world();
+  if (ep.end == EpisodeEnd::kSuccess) {
+    SimWorkspace ws;
+    StepEvents events;
+    const double limit = human_time_limit(scene);
+    const RobotMotion parked{Vec2{}, world.robot_heading};
+    auto all_arrived = [&] {
+      for (int i = 1; i < world.num_agents(); ++i) {
+        if (!world.at_goal[i]) return false;
+      }
+      return true;
+    };
+    while (!all_arrived() && world.time < limit - 1e-9) {
+      step_world(scene, world, parked, ws);
+      compute_events(scene, world, &events);
+      m.human_human_collisions += events.human_collisions;
+      m.human_human_violations += events.human_violations;
+      arrivals.update(world);
+      record_step(record, world, &events, false);
+    }
+  }
+
+  m.humans = scene.num_humans();
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    if (arrivals.path_at_arrival[i] < 0.0) continue;
+    const AgentParams& h = scene.agents[i];
+    ++m.humans_arrived;
+    m.human_distance_ratios.push_back(distance_ratio(arrivals.path_at_arrival[i], h.start, h.goal));
+    m.human_time_ratios.push_back(time_ratio(world.arrival_time[i], h.start, h.goal, h.v_pref));
+  }
+  if (record != nullptr) record->end = ep.end;
+  return m;
+}
+
+EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const EvalOptions& options) {
+  if (options.episodes <= 0) throw std::invalid_argument("episodes must be positive");
+  EvalResult result;
+  for (int e = 0; e < options.episodes; ++e) {
+    EpisodeRecord rec;
+    const bool keep = e < options.record_episodes;
+    result.episodes.push_back(run_eval_episode(
+        config, policy, mix_seed(options.seed, static_cast<uint64_t>(e)), keep ? &rec : nullptr));
+    if (keep) result.records.push_back(std::move(rec));
+  }
+  result.summary = aggregate(config.scenario.name, policy.name, result.episodes);
+  return result;
+}
+
+}  // namespace sinav

@@ -1,0 +1,109 @@
+// Metrics on hand-written episodes (SPEC §8).
+#include "sinav/evaluate.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "fixtures.h"
+
+namespace sinav {
+namespace {
+
+using test::agent;
+
+ScenarioSpec fixed_scene(std::vector<AgentParams> agents) {
+  ScenarioSpec spec;
+  spec.name = "hand";
+  auto scene = std::make_shared<Scene>(test::scene_of(std::move(agents)));
+  scene->time_limit = 0.0;  // the default limit from the robot's distance
+  spec.sim = scene->config;
+  spec.kind = FileScenario{"hand", scene};
+  return spec;
+}
+
+TEST(Metrics, RatiosAndMeanStd) {
+  EXPECT_DOUBLE_EQ(distance_ratio(6.0, {0, 0}, {3, 4}), 1.2);
+  EXPECT_DOUBLE_EQ(time_ratio(10.0, {0, 0}, {3, 4}, 0.5), 1.0);
+  const MeanStd m = mean_std({1.0, 2.0, 3.0, 4.0});
+  EXPECT_DOUBLE_EQ(m.mean, 2.5);
+  EXPECT_DOUBLE_EQ(m.std, std::sqrt(1.25));  // population std
+  EXPECT_EQ(m.count, 4);
+  EXPECT_EQ(mean_std({}).count, 0);
+}
+
+// The robot drives straight from (-3, 0) to (3, 0) past a standing human at (0, 0.9) with
+// r_prox 0.5: surface distance < 0.5 while |x| < sqrt(1.1^2 - 0.9^2) = 0.632, i.e. at
+// x = -0.6, -0.4, ..., 0.6: 7 (step, human) violations.
+TEST(Evaluate, CountsViolationsPerStepAndHumanReturnWithTrueRadii) {
+  AgentParams human = agent({0.0, 0.9}, {0.0, 0.9}, 1.0, 0.5, 0.5);
+  human.policy = HumanPolicy::kStatic;
+  const ScenarioSpec spec = fixed_scene({agent({-3, 0}, {3, 0}), human});
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  const EnvConfig cfg = eval_env_config(spec, straight);
+  EpisodeRecord rec;
+  const EpisodeMetrics m = run_eval_episode(cfg, straight, 1, &rec);
+  EXPECT_EQ(m.end, EpisodeEnd::kSuccess);
+  EXPECT_EQ(m.steps, 29);  // x = -2.8 ... 2.8, within 0.2 m of the goal
+  EXPECT_EQ(m.proxemic_violations, 7);
+  // The human is within r_SI (centre < 3 m) on all 29 steps: speed gap 1.0 each step, plus R_prox
+  // on the 7 violating steps.
+  EXPECT_NEAR(m.human_return, 29 * -0.052 + 7 * -1.1, 1e-9);
+  EXPECT_NEAR(m.robot_distance_ratio, 5.8 / 6.0, 1e-9);
+  EXPECT_NEAR(m.robot_time_ratio, 5.8 / 6.0, 1e-9);
+  int marked = 0;
+  for (const RecordedStep& s : rec.steps) marked += static_cast<int>(s.robot_violations.size());
+  EXPECT_EQ(marked, 7);
+  EXPECT_EQ(rec.steps.size(), 30u);  // the initial state + 29 steps
+}
+
+TEST(Evaluate, HumansKeepWalkingAfterTheRobotsSuccess) {
+  // The robot is 1 m from its goal; a human far away walks 7.9 m at 1 m/s (not a multiple of the
+  // 0.2 m step, so the 0.2 m goal tolerance is not met at a rounding boundary).
+  const ScenarioSpec spec =
+      fixed_scene({agent({0, 0}, {1, 0}), agent({-20, 5}, {-12.1, 5}, 1.0, 0.5, 0.0)});
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  EpisodeRecord rec;
+  const EpisodeMetrics m = run_eval_episode(eval_env_config(spec, straight), straight, 1, &rec);
+  EXPECT_EQ(m.end, EpisodeEnd::kSuccess);
+  EXPECT_EQ(m.steps, 4);  // 0.8 m in 4 steps of 0.2 m
+  ASSERT_EQ(m.humans_arrived, 1);
+  // The human is within 0.2 m of its goal after 7.8 m in 7.8 s (39 steps).
+  EXPECT_NEAR(m.human_distance_ratios[0], 7.8 / 7.9, 1e-9);
+  EXPECT_NEAR(m.human_time_ratios[0], 7.8 / 7.9, 1e-9);
+  EXPECT_FALSE(rec.steps.back().robot_active);
+  EXPECT_EQ(rec.steps.size(), 40u);
+  // The parked robot did not move.
+  EXPECT_EQ(rec.steps.back().world.pos[0], rec.steps[4].world.pos[0]);
+}
+
+TEST(Evaluate, SameSeedsSameNumbers) {
+  const ScenarioSpec spec = scenario_by_name("circle_crossing_he");
+  const RobotPolicy orca = baseline_robot_policy(BaselinePolicy::kOrca);
+  EvalOptions opt;
+  opt.episodes = 20;
+  opt.seed = 5;
+  const EvalResult a = evaluate(eval_env_config(spec, orca), orca, opt);
+  const EvalResult b = evaluate(eval_env_config(spec, orca), orca, opt);
+  ASSERT_EQ(a.episodes.size(), 20u);
+  for (size_t e = 0; e < a.episodes.size(); ++e) {
+    EXPECT_EQ(a.episodes[e].steps, b.episodes[e].steps);
+    EXPECT_EQ(a.episodes[e].human_return, b.episodes[e].human_return);
+    EXPECT_EQ(a.episodes[e].human_time_ratios, b.episodes[e].human_time_ratios);
+  }
+  EXPECT_EQ(a.summary.proxemic_violations, b.summary.proxemic_violations);
+  EXPECT_EQ(a.summary.success + a.summary.collisions + a.summary.timeouts, 20);
+  opt.seed = 6;
+  const EvalResult c = evaluate(eval_env_config(spec, orca), orca, opt);
+  EXPECT_NE(a.summary.human_return.mean, c.summary.human_return.mean);
+}
+
+TEST(Evaluate, RejectsAScenarioWithMoreHumansThanThePolicyObserves) {
+  RobotPolicy p = baseline_robot_policy(BaselinePolicy::kOrca);
+  p.max_humans = 3;
+  EXPECT_THROW(eval_env_config(scenario_by_name("circle_crossing_ho", 7), p),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sinav
