@@ -47,9 +47,10 @@ bool far_from_all(const std::vector<Vec2>& points, Vec2 p, double min_dist) {
 // Every agent (robot first) on a circle, heading for the antipode plus noise.
 void place_circle(const CircleCrossing& cc, int n_agents, Rng& rng, std::vector<Vec2>* starts,
                   std::vector<Vec2>* goals) {
-  // Grow the circle when n agents cannot keep min_separation on it (about 1.2x the arc needed).
-  const double radius =
-      std::max(cc.radius, 1.2 * n_agents * cc.min_separation / (2.0 * kPi));
+  // Grow the circle when n agents cannot keep min_separation on it. Random sequential placement
+  // on a circle jams at about 75% coverage (Renyi's parking constant 0.7476), so give every agent
+  // twice the arc it needs (coverage <= 50%): rejection sampling then always succeeds quickly.
+  const double radius = std::max(cc.radius, 2.0 * n_agents * cc.min_separation / (2.0 * kPi));
   for (int i = 0; i < n_agents; ++i) {
     for (int attempt = 0;; ++attempt) {
       if (attempt == kMaxPlacementTries) {
@@ -90,7 +91,10 @@ Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
   Scene scene;
   scene.agents.push_back(make_robot(spec.robot, {-5.0, 0.0}, {5.0, 0.0}));
   // Two humans walking the other way, the second 3 m behind the first, on either side of the axis.
-  const struct { Vec2 start, goal; double v_pref; } humans[] = {
+  const struct {
+    Vec2 start, goal;
+    double v_pref;
+  } humans[] = {
       {{3.0, 0.25}, {-7.0, 0.25}, 0.8},
       {{6.0, -0.25}, {-4.0, -0.25}, 0.8},
   };
@@ -140,9 +144,9 @@ Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) { return *f.scene;
 }  // namespace
 
 const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names = {
-      "circle_crossing", "circle_crossing_ho", "circle_crossing_he",
-      "passing_prox",    "passing_noprox",     "square_crossing"};
+  static const std::vector<std::string> names = {"circle_crossing",    "circle_crossing_ho",
+                                                 "circle_crossing_he", "passing_prox",
+                                                 "passing_noprox",     "square_crossing"};
   return names;
 }
 

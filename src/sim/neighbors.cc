@@ -86,11 +86,15 @@ void NeighborGrid::build(const std::vector<Vec2>& pos, double radius) {
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
   origin_ = lo;
-  // Cap the grid size: a few far-away agents must not make the grid huge. Agents beyond the cap
-  // fall into the last row/column, which stays correct (that cell is only larger).
+  // Cap the grid size at about 4 n cells (2 sqrt(n) per axis): a few far-away agents must not
+  // make the grid huge. Agents beyond the cap fall into the last row/column, which stays correct:
+  // a neighbour of an agent in true column c >= cap - 1 is in true column >= c - 1, which is
+  // clamped to cap - 2 or cap - 1, both searched.
+  const int cap =
+      std::clamp(2 * static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))) + 2, 4, 1024);
   auto cells = [&](double extent) {
     const double c = extent * inv_cell_;
-    return (c >= 0.0 && c < 1023.0) ? static_cast<int>(c) + 1 : 1024;
+    return (c >= 0.0 && c < cap - 1) ? static_cast<int>(c) + 1 : cap;
   };
   nx_ = cells(hi.x - lo.x);
   ny_ = cells(hi.y - lo.y);

@@ -1,0 +1,205 @@
+// Properties of the ORCA step over many random worlds: the speed bound, finiteness, translation
+// and rotation equivariance, permutation of humans, and grid == brute force.
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+#include "fixtures.h"
+#include "sinav/neighbors.h"
+#include "sinav/sim.h"
+
+namespace sinav {
+namespace {
+
+using test::random_world;
+
+// 10,000 random worlds of 2-12 agents in a 6 m square (dense: overlaps, personal space, the 3-D
+// fallback all occur): every ORCA velocity is finite and within the agent's maximum speed.
+TEST(OrcaProperties, SpeedBoundAndFiniteOverTenThousandWorlds) {
+  Rng rng(2024);
+  AgentScratch scratch;
+  int checked = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    Scene s;
+    World w;
+    random_world(rng, 2 + static_cast<int>(rng.below(11)), 6.0, &s, &w);
+    for (int i = 0; i < s.num_agents(); ++i) {
+      const Vec2 v = orca_agent_velocity(s, w, i, nullptr, scratch);
+      ASSERT_TRUE(is_finite(v)) << "trial " << trial << " agent " << i;
+      ASSERT_LE(norm(v), s.agents[i].v_pref + 1e-5) << "trial " << trial << " agent " << i;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 60000);
+}
+
+TEST(OrcaProperties, DegenerateInputsStayFinite) {
+  // Coincident centres, equal velocities, zero preferred speed: no NaN anywhere.
+  Scene s = test::scene_of({test::agent({0, 0}, {0, 0}), test::agent({0, 0}, {1, 0}),
+                            test::agent({0, 0}, {0, 0}, 1.0, 1.0, 0.8),
+                            test::agent({1e-300, 0}, {-1, 0})});
+  World w = initial_world(s);
+  SimWorkspace ws;
+  for (int k = 0; k < 20; ++k) {
+    test::step_humans(s, w, ws);
+    for (int i = 0; i < s.num_agents(); ++i) {
+      ASSERT_TRUE(is_finite(w.pos[i]));
+      ASSERT_LE(norm(w.vel[i]), s.agents[i].v_pref + 1e-5);
+    }
+  }
+}
+
+// Velocities of every agent in `w`.
+std::vector<Vec2> all_velocities(const Scene& s, const World& w) {
+  AgentScratch scratch;
+  std::vector<Vec2> v;
+  for (int i = 0; i < s.num_agents(); ++i)
+    v.push_back(orca_agent_velocity(s, w, i, nullptr, scratch));
+  return v;
+}
+
+// Equivariance holds up to rounding: the step is a composition of continuous pieces except at
+// measure-zero switches (overlap vs. no overlap, parallel-line epsilon), so a shifted or rotated
+// world gives the same velocities to ~1e-12; 1e-7 m/s leaves room.
+constexpr double kEquivarianceTol = 1e-7;
+
+RC_GTEST_PROP(OrcaProperties, TranslationEquivariance, (uint64_t seed)) {
+  Rng rng(seed);
+  Scene s;
+  World w;
+  random_world(rng, 2 + static_cast<int>(rng.below(10)), 6.0, &s, &w);
+  const Vec2 shift{rng.uniform(-50, 50), rng.uniform(-50, 50)};
+  Scene s2 = s;
+  World w2 = w;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    s2.agents[i].start += shift;
+    s2.agents[i].goal += shift;
+    w2.pos[i] += shift;
+  }
+  const std::vector<Vec2> a = all_velocities(s, w), b = all_velocities(s2, w2);
+  for (size_t i = 0; i < a.size(); ++i) RC_ASSERT(norm(a[i] - b[i]) < kEquivarianceTol);
+}
+
+RC_GTEST_PROP(OrcaProperties, RotationEquivariance, (uint64_t seed)) {
+  Rng rng(seed);
+  Scene s;
+  World w;
+  random_world(rng, 2 + static_cast<int>(rng.below(10)), 6.0, &s, &w);
+  const double angle = rng.uniform(-kPi, kPi);
+  Scene s2 = s;
+  World w2 = w;
+  for (int i = 0; i < s.num_agents(); ++i) {
+    s2.agents[i].start = rotated(s.agents[i].start, angle);
+    s2.agents[i].goal = rotated(s.agents[i].goal, angle);
+    w2.pos[i] = rotated(w.pos[i], angle);
+    w2.vel[i] = rotated(w.vel[i], angle);
+  }
+  const std::vector<Vec2> a = all_velocities(s, w), b = all_velocities(s2, w2);
+  for (size_t i = 0; i < a.size(); ++i) {
+    RC_ASSERT(norm(rotated(a[i], angle) - b[i]) < kEquivarianceTol);
+  }
+}
+
+RC_GTEST_PROP(OrcaProperties, PermutingHumansPermutesTheStep, (uint64_t seed)) {
+  Rng rng(seed);
+  Scene s;
+  World w;
+  random_world(rng, 3 + static_cast<int>(rng.below(10)), 6.0, &s, &w);
+  const int n = s.num_agents();
+  // perm[k] = old index of the agent now at k; the robot stays agent 0.
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  for (int k = n - 1; k > 1; --k) std::swap(perm[k], perm[1 + rng.below(k)]);
+  Scene s2 = s;
+  World w2 = w;
+  for (int k = 0; k < n; ++k) {
+    s2.agents[k] = s.agents[perm[k]];
+    w2.pos[k] = w.pos[perm[k]];
+    w2.vel[k] = w.vel[perm[k]];
+    w2.at_goal[k] = w.at_goal[perm[k]];
+  }
+  SimWorkspace ws;
+  RobotMotion robot{{0.3, -0.2}, 0.1};
+  step_world(s, w, robot, ws);
+  step_world(s2, w2, robot, ws);
+  for (int k = 0; k < n; ++k) {
+    RC_ASSERT(norm(w2.pos[k] - w.pos[perm[k]]) < kEquivarianceTol);
+    RC_ASSERT(norm(w2.vel[k] - w.vel[perm[k]]) < kEquivarianceTol);
+    RC_ASSERT(w2.at_goal[k] == w.at_goal[perm[k]]);
+  }
+}
+
+// Neighbour lists: the grid returns exactly the brute-force lists (same ids, same order) for
+// uniform, clustered and far-flung crowds, including agents on cell borders and beyond the grid's
+// 1024-cell cap.
+TEST(NeighborGrid, EqualsBruteForceOnRandomCrowds) {
+  Rng rng(99);
+  NeighborGrid grid;
+  std::vector<int> a, b;
+  for (int trial = 0; trial < 400; ++trial) {
+    const int n = 1 + static_cast<int>(rng.below(300));
+    const double radius = rng.uniform(0.5, 10.0);
+    const double side = rng.uniform(1.0, 200.0);
+    std::vector<Vec2> pos(n);
+    for (Vec2& p : pos) {
+      switch (rng.below(4)) {
+        case 0:  // on a cell border
+          p = {std::floor(rng.uniform(0, side) / radius) * radius, rng.uniform(0, side)};
+          break;
+        case 1:  // far away (beyond the cell cap)
+          p = {rng.uniform(-1e6, 1e6), rng.uniform(-1e6, 1e6)};
+          break;
+        case 2:  // exactly `radius` from agent 0: excluded (strictly closer only)
+          p = n > 0 ? pos[0] + Vec2{radius, 0.0} : Vec2{};
+          break;
+        default:
+          p = {rng.uniform(0, side), rng.uniform(0, side)};
+      }
+    }
+    grid.build(pos, radius);
+    for (int i = 0; i < n; ++i) {
+      a.clear();
+      b.clear();
+      neighbors_brute_force(pos, i, radius, &a);
+      grid.query(pos, i, &b);
+      ASSERT_EQ(a, b) << "trial " << trial << " agent " << i;
+    }
+  }
+}
+
+TEST(NeighborGrid, NonFiniteAndHugeCoordinatesDoNotBreakTheGrid) {
+  std::vector<Vec2> pos = {{0, 0}, {1, 0}, {1e300, -1e300}, {5, 5}};
+  NeighborGrid grid;
+  grid.build(pos, 2.0);
+  std::vector<int> out;
+  grid.query(pos, 0, &out);
+  EXPECT_EQ(out, std::vector<int>({1}));
+}
+
+// Whole-world steps with the grid forced on (threshold 2) and off are identical bit for bit.
+TEST(NeighborGrid, GridAndBruteForceStepsAreBitIdentical) {
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    Rng rng(seed);
+    Scene s;
+    World w;
+    random_world(rng, 20 + static_cast<int>(rng.below(200)), rng.uniform(10, 60), &s, &w);
+    Scene grid_scene = s, brute_scene = s;
+    grid_scene.config.grid_threshold = 2;
+    brute_scene.config.grid_threshold = 1 << 30;
+    ASSERT_TRUE(uses_grid(grid_scene));
+    ASSERT_FALSE(uses_grid(brute_scene));
+    World wg = w, wb = w;
+    SimWorkspace wsg, wsb;
+    for (int k = 0; k < 30; ++k) {
+      test::step_humans(grid_scene, wg, wsg);
+      test::step_humans(brute_scene, wb, wsb);
+    }
+    ASSERT_EQ(hash_world(wg), hash_world(wb)) << "seed " << seed;
+  }
+}
+
+}  // namespace
+}  // namespace sinav

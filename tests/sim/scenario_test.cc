@@ -1,0 +1,236 @@
+// Every built-in scenario draws valid scenes; scene files parse or fail with file, line and key.
+#include "sinav/scenario.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include "sinav/io/scenario_yaml.h"
+
+namespace sinav {
+namespace {
+
+class BuiltInScenario : public ::testing::TestWithParam<std::string> {};
+
+bool is_circle(const std::string& n) { return n.rfind("circle_crossing", 0) == 0; }
+bool is_passing(const std::string& n) { return n.rfind("passing", 0) == 0; }
+
+TEST_P(BuiltInScenario, DrawsValidScenes) {
+  const std::string name = GetParam();
+  const ScenarioSpec spec = scenario_by_name(name);
+  const int humans = scenario_num_humans(spec);
+  EXPECT_EQ(humans, is_passing(name) ? 2 : 7);
+  int homogeneous_scenes = 0;
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    const Scene s = make_scene(spec, seed);
+    ASSERT_EQ(s.num_humans(), humans);
+    EXPECT_NO_THROW(s.config.validate());
+    EXPECT_NEAR(s.time_limit, robot_time_limit(s.agents[0]), 1e-12);
+    const AgentParams& robot = s.agents[0];
+    EXPECT_EQ(robot.r_prox, 0.0);
+    EXPECT_EQ(robot.v_pref, 1.0);
+    EXPECT_EQ(robot.radius, 0.3);
+    // Starts (and goals) at least 1 m apart.
+    for (int i = 0; i < s.num_agents(); ++i) {
+      for (int j = i + 1; j < s.num_agents(); ++j) {
+        EXPECT_GE(norm(s.agents[i].start - s.agents[j].start), 1.0 - 1e-12) << name << seed;
+        EXPECT_GE(norm(s.agents[i].goal - s.agents[j].goal), 1.0 - 1e-12) << name << seed;
+      }
+    }
+    bool all_same_r_prox = true;
+    for (int i = 1; i < s.num_agents(); ++i) {
+      const AgentParams& h = s.agents[i];
+      EXPECT_EQ(h.radius, 0.3);
+      EXPECT_EQ(h.policy, HumanPolicy::kOrca);
+      all_same_r_prox = all_same_r_prox && h.r_prox == s.agents[1].r_prox;
+      if (is_passing(name)) continue;
+      EXPECT_GE(h.v_pref, 0.5);
+      EXPECT_LE(h.v_pref, 1.0);
+      EXPECT_GE(h.cooperation, 0.3);
+      EXPECT_LE(h.cooperation, 0.7);
+      EXPECT_GE(h.r_prox, 0.0);
+      EXPECT_LE(h.r_prox, 0.8);
+    }
+    if (all_same_r_prox) ++homogeneous_scenes;
+    for (int i = 0; i < s.num_agents(); ++i) {
+      const AgentParams& a = s.agents[i];
+      if (is_circle(name)) {
+        // On the 4 m circle, heading for the antipode + U[-0.5, 0.5] m per axis.
+        EXPECT_NEAR(norm(a.start), 4.0, 1e-9);
+        EXPECT_LE(std::fabs(a.goal.x + a.start.x), 0.5 + 1e-12);
+        EXPECT_LE(std::fabs(a.goal.y + a.start.y), 0.5 + 1e-12);
+      } else if (name == "square_crossing" && i > 0) {
+        // Start and goal on opposite halves (x) of the 10 m square.
+        EXPECT_LE(std::fabs(a.start.x), 5.0);
+        EXPECT_LE(std::fabs(a.start.y), 5.0);
+        EXPECT_LE(std::fabs(a.goal.x), 5.0);
+        EXPECT_LE(std::fabs(a.goal.y), 5.0);
+        EXPECT_LE(a.start.x * a.goal.x, 0.0);
+      }
+    }
+    if (is_passing(name)) {
+      EXPECT_EQ(robot.start, Vec2(-5, 0));
+      EXPECT_EQ(robot.goal, Vec2(5, 0));
+      for (int i = 1; i <= 2; ++i) {
+        const AgentParams& h = s.agents[i];
+        EXPECT_EQ(h.r_prox, name == "passing_prox" ? 0.8 : 0.0);
+        EXPECT_LT(h.goal.x, h.start.x);        // walking the other way
+        EXPECT_GT(std::fabs(h.start.y), 0.0);  // off the axis
+        EXPECT_LT(std::fabs(h.start.y), 0.6);  // but in the robot's way
+        EXPECT_EQ(h.start.y, h.goal.y);        // parallel to it
+      }
+      EXPECT_GT(s.agents[2].start.x, s.agents[1].start.x);  // one after the other
+    }
+  }
+  if (name == "circle_crossing_ho") EXPECT_EQ(homogeneous_scenes, 200);
+  if (name == "circle_crossing_he") EXPECT_EQ(homogeneous_scenes, 0);
+  if (name == "circle_crossing") {  // HO or HE with probability 1/2
+    EXPECT_GT(homogeneous_scenes, 70);
+    EXPECT_LT(homogeneous_scenes, 130);
+  }
+}
+
+bool same_scene(const Scene& a, const Scene& b) {
+  if (a.num_agents() != b.num_agents()) return false;
+  for (int i = 0; i < a.num_agents(); ++i) {
+    const AgentParams &p = a.agents[i], &q = b.agents[i];
+    if (p.start != q.start || p.goal != q.goal || p.v_pref != q.v_pref ||
+        p.cooperation != q.cooperation || p.r_prox != q.r_prox || p.radius != q.radius) {
+      return false;
+    }
+  }
+  return true;
+}
+
+TEST_P(BuiltInScenario, SeedFixesTheScene) {
+  const ScenarioSpec spec = scenario_by_name(GetParam());
+  EXPECT_TRUE(same_scene(make_scene(spec, 42), make_scene(spec, 42)));
+  if (is_passing(GetParam())) {
+    EXPECT_TRUE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));  // deterministic layout
+  } else {
+    EXPECT_FALSE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(All, BuiltInScenario, ::testing::ValuesIn(scenario_names()));
+
+TEST(Scenario, CircleCrossingScalesTo200Humans) {
+  for (int n : {1, 20, 50, 200}) {
+    const ScenarioSpec spec = scenario_by_name("circle_crossing_he", n);
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      const Scene s = make_scene(spec, seed);
+      ASSERT_EQ(s.num_humans(), n);
+      for (int i = 0; i < s.num_agents(); ++i) {
+        for (int j = i + 1; j < s.num_agents(); ++j) {
+          ASSERT_GE(norm(s.agents[i].start - s.agents[j].start), 1.0 - 1e-12);
+        }
+      }
+    }
+  }
+}
+
+TEST(Scenario, UnknownNamesListTheValidOnes) {
+  try {
+    scenario_by_name("circle_crossing_xx");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    for (const std::string& n : scenario_names()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
+  }
+  EXPECT_THROW(scenario_by_name("passing_prox", 3), std::invalid_argument);
+}
+
+TEST(Scenario, TimeLimitFollowsTheSpec) {
+  AgentParams r;
+  r.start = {-4, 0};
+  r.goal = {4, 0};
+  r.v_pref = 1.0;
+  EXPECT_DOUBLE_EQ(robot_time_limit(r), 26.0);
+}
+
+constexpr const char* kGoodScene = R"(name: two_humans
+robot: {start: [-5, 0], goal: [5, 0], v_pref: 1.0}
+humans:
+  - {start: [3, 0.2], goal: [-7, 0.2], v_pref: 0.8, r_prox: 0.5, c: 0.4, policy: orca}
+  - {start: [0, 3], goal: [0, 3], policy: static}
+time_limit: 30
+sim: {dt: 0.1, safety_margin: 0.02}
+)";
+
+TEST(SceneYaml, GoodFileLoads) {
+  const std::string path = ::testing::TempDir() + "/good_scene.yaml";
+  std::ofstream(path) << kGoodScene;
+  const Scene s = load_scene_yaml(path);
+  ASSERT_EQ(s.num_agents(), 3);
+  EXPECT_EQ(s.name, "two_humans");
+  EXPECT_EQ(s.agents[0].goal, Vec2(5, 0));
+  EXPECT_EQ(s.agents[1].start, Vec2(3, 0.2));
+  EXPECT_EQ(s.agents[1].v_pref, 0.8);
+  EXPECT_EQ(s.agents[1].r_prox, 0.5);
+  EXPECT_EQ(s.agents[1].cooperation, 0.4);
+  EXPECT_EQ(s.agents[2].policy, HumanPolicy::kStatic);
+  EXPECT_EQ(s.agents[2].v_pref, 1.0);  // default
+  EXPECT_EQ(s.time_limit, 30.0);
+  EXPECT_EQ(s.config.dt, 0.1);
+  EXPECT_EQ(s.config.safety_margin, 0.02);
+  // Through the scenario layer: a file scene is a fixed scenario.
+  const ScenarioSpec spec = scenario_by_name(path);
+  EXPECT_EQ(scenario_num_humans(spec), 2);
+  EXPECT_TRUE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));
+  EXPECT_EQ(make_scene(spec, 1).time_limit, 30.0);
+}
+
+struct BadCase {
+  const char* text;
+  int line;
+  const char* key;
+};
+
+TEST(SceneYaml, MalformedFilesNameFileLineAndKey) {
+  const BadCase cases[] = {
+      {"robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [1, 1], goal: [2, 2], v_pref: "
+       "fast}\n",
+       3, "humans[0].v_pref"},
+      {"robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - start: [1, 1]\n    goal: [2, 2]\n    "
+       "r_prox: -1\n",
+       5, "humans[0].r_prox"},
+      {"robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [1, 1], goal: [2, 2], "
+       "colour: red}\n",
+       3, "humans[0].colour"},
+      {"robot: {start: [0, 0], goal: [1, 0]}\nsim:\n  dt: 0\n", 3, "sim.dt"},
+      {"robot:\n  start: [0, 0, 3]\n  goal: [1, 0]\n", 2, "robot.start"},
+      {"robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [1, 1], goal: [2, 2], "
+       "policy: dance}\n",
+       3, "humans[0].policy"},
+  };
+  int k = 0;
+  for (const BadCase& c : cases) {
+    const std::string path = ::testing::TempDir() + "/bad_scene_" + std::to_string(k++) + ".yaml";
+    std::ofstream(path) << c.text;
+    try {
+      load_scene_yaml(path);
+      ADD_FAILURE() << "no exception for " << c.text;
+    } catch (const std::invalid_argument& e) {
+      const std::string msg = e.what();
+      EXPECT_NE(msg.find(path + ":" + std::to_string(c.line)), std::string::npos) << msg;
+      EXPECT_NE(msg.find(c.key), std::string::npos) << msg;
+    }
+  }
+}
+
+TEST(SceneYaml, SyntaxErrorNamesFileAndLine) {
+  try {
+    parse_scene_yaml("robot: {start: [0, 0], goal: [1, 0]}\nhumans: [\n  {start: [1, 1]\n",
+                     "broken.yaml");
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("broken.yaml:"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(load_scene_yaml("/nonexistent/scene.yaml"), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sinav
