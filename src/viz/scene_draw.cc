@@ -1,0 +1,471 @@
+#include "scene_draw.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <limits>
+
+#include "draw.h"
+
+namespace sinav::viz {
+
+namespace {
+
+// Index of the last step drawn for the robot: the last step in which it was active.
+int robot_last_step(const EpisodeRecord& rec, int last) {
+  int k = 0;
+  for (int s = 0; s <= last; ++s) {
+    if (rec.steps[s].robot_active) k = s;
+  }
+  return k;
+}
+
+int last_drawn_step(const EpisodeRecord& rec, const SceneStyle& style) {
+  const int n = static_cast<int>(rec.steps.size());
+  int last = style.last_step < 0 ? n - 1 : std::min(style.last_step, n - 1);
+  if (!style.after_robot_end) last = robot_last_step(rec, last);
+  return last;
+}
+
+// Steps at which an agent gets a disc: the first, every disc_interval seconds, and `last`.
+std::vector<int> disc_steps(const EpisodeRecord& rec, double interval, int last) {
+  std::vector<int> out;
+  if (last < 0) return out;
+  out.push_back(0);
+  const double t0 = rec.steps[0].world.time;
+  for (int s = 1; s <= last; ++s) {
+    const double a = std::floor((rec.steps[s - 1].world.time - t0) / interval + 1e-9);
+    const double b = std::floor((rec.steps[s].world.time - t0) / interval + 1e-9);
+    if (b > a) out.push_back(s);
+  }
+  if (out.back() != last) out.push_back(last);
+  return out;
+}
+
+double robot_heading(const EpisodeRecord& rec, const World& w) {
+  if (rec.scene.config.kinematics == Kinematics::kUnicycle) return w.robot_heading;
+  const Vec2 v = w.vel[0];
+  if (abs_sq(v) > 1e-12) return std::atan2(v.y, v.x);
+  const Vec2 g = rec.scene.agents[0].goal - w.pos[0];
+  return std::atan2(g.y, g.x);
+}
+
+Rgb agent_color(int agent) { return agent == 0 ? kRobotColor : human_color(agent - 1); }
+
+void circle(cairo_t* cr, double x, double y, double r) {
+  cairo_new_sub_path(cr);
+  cairo_arc(cr, x, y, r, 0, 2 * M_PI);
+}
+
+// A disc of agent `a` at step s with fill alpha `alpha`; the robot gets a heading tick.
+void agent_disc(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a, int s, double alpha,
+                bool solid_outline) {
+  const World& w = rec.steps[s].world;
+  const double x = v.x(w.pos[a].x), y = v.y(w.pos[a].y);
+  const double r = rec.scene.agents[a].radius * v.scale;
+  const Rgb c = agent_color(a);
+  circle(cr, x, y, r);
+  set_color(cr, c, alpha);
+  cairo_fill_preserve(cr);
+  set_color(cr, c, solid_outline ? 1.0 : std::min(1.0, alpha + 0.2));
+  cairo_set_line_width(cr, solid_outline ? 1.4 : 0.9);
+  cairo_stroke(cr);
+  if (a == 0) {
+    const double th = robot_heading(rec, w);
+    cairo_move_to(cr, x, y);
+    cairo_line_to(cr, x + 0.92 * r * std::cos(th), y - 0.92 * r * std::sin(th));
+    cairo_set_source_rgba(cr, 1, 1, 1, std::min(1.0, 0.35 + alpha));
+    cairo_set_line_width(cr, std::max(1.0, 0.18 * r));
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_stroke(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  }
+}
+
+void personal_space(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a, int s,
+                    double alpha, double outline_alpha, bool violated) {
+  const AgentParams& p = rec.scene.agents[a];
+  if (p.r_prox <= 0.0) return;
+  const World& w = rec.steps[s].world;
+  circle(cr, v.x(w.pos[a].x), v.y(w.pos[a].y), (p.radius + p.r_prox) * v.scale);
+  set_color(cr, agent_color(a), alpha);
+  if (outline_alpha > 0.0) {
+    cairo_fill_preserve(cr);
+    set_color(cr, violated ? kViolationColor : agent_color(a), outline_alpha);
+    const double dash[] = {3.0, 2.5};
+    cairo_set_dash(cr, dash, 2, 0);
+    cairo_set_line_width(cr, violated ? 1.4 : 0.9);
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0);
+  } else {
+    cairo_fill(cr);
+  }
+}
+
+// Where the robot touches human i's personal space: midway between the two surfaces.
+Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i) {
+  const Vec2 p0 = w.pos[0], pi = w.pos[i];
+  const double d = norm(pi - p0);
+  if (d < 1e-9) return p0;
+  const Vec2 u = (pi - p0) / d;
+  const double r0 = rec.scene.agents[0].radius, ri = rec.scene.agents[i].radius;
+  const double gap = std::max(0.0, d - r0 - ri);
+  return p0 + u * std::min(d, r0 + gap / 2.0);
+}
+
+void violation_spark(cairo_t* cr, double x, double y, double r) {
+  spark_path(cr, x, y, r);
+  set_color(cr, kViolationColor);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgba(cr, 0.45, 0.0, 0.0, 0.9);
+  cairo_set_line_width(cr, 0.5);
+  cairo_stroke(cr);
+}
+
+void goal_cross(cairo_t* cr, double x, double y, double h, Rgb c, double width) {
+  cairo_move_to(cr, x - h, y - h);
+  cairo_line_to(cr, x + h, y + h);
+  cairo_move_to(cr, x - h, y + h);
+  cairo_line_to(cr, x + h, y - h);
+  set_color(cr, c);
+  cairo_set_line_width(cr, width);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  cairo_stroke(cr);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+}
+
+void start_square(cairo_t* cr, double x, double y, double h, Rgb c) {
+  cairo_rectangle(cr, x - h, y - h, 2 * h, 2 * h);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_fill_preserve(cr);
+  set_color(cr, c);
+  cairo_set_line_width(cr, 1.3);
+  cairo_stroke(cr);
+}
+
+void robot_goal(cairo_t* cr, double x, double y, double r) {
+  circle(cr, x, y, r);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_fill_preserve(cr);
+  set_color(cr, kRobotColor);
+  cairo_set_line_width(cr, 1.4);
+  cairo_stroke(cr);
+  goal_cross(cr, x, y, 0.55 * r, kRobotColor, 1.4);
+}
+
+void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
+  const double plot_w = b.width() * v.scale;
+  double len = 1.0;
+  for (double cand : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0}) {
+    if (cand * v.scale <= 0.3 * plot_w) len = cand;
+  }
+  const double px = len * v.scale;
+  const double x0 = v.x(b.xmin) + 12, y0 = v.y(b.ymin) - 12;
+  char label[32];
+  std::snprintf(label, sizeof label, len < 1.0 ? "%.1f m" : "%.0f m", len);
+  set_font(cr, 10.0);
+  const double tw = text_width(cr, label);
+  cairo_rectangle(cr, x0 - 5, y0 - 22, std::max(px, tw) + 10, 28);
+  cairo_set_source_rgba(cr, 1, 1, 1, 0.8);
+  cairo_fill(cr);
+  cairo_rectangle(cr, x0, y0 - 3, px, 3);
+  set_color(cr, kTextColor);
+  cairo_fill(cr);
+  cairo_move_to(cr, x0, y0 - 7);
+  cairo_line_to(cr, x0, y0 + 1);
+  cairo_move_to(cr, x0 + px, y0 - 7);
+  cairo_line_to(cr, x0 + px, y0 + 1);
+  cairo_set_line_width(cr, 1.0);
+  cairo_stroke(cr);
+  draw_text(cr, label, x0 + px / 2.0, y0 - 10, Align::kCenter);
+}
+
+void grid_lines(cairo_t* cr, const Bounds& b, const View& v) {
+  cairo_set_line_width(cr, 0.5);
+  cairo_set_source_rgb(cr, 0.91, 0.91, 0.92);
+  for (double gx = std::ceil(b.xmin); gx <= b.xmax; gx += 1.0) {
+    cairo_move_to(cr, v.x(gx), v.y(b.ymin));
+    cairo_line_to(cr, v.x(gx), v.y(b.ymax));
+  }
+  for (double gy = std::ceil(b.ymin); gy <= b.ymax; gy += 1.0) {
+    cairo_move_to(cr, v.x(b.xmin), v.y(gy));
+    cairo_line_to(cr, v.x(b.xmax), v.y(gy));
+  }
+  cairo_stroke(cr);
+}
+
+struct DiscItem {
+  double time;
+  int agent;
+  int step;
+};
+
+}  // namespace
+
+void Bounds::grow(const Bounds& o) {
+  xmin = std::min(xmin, o.xmin);
+  xmax = std::max(xmax, o.xmax);
+  ymin = std::min(ymin, o.ymin);
+  ymax = std::max(ymax, o.ymax);
+}
+
+Bounds record_bounds(const EpisodeRecord& rec, bool after_robot_end) {
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  Bounds b{inf, -inf, inf, -inf};
+  auto add = [&b](Vec2 p, double r) {
+    b.xmin = std::min(b.xmin, p.x - r);
+    b.xmax = std::max(b.xmax, p.x + r);
+    b.ymin = std::min(b.ymin, p.y - r);
+    b.ymax = std::max(b.ymax, p.y + r);
+  };
+  const int n = rec.scene.num_agents();
+  for (int a = 0; a < n; ++a) {
+    add(rec.scene.agents[a].start, 0.3);
+    add(rec.scene.agents[a].goal, 0.3);
+  }
+  SceneStyle style;
+  style.after_robot_end = after_robot_end;
+  const int last = rec.steps.empty() ? -1 : last_drawn_step(rec, style);
+  for (int s = 0; s <= last; ++s) {
+    const World& w = rec.steps[s].world;
+    for (int a = 0; a < std::min(n, w.num_agents()); ++a) {
+      if (!is_finite(w.pos[a])) continue;
+      add(w.pos[a], rec.scene.agents[a].radius + (a == 0 ? 0.0 : rec.scene.agents[a].r_prox));
+    }
+  }
+  if (!(b.xmin <= b.xmax)) b = {-1, 1, -1, 1};
+  return b;
+}
+
+int count_violations(const EpisodeRecord& rec) {
+  int n = 0;
+  for (const RecordedStep& s : rec.steps) {
+    if (s.robot_active) n += static_cast<int>(s.robot_violations.size());
+  }
+  return n;
+}
+
+std::string episode_caption(const EpisodeRecord& rec) {
+  const int last = robot_last_step(rec, static_cast<int>(rec.steps.size()) - 1);
+  const double t = rec.steps[last].world.time;
+  const int v = count_violations(rec);
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "%s \xC2\xB7 %.1f s \xC2\xB7 %d violation%s",
+                episode_end_name(rec.end), t, v, v == 1 ? "" : "s");
+  return buf;
+}
+
+void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& b, const View& v,
+                const SceneStyle& style) {
+  if (rec.steps.empty()) return;
+  const int n = std::min(rec.scene.num_agents(), rec.steps[0].world.num_agents());
+  const int last = last_drawn_step(rec, style);
+  const int robot_last = robot_last_step(rec, last);
+  const bool frame = style.mode == SceneMode::kFrame;
+
+  cairo_save(cr);
+  cairo_rectangle(cr, v.x(b.xmin), v.y(b.ymax), b.width() * v.scale, b.height() * v.scale);
+  cairo_clip(cr);
+  if (style.grid) grid_lines(cr, b, v);
+
+  const std::vector<int> instants = disc_steps(rec, style.disc_interval, last);
+  const double t0 = rec.steps[0].world.time;
+  const double t_end = std::max(1e-9, rec.steps[last].world.time - t0);
+  auto fade = [&](int s) { return (rec.steps[s].world.time - t0) / t_end; };
+  auto agent_last = [&](int a) { return a == 0 ? robot_last : last; };
+
+  // 1. Personal spaces at the disc instants (lowest layer, light fills).
+  for (int s : instants) {
+    for (int a = 1; a < n; ++a) {
+      if (frame && s == last) continue;
+      const double f = fade(s);
+      personal_space(cr, rec, v, a, s, frame ? 0.03 + 0.05 * f : 0.04 + 0.10 * f,
+                     !frame && s == last ? 0.55 : 0.0, false);
+    }
+  }
+  if (frame) {
+    const auto& viol = rec.steps[last].robot_violations;
+    for (int a = 1; a < n; ++a) {
+      const bool violated =
+          rec.steps[last].robot_active && std::find(viol.begin(), viol.end(), a) != viol.end();
+      personal_space(cr, rec, v, a, last, violated ? 0.22 : 0.16, 0.8, violated);
+    }
+  }
+
+  // 2. Trajectory polylines.
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  for (int a = 0; a < n; ++a) {
+    for (int s = 0; s <= agent_last(a); ++s) {
+      const Vec2 p = rec.steps[s].world.pos[a];
+      if (s == 0) {
+        cairo_move_to(cr, v.x(p.x), v.y(p.y));
+      } else {
+        cairo_line_to(cr, v.x(p.x), v.y(p.y));
+      }
+    }
+    set_color(cr, agent_color(a), a == 0 ? 0.75 : 0.6);
+    cairo_set_line_width(cr, a == 0 ? 1.4 : 1.1);
+    cairo_stroke(cr);
+  }
+
+  // 3. Start and goal markers.
+  const double mark = std::clamp(0.09 * v.scale, 3.0, 6.0);
+  for (int a = n - 1; a >= 0; --a) {
+    const AgentParams& p = rec.scene.agents[a];
+    if (a == 0) {
+      robot_goal(cr, v.x(p.goal.x), v.y(p.goal.y), std::clamp(0.16 * v.scale, 5.0, 9.0));
+    } else {
+      goal_cross(cr, v.x(p.goal.x), v.y(p.goal.y), mark, agent_color(a), 1.6);
+    }
+  }
+
+  // 4. Time-faded discs, earlier below later across all agents.
+  std::vector<DiscItem> discs;
+  for (int s : instants) {
+    for (int a = 0; a < n; ++a) {
+      if (s > agent_last(a)) continue;
+      if (frame && s == agent_last(a)) continue;
+      discs.push_back({rec.steps[s].world.time, a, s});
+    }
+  }
+  for (int a = 0; a < n; ++a) {
+    // The robot's final position is a disc even when it falls between two instants.
+    if (a == 0 && !frame &&
+        std::find(instants.begin(), instants.end(), robot_last) == instants.end()) {
+      discs.push_back({rec.steps[robot_last].world.time, 0, robot_last});
+    }
+  }
+  // Humans in time order, the robot (the figure's subject) on top of them.
+  std::stable_sort(discs.begin(), discs.end(), [](const DiscItem& x, const DiscItem& y) {
+    if ((x.agent == 0) != (y.agent == 0)) return y.agent == 0;
+    return x.time < y.time;
+  });
+  for (const DiscItem& d : discs) {
+    const double f = fade(d.step);
+    const double alpha = frame ? 0.08 + 0.30 * f : 0.12 + 0.78 * f;
+    agent_disc(cr, rec, v, d.agent, d.step, alpha, !frame && d.step == agent_last(d.agent));
+  }
+  for (int a = 0; a < n; ++a) {
+    if (frame) agent_disc(cr, rec, v, a, agent_last(a), 0.92, true);
+  }
+
+  // 5. Start squares on top of the first disc.
+  for (int a = 0; a < n; ++a) {
+    const Vec2 p = rec.scene.agents[a].start;
+    start_square(cr, v.x(p.x), v.y(p.y), 0.6 * mark, agent_color(a));
+  }
+
+  // 6. A red spark at every (step, human) violation while the robot was active.
+  const double spark = std::clamp(0.13 * v.scale, 4.0, 9.0);
+  for (int s = 0; s <= robot_last; ++s) {
+    const RecordedStep& st = rec.steps[s];
+    if (!st.robot_active) continue;
+    for (int i : st.robot_violations) {
+      if (i <= 0 || i >= n) continue;
+      const Vec2 c = contact_point(rec, st.world, i);
+      violation_spark(cr, v.x(c.x), v.y(c.y), spark);
+    }
+  }
+  cairo_restore(cr);
+
+  // Frame and scale bar.
+  cairo_rectangle(cr, v.x(b.xmin), v.y(b.ymax), b.width() * v.scale, b.height() * v.scale);
+  cairo_set_source_rgb(cr, 0.55, 0.55, 0.58);
+  cairo_set_line_width(cr, 0.8);
+  cairo_stroke(cr);
+  if (style.scale_bar) scale_bar(cr, b, v);
+}
+
+double draw_legend(cairo_t* cr, double x, double y, double width, bool draw) {
+  constexpr double kFont = 11.0, kIcon = 22.0, kGap = 5.0, kSpacing = 18.0, kRow = 22.0;
+  using Icon = std::function<void(cairo_t*, double, double)>;  // centre of the icon
+  struct Entry {
+    std::string label;
+    Icon icon;
+  };
+  const std::vector<Entry> entries = {
+      {"robot",
+       [](cairo_t* c, double cx, double cy) {
+         circle(c, cx, cy, 7);
+         set_color(c, kRobotColor, 0.9);
+         cairo_fill(c);
+         cairo_move_to(c, cx, cy);
+         cairo_line_to(c, cx + 6.4, cy);
+         cairo_set_source_rgb(c, 1, 1, 1);
+         cairo_set_line_width(c, 1.5);
+         cairo_stroke(c);
+       }},
+      {"humans",
+       [](cairo_t* c, double cx, double cy) {
+         for (int k = 0; k < 3; ++k) {
+           circle(c, cx - 6 + 6 * k, cy, 4.2);
+           set_color(c, human_color(k), 0.9);
+           cairo_fill(c);
+         }
+       }},
+      {"personal space",
+       [](cairo_t* c, double cx, double cy) {
+         circle(c, cx, cy, 8.5);
+         set_color(c, human_color(0), 0.14);
+         cairo_fill_preserve(c);
+         set_color(c, human_color(0), 0.55);
+         const double dash[] = {3.0, 2.5};
+         cairo_set_dash(c, dash, 2, 0);
+         cairo_set_line_width(c, 0.9);
+         cairo_stroke(c);
+         cairo_set_dash(c, nullptr, 0, 0);
+         circle(c, cx, cy, 3.5);
+         set_color(c, human_color(0), 0.9);
+         cairo_fill(c);
+       }},
+      {"violation", [](cairo_t* c, double cx, double cy) { violation_spark(c, cx, cy, 6.5); }},
+      {"start", [](cairo_t* c, double cx, double cy) { start_square(c, cx, cy, 3.5, kTextColor); }},
+      {"goal (robot / human)",
+       [](cairo_t* c, double cx, double cy) {
+         robot_goal(c, cx - 5, cy, 5.5);
+         goal_cross(c, cx + 7, cy, 3.5, human_color(0), 1.6);
+       }},
+      {"earlier \xE2\x86\x92 later",
+       [](cairo_t* c, double cx, double cy) {
+         for (int k = 0; k < 4; ++k) {
+           circle(c, cx - 7.5 + 5 * k, cy, 3.4);
+           set_color(c, kRobotColor, 0.15 + 0.25 * k);
+           cairo_fill(c);
+         }
+       }},
+  };
+  // Lay out left to right, wrapping; centre each row.
+  std::vector<std::vector<std::pair<int, double>>> rows(1);
+  double row_w = 0;
+  std::vector<double> row_widths;
+  for (int k = 0; k < static_cast<int>(entries.size()); ++k) {
+    const double w = kIcon + kGap + measure_text(entries[k].label, kFont);
+    if (!rows.back().empty() && row_w + kSpacing + w > width) {
+      row_widths.push_back(row_w);
+      rows.emplace_back();
+      row_w = 0;
+    }
+    if (!rows.back().empty()) row_w += kSpacing;
+    rows.back().push_back({k, w});
+    row_w += w;
+  }
+  row_widths.push_back(row_w);
+  const double height = rows.size() * kRow;
+  if (!draw) return height;
+  set_font(cr, kFont);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    double cx = x + std::max(0.0, (width - row_widths[r]) / 2.0);
+    const double cy = y + kRow * (r + 0.5);
+    for (const auto& [k, w] : rows[r]) {
+      entries[k].icon(cr, cx + kIcon / 2.0, cy);
+      set_color(cr, kTextColor);
+      set_font(cr, kFont);
+      draw_text(cr, entries[k].label, cx + kIcon + kGap, cy + 4.0);
+      cx += w + kSpacing;
+    }
+  }
+  return height;
+}
+
+}  // namespace sinav::viz

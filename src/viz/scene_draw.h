@@ -1,0 +1,61 @@
+// Internal to sinav_viz: drawing an EpisodeRecord's scene onto a cairo context in device units
+// (points), shared by the figure files and the RGB frames.
+#pragma once
+
+#include <cairo.h>
+
+#include <string>
+#include <vector>
+
+#include "sinav/record.h"
+
+namespace sinav::viz {
+
+struct Bounds {
+  double xmin = 0, xmax = 0, ymin = 0, ymax = 0;  // m
+  double width() const { return xmax - xmin; }
+  double height() const { return ymax - ymin; }
+  void grow(const Bounds& o);
+};
+
+// Everything the figure can show: positions (with radius and personal space), starts and goals.
+Bounds record_bounds(const EpisodeRecord& rec, bool after_robot_end);
+
+// Maps metres to device points: x right, y up, (xmin, ymax) at (ox, oy).
+struct View {
+  double xmin = 0, ymax = 0;  // m
+  double scale = 1;           // points per metre
+  double ox = 0, oy = 0;      // points
+  double x(double wx) const { return ox + (wx - xmin) * scale; }
+  double y(double wy) const { return oy + (ymax - wy) * scale; }
+};
+
+enum class SceneMode {
+  kFigure,  // the whole episode up to last_step as time-faded discs (Fig. 6)
+  kFrame,   // the trajectory so far faded, the agents at last_step solid (a replay frame)
+};
+
+struct SceneStyle {
+  SceneMode mode = SceneMode::kFigure;
+  double disc_interval = 1.0;  // s
+  int last_step = -1;          // -1: the whole record
+  bool after_robot_end = true;
+  bool grid = true;  // 1 m grid lines
+  bool scale_bar = true;
+};
+
+// Draws the scene clipped to the rectangle of `bounds` under `view`.
+void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& bounds, const View& view,
+                const SceneStyle& style);
+
+// The number of (step, human) violations while the robot was active.
+int count_violations(const EpisodeRecord& rec);
+
+// "success · 12.4 s · 3 violations" style caption.
+std::string episode_caption(const EpisodeRecord& rec);
+
+// The legend as rows of entries, wrapped to `width`; returns its height. With draw == false it
+// only measures.
+double draw_legend(cairo_t* cr, double x, double y, double width, bool draw);
+
+}  // namespace sinav::viz

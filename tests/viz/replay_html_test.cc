@@ -1,0 +1,77 @@
+#include "sinav/viz/replay_html.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "viz/viz_fixtures.h"
+
+namespace sinav {
+namespace {
+
+namespace fs = std::filesystem;
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+// Writes the page the Chromium test (tests/viz/html_chromium_test.sh) loads: that script runs
+// this test with SINAV_REPLAY_HTML_OUT set.
+TEST(ReplayHtml, WritesSelfContainedPage) {
+  const EpisodeRecord passing = test::record_episode("passing_prox", BaselinePolicy::kOrca, 1, 0.0);
+  const EpisodeRecord circle = test::record_episode("circle_crossing_he", BaselinePolicy::kOrca, 2);
+  const char* env = std::getenv("SINAV_REPLAY_HTML_OUT");
+  const fs::path path = env != nullptr && *env != '\0'
+                            ? fs::path(env)
+                            : fs::temp_directory_path() / "sinav_viz_test" / "replay.html";
+  fs::create_directories(path.parent_path());
+  write_replay_html({passing, circle}, {"orca robot, c = 0 humans", "orca robot, circle HE"},
+                    path.string());
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string page = ss.str();
+  ASSERT_GT(page.size(), 10000u);
+  EXPECT_EQ(page.rfind("<!DOCTYPE html>", 0), 0u);
+  for (const char* id : {"id=\"play\"", "id=\"pause\"", "id=\"scrub\"", "id=\"speed\"",
+                         "id=\"episode\"", "id=\"readout\"", "<canvas", "window.sinavReplay"}) {
+    EXPECT_NE(page.find(id), std::string::npos) << id;
+  }
+  // Self-contained: no external resources.
+  EXPECT_EQ(page.find("src=\"http"), std::string::npos);
+  EXPECT_EQ(page.find("href=\"http"), std::string::npos);
+  EXPECT_EQ(page.find("<link"), std::string::npos);
+  EXPECT_EQ(page.find("<script src"), std::string::npos);
+  // Exactly the two scripts (data + code): the embedded JSON cannot close its tag early.
+  EXPECT_EQ(count(page, "</script>"), 2u);
+  EXPECT_NE(page.find("\"viol\""), std::string::npos);
+}
+
+TEST(ReplayHtml, TitlesCannotBreakThePage) {
+  EpisodeRecord rec = test::record_episode("passing_prox", BaselinePolicy::kStraight, 0, -1.0, 0);
+  const std::string page = replay_html({rec}, {"</script><script>alert(1)</script>"});
+  EXPECT_EQ(count(page, "</script>"), 2u);
+  EXPECT_EQ(page.find("alert(1)</script>"), std::string::npos);
+}
+
+TEST(ReplayHtml, BadInput) {
+  EpisodeRecord rec = test::record_episode("passing_prox", BaselinePolicy::kStraight, 0, -1.0, 0);
+  EXPECT_THROW(replay_html({}, {}), std::invalid_argument);
+  EXPECT_THROW(replay_html({rec}, {"a", "b"}), std::invalid_argument);
+  EXPECT_THROW(replay_html({EpisodeRecord{}}, {}), std::invalid_argument);
+  try {
+    write_replay_html(rec, "/nonexistent_sinav_dir/replay.html");
+    FAIL() << "no exception";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent_sinav_dir/replay.html"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace sinav
