@@ -45,8 +45,8 @@ Range nice_range(Range r, double* step) {
 std::string tick_label(double v, double step) {
   char buf[32];
   const double a = std::abs(v);
-  if (a < step * 1e-6) return "0";
-  if (step >= 1000.0 && step < 1e9) {
+  if (a < step * 1e-6) v = 0.0;  // -0 and rounding noise
+  if (step >= 1000.0 && step < 1e9 && v != 0.0) {
     // Training steps: 250k, 1.5M.
     if (step >= 1e5 && a >= 1e6 - 0.5) {
       std::snprintf(buf, sizeof buf, "%gM", v / 1e6);
