@@ -1,1 +1,144 @@
-echo "1 passed, 0 failed"
+#!/usr/bin/env bash
+# The sinav CLI run as a user would: bash cli_test.sh <path-to-sinav> <source-dir>
+# Prints 'N passed, M failed' and exits non-zero when anything failed.
+set -u
+SINAV="$1"
+SRC="${2:-.}"
+TMP="$(mktemp -d)"
+trap 'rm -rf "$TMP"' EXIT
+PASS=0
+FAIL=0
+
+ok() { PASS=$((PASS + 1)); echo "ok   $1"; }
+bad() { FAIL=$((FAIL + 1)); echo "FAIL $1"; [ -n "${2:-}" ] && echo "     $2"; }
+
+# run NAME EXPECTED_CODE ARGS...: runs sinav with a timeout; stdout/stderr in $TMP/out, $TMP/err.
+run() {
+  local name="$1" want="$2"
+  shift 2
+  timeout 60 "$SINAV" "$@" >"$TMP/out" 2>"$TMP/err"
+  local code=$?
+  if [ "$code" -ge 124 ]; then
+    bad "$name" "exit $code (crash or hang): $(head -c 300 "$TMP/err")"
+    return 1
+  fi
+  if [ "$code" -ne "$want" ]; then
+    bad "$name" "exit $code, expected $want: $(head -c 300 "$TMP/err")"
+    return 1
+  fi
+  return 0
+}
+
+# expect_in NAME FILE TEXT...: every TEXT occurs in FILE.
+expect_in() {
+  local name="$1" file="$2"
+  shift 2
+  for t in "$@"; do
+    if ! grep -qF -- "$t" "$file"; then
+      bad "$name" "'$t' missing from: $(head -c 400 "$file")"
+      return 1
+    fi
+  done
+  ok "$name"
+}
+
+# --json prints one valid JSON object with the documented keys.
+if run "simulate --json" 0 simulate --episodes 3 --json; then
+  if python3 -c '
+import json, sys
+d = json.load(open(sys.argv[1]))
+keys = ["scenario", "robot", "episodes", "success", "collisions", "timeouts",
+        "proxemic_violations", "human_human_collisions", "human_human_violations",
+        "robot_time_mean"]
+missing = [k for k in keys if k not in d]
+assert not missing, missing
+assert d["episodes"] == 3
+assert d["success"] + d["collisions"] + d["timeouts"] == 3
+' "$TMP/out" 2>"$TMP/py"; then
+    ok "simulate --json keys"
+  else
+    bad "simulate --json keys" "$(cat "$TMP/py")"
+  fi
+fi
+
+# Same seed, same output; every scenario and robot runs.
+for sc in circle_crossing circle_crossing_ho circle_crossing_he passing_prox passing_noprox \
+  square_crossing; do
+  for robot in orca straight; do
+    run "simulate $sc $robot" 0 simulate --scenario "$sc" --robot "$robot" --episodes 2 --json &&
+      ok "simulate $sc $robot"
+  done
+done
+run "seed a" 0 simulate --episodes 4 --seed 9 --json && cp "$TMP/out" "$TMP/a.json"
+run "seed b" 0 simulate --episodes 4 --seed 9 --json && cp "$TMP/out" "$TMP/b.json"
+if cmp -s "$TMP/a.json" "$TMP/b.json"; then ok "same seed same result"; else bad "same seed same result"; fi
+run "text output" 0 simulate --episodes 2 && expect_in "text output" "$TMP/out" success collisions timeouts
+run "humans option" 0 simulate --episodes 1 --humans 20 --json &&
+  expect_in "humans option" "$TMP/out" '"humans": 20'
+
+# --trajectories writes the CSV with its header and one row per (step, agent).
+if run "trajectories" 0 simulate --episodes 2 --humans 3 --trajectories "$TMP/traj.csv"; then
+  if [ "$(head -n 1 "$TMP/traj.csv")" = "step,episode,agent,x,y,vx,vy,r_prox" ] &&
+    python3 -c '
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert rows, "no rows"
+assert {r["episode"] for r in rows} == {"0", "1"}
+assert {r["agent"] for r in rows} == {"0", "1", "2", "3"}
+assert rows[0]["step"] == "0"
+for r in rows: [float(r[k]) for k in ("x", "y", "vx", "vy", "r_prox")]
+' "$TMP/traj.csv" 2>"$TMP/py"; then
+    ok "trajectories CSV"
+  else
+    bad "trajectories CSV" "$(head -n 2 "$TMP/traj.csv") $(cat "$TMP/py")"
+  fi
+fi
+run "trajectories unwritable" 1 simulate --episodes 1 --trajectories /nonexistent/dir/t.csv &&
+  expect_in "trajectories unwritable" "$TMP/err" "/nonexistent/dir/t.csv"
+
+# Usage errors: exit 2, with the valid names listed.
+run "unknown scenario" 2 simulate --scenario nowhere &&
+  expect_in "unknown scenario lists names" "$TMP/err" circle_crossing_ho passing_prox square_crossing
+run "unknown robot" 2 simulate --robot teleport &&
+  expect_in "unknown robot lists names" "$TMP/err" orca straight
+run "episodes 0" 2 simulate --episodes 0 && ok "episodes 0"
+run "episodes -1" 2 simulate --episodes -1 && ok "episodes -1"
+run "episodes abc" 2 simulate --episodes abc && ok "episodes abc"
+run "humans -3" 2 simulate --humans -3 && ok "humans -3"
+run "humans 0" 2 simulate --humans 0 && ok "humans 0"
+run "unknown flag" 2 simulate --bogus && ok "unknown flag"
+run "no subcommand" 2 && ok "no subcommand"
+run "help" 0 simulate --help && expect_in "help" "$TMP/out" --scenario --robot --episodes
+
+# Scene files: a good one runs; a malformed one is exit 1 naming file, line and key.
+cat >"$TMP/good.yaml" <<'YAML'
+robot: {start: [-5, 0], goal: [5, 0]}
+humans:
+  - {start: [3, 0.2], goal: [-7, 0.2], v_pref: 0.8, r_prox: 0.5, c: 0.5}
+YAML
+run "scene file" 0 simulate --scenario "$TMP/good.yaml" --episodes 2 --json &&
+  expect_in "scene file" "$TMP/out" '"humans": 1'
+cat >"$TMP/bad.yaml" <<'YAML'
+robot: {start: [-5, 0], goal: [5, 0]}
+humans:
+  - start: [3, 0.2]
+    goal: [-7, 0.2]
+    v_pref: quick
+YAML
+run "malformed scene" 1 simulate --scenario "$TMP/bad.yaml" &&
+  expect_in "malformed scene message" "$TMP/err" "$TMP/bad.yaml:5" "humans[0].v_pref"
+printf 'robot: {start: [0, 0], goal: [1, 0]\nhumans: [\n' >"$TMP/syntax.yaml"
+run "scene syntax error" 1 simulate --scenario "$TMP/syntax.yaml" &&
+  expect_in "scene syntax error message" "$TMP/err" "$TMP/syntax.yaml:"
+run "missing scene file" 1 simulate --scenario "$TMP/none.yaml" &&
+  expect_in "missing scene file message" "$TMP/err" "$TMP/none.yaml"
+run "scene file humans mismatch" 1 simulate --scenario "$TMP/good.yaml" --humans 5 &&
+  ok "scene file humans mismatch"
+for f in "$SRC"/configs/scenes/*.yaml; do
+  [ -e "$f" ] || continue
+  run "shipped scene $(basename "$f")" 0 simulate --scenario "$f" --episodes 1 &&
+    ok "shipped scene $(basename "$f")"
+done
+
+echo "$PASS passed, $FAIL failed"
+[ "$FAIL" -eq 0 ]
