@@ -1,0 +1,121 @@
+// `sinav train CONFIG --out DIR`: PPO training (src/rl/trainer.h). Without libtorch the command
+// exists and says so.
+#include <unistd.h>
+
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "sinav/experiment_config.h"
+
+#ifdef SINAV_WITH_TORCH
+#include "rl/trainer.h"
+#endif
+#if __has_include("sinav/io/config_yaml.h")
+#include "sinav/io/config_yaml.h"
+#define SINAV_HAVE_CONFIG_YAML 1
+#endif
+
+namespace sinav::cli {
+namespace {
+
+struct TrainArgs {
+  std::string config;
+  std::string out;
+  int64_t steps = -1;
+  int64_t seed = -1;
+  int envs = -1;
+  int threads = -1;
+  bool resume = false;
+  bool force = false;
+  std::vector<std::string> set;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_sigint(int) {
+  g_stop.store(true);
+  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
+}
+
+ExperimentConfig load_config(const TrainArgs& a) {
+  ExperimentConfig c;
+  if (a.config == "default" || a.config == "paper") {
+    if (!a.set.empty()) {
+#ifdef SINAV_HAVE_CONFIG_YAML
+      c = load_experiment_config("", a.set);
+#else
+      throw UsageError("--set needs the YAML config support (io/config_yaml.h)");
+#endif
+    }
+  } else {
+#ifdef SINAV_HAVE_CONFIG_YAML
+    c = load_experiment_config(a.config, a.set);  // errors name the file and the key
+#else
+    throw UsageError("this build reads no config files yet; use CONFIG = default (Table I)");
+#endif
+  }
+  if (a.steps >= 0) c.train.total_steps = a.steps;
+  if (a.seed >= 0) c.train.seed = static_cast<uint64_t>(a.seed);
+  if (a.envs > 0) c.train.num_envs = a.envs;
+  if (a.threads > 0) c.train.threads = a.threads;
+  return c;
+}
+
+int run_train(const TrainArgs& a) {
+  if (a.envs == 0 || a.envs < -1) throw UsageError("--envs must be positive");
+  if (a.threads == 0 || a.threads < -1) throw UsageError("--threads must be positive");
+  if (a.resume && a.force) throw UsageError("--resume and --force exclude each other");
+  ExperimentConfig config = load_config(a);
+#ifndef SINAV_WITH_TORCH
+  (void)config;
+  std::cerr << "sinav train: this sinav was built without libtorch (SINAV_WITH_TORCH=OFF)\n";
+  return 1;
+#else
+  rl::TrainOptions opt;
+  opt.out_dir = a.out;
+  opt.resume = a.resume;
+  opt.force = a.force;
+  opt.progress_bar = ::isatty(STDERR_FILENO);
+  opt.stop = &g_stop;
+  std::signal(SIGINT, on_sigint);
+  rl::TrainOutcome r;
+  try {
+    r = rl::run_training(config, opt);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());  // an inconsistent config (e.g. n_steps vs num_envs)
+  }
+  std::signal(SIGINT, SIG_DFL);
+  if (r.interrupted) {
+    std::cerr << "sinav train: interrupted at step " << r.steps << "; checkpoint written, "
+              << "continue with --resume\n";
+    return 130;
+  }
+  std::cerr << "sinav train: " << r.steps << " steps in " << r.wall_seconds << " s; success rate "
+            << r.last.success_rate << " (last 100 episodes); model " << r.model_path << "\n";
+  return 0;
+#endif
+}
+
+}  // namespace
+
+void add_train(CLI::App& app) {
+  auto a = std::make_shared<TrainArgs>();
+  CLI::App* sub = app.add_subcommand("train", "Train the robot policy with PPO (SPEC §7)");
+  sub->add_option("CONFIG", a->config, "experiment YAML file, or `default` (the paper's Table I)")
+      ->required();
+  sub->add_option("--out", a->out, "run directory")->required();
+  sub->add_option("--steps", a->steps, "total env steps (train.total_steps)");
+  sub->add_option("--seed", a->seed, "seed (train.seed)");
+  sub->add_option("--envs", a->envs, "parallel envs (train.num_envs)");
+  sub->add_option("--threads", a->threads, "env stepping threads (train.threads)");
+  sub->add_flag("--resume", a->resume, "continue from the newest checkpoint in DIR/checkpoints");
+  sub->add_flag("--force", a->force, "overwrite a previous run in DIR");
+  sub->add_option("--set", a->set, "override a config key: --set ppo.learning_rate=1e-4");
+  register_command(sub, [a] { return run_train(*a); });
+}
+
+}  // namespace sinav::cli

@@ -1,0 +1,53 @@
+// A trained policy loaded from a TorchScript file written by `sinav train` (DIR/model.pt), for the
+// evaluator, the CLI and Python. Torch-free interface; implemented in src/rl with torch::jit
+// (available when sinav is built with SINAV_WITH_TORCH).
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "sinav/observation.h"
+#include "sinav/world.h"
+
+namespace sinav {
+
+struct PolicyModelInfo {
+  int history = 0;      // observation history k the model was trained with
+  int max_humans = 0;   // rows per observation in training (the LSTM accepts any number)
+  int row_size = 0;     // values per row
+  int lstm_hidden = 0;
+  bool ego_frame = false;  // observation vectors in the robot's heading frame
+  std::string kinematics;    // unicycle | holonomic
+  std::string reward_model;  // what it was trained with (informational)
+  std::string sinav_version;
+};
+
+class PolicyRunner {
+ public:
+  // Throws std::runtime_error naming the file if it is missing, corrupt or not a sinav policy.
+  static std::unique_ptr<PolicyRunner> load(const std::string& path);
+  virtual ~PolicyRunner() = default;
+
+  const PolicyModelInfo& info() const { return info_; }
+  int history() const { return info_.history; }
+  int max_humans() const { return info_.max_humans; }
+  int row_size() const { return info_.row_size; }
+
+  // Throws std::runtime_error saying what differs (expected vs got) when observations of this
+  // config / kinematics are not what the model was trained on (history, row size, kinematics).
+  void check_compatible(const ObservationConfig& obs, Kinematics kinematics) const;
+
+  // Deterministic actions (the Gaussian mean clipped to [-1, 1]^2).
+  //   obs (batch, rows, row_size), mask (batch, rows), actions_out (batch, 2).
+  virtual void act(const float* obs, const float* mask, int batch, int rows,
+                   float* actions_out) = 0;
+  void act(const float* obs, const float* mask, int batch, float* actions_out) {
+    act(obs, mask, batch, info_.max_humans, actions_out);
+  }
+
+ protected:
+  PolicyModelInfo info_;
+  std::string path_;
+};
+
+}  // namespace sinav

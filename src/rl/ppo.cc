@@ -1,0 +1,121 @@
+#include "rl/ppo.h"
+
+#include <cmath>
+#include <numeric>
+
+namespace sinav::rl {
+
+LossTerms ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_prob,
+                   const torch::Tensor& advantages, const torch::Tensor& values,
+                   const torch::Tensor& returns, const torch::Tensor& entropy,
+                   const PpoConfig& config) {
+  torch::Tensor adv = advantages;
+  if (config.normalize_advantage && adv.size(0) > 1) {
+    adv = (adv - adv.mean()) / (adv.std() + 1e-8);
+  }
+  const torch::Tensor log_ratio = log_prob - old_log_prob;
+  const torch::Tensor ratio = torch::exp(log_ratio);
+  const double clip = config.clip_range;
+  const torch::Tensor surrogate =
+      torch::min(adv * ratio, adv * torch::clamp(ratio, 1.0 - clip, 1.0 + clip));
+  LossTerms t;
+  t.policy_loss = -surrogate.mean();
+  t.value_loss = torch::mse_loss(values, returns);
+  t.entropy_loss = -entropy.mean();
+  t.loss = t.policy_loss + config.ent_coef * t.entropy_loss + config.vf_coef * t.value_loss;
+  {
+    torch::NoGradGuard no_grad;
+    t.approx_kl = ((ratio - 1.0) - log_ratio).mean();
+    t.clip_fraction = ((ratio - 1.0).abs() > clip).to(torch::kFloat).mean();
+  }
+  return t;
+}
+
+double explained_variance(const std::vector<float>& values, const std::vector<float>& returns) {
+  const size_t n = values.size();
+  if (n == 0) return std::nan("");
+  auto variance = [n](auto&& at) {
+    double mean = 0.0;
+    for (size_t i = 0; i < n; ++i) mean += at(i);
+    mean /= n;
+    double var = 0.0;
+    for (size_t i = 0; i < n; ++i) var += (at(i) - mean) * (at(i) - mean);
+    return var / n;
+  };
+  const double var_y = variance([&](size_t i) { return static_cast<double>(returns[i]); });
+  const double var_r = variance(
+      [&](size_t i) { return static_cast<double>(returns[i]) - static_cast<double>(values[i]); });
+  return var_y == 0.0 ? std::nan("") : 1.0 - var_r / var_y;
+}
+
+Ppo::Ppo(ActorCritic model, const PpoConfig& config) : model_(std::move(model)), config_(config) {
+  params_ = model_->parameters();
+  optimizer_ = std::make_unique<torch::optim::Adam>(
+      params_, torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
+}
+
+UpdateStats Ppo::update(const RolloutBuffer& buf, Rng& rng) {
+  const int64_t n = buf.size();
+  const bool all_real = buf.all_rows_real();
+  // Views of the rollout (no copies); minibatches are gathered with index_select.
+  auto f32 = torch::TensorOptions().dtype(torch::kFloat);
+  auto view = [&](const std::vector<float>& v, std::vector<int64_t> shape) {
+    return torch::from_blob(const_cast<float*>(v.data()), shape, f32);
+  };
+  const torch::Tensor obs = view(buf.obs, {n, buf.rows, buf.row_size});
+  const torch::Tensor mask = view(buf.mask, {n, buf.rows});
+  const torch::Tensor actions = view(buf.actions, {n, 2});
+  const torch::Tensor old_log_prob = view(buf.log_probs, {n});
+  const torch::Tensor advantages = view(buf.advantages, {n});
+  const torch::Tensor returns = view(buf.returns, {n});
+
+  std::vector<int64_t> perm(n);
+  torch::Tensor index = torch::empty({0}, torch::kLong);
+  std::vector<torch::Tensor> stats;  // (policy, value, entropy, kl, clip, grad_norm) per minibatch
+  const int64_t bs = config_.batch_size;
+  double grad_norm_sum = 0.0;
+  model_->train();
+  for (int epoch = 0; epoch < config_.n_epochs; ++epoch) {
+    std::iota(perm.begin(), perm.end(), 0);
+    for (int64_t i = n - 1; i > 0; --i) {
+      std::swap(perm[i], perm[rng.below(static_cast<uint64_t>(i + 1))]);
+    }
+    for (int64_t start = 0; start < n; start += bs) {
+      const int64_t len = std::min(bs, n - start);
+      index = torch::from_blob(perm.data() + start, {len}, torch::kLong);
+      const torch::Tensor mb_obs = obs.index_select(0, index);
+      const torch::Tensor mb_mask = all_real ? torch::Tensor() : mask.index_select(0, index);
+      ActionEvaluation ev =
+          model_->evaluate_actions(mb_obs, mb_mask, actions.index_select(0, index), all_real);
+      LossTerms t = ppo_loss(ev.log_prob, old_log_prob.index_select(0, index),
+                             advantages.index_select(0, index), ev.value,
+                             returns.index_select(0, index), ev.entropy, config_);
+      optimizer_->zero_grad();
+      t.loss.backward();
+      if (hook_) hook_(params_);
+      grad_norm_sum += torch::nn::utils::clip_grad_norm_(params_, config_.max_grad_norm);
+      optimizer_->step();
+      stats.push_back(torch::stack({t.policy_loss.detach(), t.value_loss.detach(),
+                                    -t.entropy_loss.detach(), t.approx_kl, t.clip_fraction}));
+    }
+  }
+  const torch::Tensor mean = torch::stack(stats).mean(0);
+  auto m = mean.accessor<float, 1>();
+  UpdateStats s;
+  s.policy_loss = m[0];
+  s.value_loss = m[1];
+  s.entropy = m[2];
+  s.approx_kl = m[3];
+  s.clip_fraction = m[4];
+  s.grad_norm = grad_norm_sum / static_cast<double>(stats.size());
+  s.explained_variance = explained_variance(buf.values, buf.returns);
+  s.finite = std::isfinite(s.policy_loss) && std::isfinite(s.value_loss) &&
+             std::isfinite(s.entropy) && std::isfinite(s.grad_norm);
+  for (const auto& p : params_) {
+    if (!s.finite) break;
+    if (!torch::isfinite(p).all().item<bool>()) s.finite = false;
+  }
+  return s;
+}
+
+}  // namespace sinav::rl

@@ -1,0 +1,227 @@
+#include "rl/trainer.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "sinav/policy_runner.h"
+
+namespace sinav::rl {
+namespace {
+namespace fs = std::filesystem;
+
+// The tiny task: no crowd (one static human far away, so the observation has a real row
+// carrying o_0), the goal 3 m ahead-left, the robot starting sideways.
+ExperimentConfig tiny_config() {
+  auto scene = std::make_shared<Scene>();
+  scene->name = "tiny";
+  AgentParams robot;
+  robot.start = {0.0, 0.0};
+  robot.goal = {3.0, 0.0};
+  robot.start_heading = 1.2;
+  AgentParams human;
+  human.start = human.goal = {-20.0, -20.0};
+  human.policy = HumanPolicy::kStatic;
+  scene->agents = {robot, human};
+  ExperimentConfig c;
+  c.env.scenario.name = "tiny";
+  c.env.scenario.kind = FileScenario{"tiny", scene};
+  c.env.observation.history = 0;
+  c.env.observation.max_humans = 1;
+  c.policy.policy_layers = {64, 64};
+  c.policy.value_layers = {64, 64};
+  c.ppo.n_steps = 512;
+  c.train.num_envs = 8;
+  c.train.threads = 1;
+  c.train.seed = 3;
+  c.train.checkpoint_every = 1024;
+  c.train.total_steps = 2048;
+  return c;
+}
+
+std::string fresh_dir(const std::string& name) {
+  const fs::path p = fs::path(::testing::TempDir()) / ("sinav_rl_" + name);
+  fs::remove_all(p);
+  return p.string();
+}
+
+std::vector<std::string> csv_rows_without_fps(const std::string& path) {
+  std::ifstream in(path);
+  std::vector<std::string> rows;
+  std::string line;
+  while (std::getline(in, line)) {
+    // drop column 8 (fps): it is wall-clock
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    std::string cell;
+    while (std::getline(s, cell, ',')) cells.push_back(cell);
+    std::string joined;
+    for (size_t i = 0; i < cells.size(); ++i) {
+      if (i != 7) joined += cells[i] + ",";
+    }
+    rows.push_back(joined);
+  }
+  return rows;
+}
+
+TEST(Trainer, TinyTaskIsLearned) {
+  ExperimentConfig c = tiny_config();
+  Trainer trainer(c);
+  const auto t0 = std::chrono::steady_clock::now();
+  ProgressRow row;
+  double seconds = 0;
+  while (trainer.steps() < 200'000) {
+    row = trainer.iterate();
+    seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (row.success_rate >= 0.95 && row.episodes >= 200) break;
+    if (seconds > 60) break;
+  }
+  std::printf("tiny task: success %.2f after %lld steps, %.1f s\n", row.success_rate,
+              static_cast<long long>(row.step), seconds);
+  EXPECT_GE(row.success_rate, 0.9);
+  EXPECT_LT(seconds, 60.0);
+}
+
+TEST(Trainer, CheckpointRoundTripContinuesIdentically) {
+  const ExperimentConfig c = tiny_config();
+  Trainer a(c);
+  a.iterate();
+  a.iterate();
+  const std::string path = fresh_dir("roundtrip") + ".pt";
+  a.save_checkpoint(path);
+  Trainer b(tiny_config());
+  b.load_checkpoint(path);
+  EXPECT_EQ(b.steps(), a.steps());
+  EXPECT_EQ(b.updates(), 2);
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());
+  const ProgressRow ra = a.iterate(), rb = b.iterate();
+  EXPECT_EQ(ra.episodes, rb.episodes);
+  EXPECT_EQ(ra.policy_loss, rb.policy_loss);
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());  // model, optimizer, RNG and envs
+}
+
+TEST(Trainer, ResumeAfterKillReachesTheSameParameters) {
+  const ExperimentConfig c = tiny_config();  // 4 updates, checkpoint every 2
+  std::ostringstream quiet;
+  TrainOptions full;
+  full.out_dir = fresh_dir("full");
+  full.log = &quiet;
+  const TrainOutcome a = run_training(c, full);
+  EXPECT_EQ(a.updates, 4);
+
+  TrainOptions killed = full;
+  killed.out_dir = fresh_dir("killed");
+  killed.stop_after_updates = 3;  // dies after update 3; the last checkpoint is from update 2
+  const TrainOutcome k = run_training(c, killed);
+  EXPECT_TRUE(k.killed);
+  EXPECT_NE(latest_checkpoint(killed.out_dir + "/checkpoints").find("ckpt_000000001024"),
+            std::string::npos);
+  TrainOptions resumed = killed;
+  resumed.stop_after_updates = -1;
+  resumed.resume = true;
+  const TrainOutcome b = run_training(c, resumed);
+  EXPECT_EQ(b.updates, 4);
+
+  Trainer ta(c), tb(c);
+  ta.load_checkpoint(latest_checkpoint(full.out_dir + "/checkpoints"));
+  tb.load_checkpoint(latest_checkpoint(killed.out_dir + "/checkpoints"));
+  EXPECT_EQ(ta.steps(), 2048);
+  EXPECT_EQ(ta.flat_parameters(), tb.flat_parameters());
+  // progress.csv: the killed run's row for update 3 was dropped and written again.
+  EXPECT_EQ(csv_rows_without_fps(full.out_dir + "/progress.csv"),
+            csv_rows_without_fps(killed.out_dir + "/progress.csv"));
+  EXPECT_EQ(csv_rows_without_fps(full.out_dir + "/progress.csv").size(), 5u);
+  EXPECT_TRUE(fs::exists(killed.out_dir + "/model.pt"));
+  EXPECT_TRUE(fs::exists(killed.out_dir + "/summary.json"));
+  EXPECT_TRUE(fs::exists(killed.out_dir + "/config.yaml"));
+
+  // The exported model acts like the trained one.
+  std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(full.out_dir + "/model.pt");
+  std::vector<float> obs(c.env.observation.obs_size(), 0.5f), mask(1, 1.0f), act(2);
+  runner->act(obs.data(), mask.data(), 1, act.data());
+  const std::vector<float> live = ta.act_deterministic(obs, mask, 1);
+  EXPECT_NEAR(act[0], std::clamp(live[0], -1.0f, 1.0f), 1e-5);
+  EXPECT_NEAR(act[1], std::clamp(live[1], -1.0f, 1.0f), 1e-5);
+}
+
+TEST(Trainer, RefusesADirectoryHoldingAnotherRun) {
+  ExperimentConfig c = tiny_config();
+  c.train.total_steps = 512;
+  std::ostringstream quiet;
+  TrainOptions opt;
+  opt.out_dir = fresh_dir("refuse");
+  opt.log = &quiet;
+  run_training(c, opt);
+  EXPECT_THROW(
+      {
+        try {
+          run_training(c, opt);
+        } catch (const std::runtime_error& e) {
+          EXPECT_NE(std::string(e.what()).find("holds another run"), std::string::npos);
+          throw;
+        }
+      },
+      std::runtime_error);
+  opt.force = true;
+  EXPECT_NO_THROW(run_training(c, opt));
+  // Resume with another config is refused, naming the checkpoint.
+  ExperimentConfig other = c;
+  other.ppo.learning_rate = 1e-3;
+  other.train.total_steps = 1024;
+  opt.force = false;
+  opt.resume = true;
+  try {
+    run_training(other, opt);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Trainer, MissingOrCorruptCheckpointIsAClearError) {
+  Trainer t(tiny_config());
+  const std::string missing = fresh_dir("missing") + ".pt";
+  try {
+    t.load_checkpoint(missing);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
+  }
+  const std::string corrupt = fresh_dir("corrupt") + ".pt";
+  std::ofstream(corrupt) << "garbage";
+  try {
+    t.load_checkpoint(corrupt);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot load checkpoint " + corrupt), std::string::npos)
+        << e.what();
+  }
+  // A truncated real checkpoint.
+  const std::string good = fresh_dir("good") + ".pt";
+  t.save_checkpoint(good);
+  const auto size = fs::file_size(good);
+  fs::resize_file(good, size / 2);
+  EXPECT_THROW(t.load_checkpoint(good), std::runtime_error);
+}
+
+TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
+  ExperimentConfig c = tiny_config();
+  c.ppo.learning_rate = 1e30;  // diverges
+  c.ppo.max_grad_norm = 1e30;
+  Trainer t(c);
+  try {
+    for (int i = 0; i < 20; ++i) t.iterate();
+    GTEST_SKIP() << "did not diverge";
+  } catch (const TrainingDiverged& e) {
+    EXPECT_NE(std::string(e.what()).find("in update "), std::string::npos) << e.what();
+  } catch (const std::invalid_argument& e) {
+    FAIL() << "NaN actions reached the env: " << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sinav::rl
