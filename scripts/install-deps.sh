@@ -7,7 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-pthread libgloo-dev
   libcairo2-dev chromium
-  python3 python3-dev pybind11-dev python3-numpy python3-pytest
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch
 )
 missing=()
 for p in "${packages[@]}"; do

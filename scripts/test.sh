@@ -5,6 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
 (cd build && ctest --output-on-failure -j"$(nproc)")
+# The Python package (python/tests): the module built into build/python, Debian's interpreter.
+PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -rs python/tests
 if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINAV_SANITIZE=ON \
     -DSINAV_WITH_TORCH=OFF -DSINAV_WITH_PYTHON=OFF >/dev/null

@@ -1,0 +1,40 @@
+"""sinav: socially integrated crowd navigation, from Python.
+
+    import sinav
+    env = sinav.make("circle_crossing", history=0)
+    obs, info = env.reset(seed=0)
+    obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+
+    vec = sinav.VecEnv("circle_crossing", num_envs=16, seed=0, threads=2)
+
+See docs/python.md.
+"""
+
+from . import _sinav, spaces
+from ._config import load_config
+from ._sinav import Config, mix_seed, reward_model_names, scenario_names
+from .env import SinavEnv, make
+from .vector import VecEnv
+
+__all__ = ["Config", "SinavEnv", "VecEnv", "evaluate", "features", "load_config", "make",
+           "mix_seed", "reward_model_names", "scenario_names", "spaces"]
+
+__version__ = "0.1.0"
+
+
+def features() -> dict:
+    """What this build has: {"render": bool, "evaluate": bool, "gymnasium": bool}."""
+    return dict(_sinav._features, gymnasium=spaces.HAVE_GYMNASIUM)
+
+
+def evaluate(config, policy, episodes=100, seed=0, name=""):
+    """Table II metrics of a policy, with the C++ evaluator (as `sinav eval`).
+
+    config: a name, path or Config (as sinav.make); policy: "orca", "straight" or a callable
+    (obs (max_humans, row_size), mask (max_humans,)) -> action (2,). Episode e uses the scene
+    of mix_seed(seed, e). Returns {"summary": {...}, "episodes": [...]}.
+    """
+    if not _sinav._features["evaluate"]:
+        raise NotImplementedError("this build of the sinav module has no evaluator (src/eval)")
+    from ._config import resolve
+    return _sinav.evaluate(resolve(config), policy, episodes, seed, name)

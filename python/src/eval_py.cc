@@ -1,0 +1,115 @@
+// sinav._sinav.evaluate: the Table II evaluator (src/eval) with a baseline or a Python policy.
+// Built only when the sinav_eval library exists; sinav.features() reports it.
+#include "bindings.h"
+
+#ifdef SINAV_PY_HAS_EVAL
+#include "sinav/evaluate.h"
+#include "sinav/robot.h"
+#endif
+#if defined(SINAV_PY_HAS_EVAL) && defined(SINAV_PY_HAS_RL)
+#include "sinav/policy_runner.h"
+#endif
+
+namespace sinav::py_bind {
+
+#ifdef SINAV_PY_HAS_EVAL
+namespace {
+
+py::dict mean_std(const MeanStd& m) {
+  py::dict d;
+  d["mean"] = m.mean;
+  d["std"] = m.std;
+  d["count"] = m.count;
+  return d;
+}
+
+py::dict scenario_metrics(const ScenarioMetrics& s) {
+  py::dict d;
+  d["scenario"] = s.scenario;
+  d["policy"] = s.policy;
+  d["episodes"] = s.episodes;
+  d["success"] = s.success;
+  d["collisions"] = s.collisions;
+  d["timeouts"] = s.timeouts;
+  d["proxemic_violations"] = s.proxemic_violations;
+  d["distance_ratio_robot"] = mean_std(s.distance_ratio_robot);
+  d["distance_ratio_human"] = mean_std(s.distance_ratio_human);
+  d["time_ratio_robot"] = mean_std(s.time_ratio_robot);
+  d["time_ratio_human"] = mean_std(s.time_ratio_human);
+  d["human_return"] = mean_std(s.human_return);
+  d["human_human_collisions"] = s.human_human_collisions;
+  d["human_human_violations"] = s.human_human_violations;
+  return d;
+}
+
+py::dict episode_metrics(const EpisodeMetrics& e) {
+  py::dict d;
+  d["seed"] = e.seed;
+  d["end"] = episode_end_name(e.end);
+  d["steps"] = e.steps;
+  d["robot_time"] = e.robot_time;
+  d["robot_distance_ratio"] = e.robot_distance_ratio;
+  d["robot_time_ratio"] = e.robot_time_ratio;
+  d["human_distance_ratios"] = py::cast(e.human_distance_ratios);
+  d["human_time_ratios"] = py::cast(e.human_time_ratios);
+  d["humans"] = e.humans;
+  d["humans_arrived"] = e.humans_arrived;
+  d["proxemic_violations"] = e.proxemic_violations;
+  d["human_return"] = e.human_return;
+  d["human_human_collisions"] = e.human_human_collisions;
+  d["human_human_violations"] = e.human_human_violations;
+  return d;
+}
+
+py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, int episodes,
+                     uint64_t seed, const std::string& name) {
+  RobotPolicy p;
+#ifdef SINAV_PY_HAS_RL
+  if (py::isinstance<PolicyRunner>(policy)) {
+    p = model_robot_policy(policy.cast<std::shared_ptr<PolicyRunner>>(), "model");
+  } else
+#endif
+  if (py::isinstance<py::str>(policy)) {
+    p = baseline_robot_policy(parse_baseline_policy(policy.cast<std::string>()));
+  } else {
+    if (!PyCallable_Check(policy.ptr())) {
+      throw py::type_error("policy must be 'orca', 'straight' or a callable (obs, mask) -> action");
+    }
+    const py::ssize_t h = config.env.observation.max_humans, row = config.env.observation.row_size();
+    p.name = name.empty() ? "python" : name;
+    p.act = [policy, h, row](const Env&, const float* obs, const float* mask, float* action) {
+      py::object a = policy(copy_floats(obs, {h, row}), copy_floats(mask, {h}));
+      auto arr = checked_action(a, {2}, "the policy's action");
+      action[0] = arr.data()[0];
+      action[1] = arr.data()[1];
+    };
+  }
+  if (!name.empty()) p.name = name;
+  EvalOptions options;
+  options.episodes = episodes;
+  options.seed = seed;
+  const EvalResult r = evaluate(config.env, p, options);
+  py::list eps;
+  for (const EpisodeMetrics& e : r.episodes) eps.append(episode_metrics(e));
+  py::dict d;
+  d["summary"] = scenario_metrics(r.summary);
+  d["episodes"] = eps;
+  return d;
+}
+
+}  // namespace
+#endif
+
+void bind_eval(py::module_& m) {
+#ifdef SINAV_PY_HAS_EVAL
+  m.def("evaluate", &evaluate_py, py::arg("config"), py::arg("policy"), py::arg("episodes") = 100,
+        py::arg("seed") = 0, py::arg("name") = "",
+        "Table II metrics of a policy ('orca', 'straight', a PolicyRunner or a callable (obs, mask) "
+        "-> action) "
+        "over `episodes` episodes; episode e uses mix_seed(seed, e), as `sinav eval`.");
+#else
+  (void)m;
+#endif
+}
+
+}  // namespace sinav::py_bind

@@ -1,0 +1,59 @@
+// sinav._sinav.PolicyRunner: the C++ TorchScript inference of `sinav eval` (include/sinav/
+// policy_runner.h), for comparing it with torch.jit.load in Python. Built only when sinav_rl
+// (libtorch) exists; sinav.features()["policy_runner"] reports it.
+#include "bindings.h"
+
+#ifdef SINAV_PY_HAS_RL
+#include "sinav/policy_runner.h"
+#endif
+
+namespace sinav::py_bind {
+
+void bind_policy(py::module_& m) {
+#ifdef SINAV_PY_HAS_RL
+  py::class_<PolicyRunner, std::shared_ptr<PolicyRunner>>(m, "PolicyRunner",
+                                                          "A model.pt loaded by the C++ side.")
+      .def(py::init([](const std::string& path) {
+             return std::shared_ptr<PolicyRunner>(PolicyRunner::load(path));
+           }),
+           py::arg("path"))
+      .def_property_readonly("info", [](const PolicyRunner& r) {
+        const PolicyModelInfo& i = r.info();
+        py::dict d;
+        d["history"] = i.history;
+        d["max_humans"] = i.max_humans;
+        d["row_size"] = i.row_size;
+        d["lstm_hidden"] = i.lstm_hidden;
+        d["ego_frame"] = i.ego_frame;
+        d["kinematics"] = i.kinematics;
+        d["reward_model"] = i.reward_model;
+        d["sinav_version"] = i.sinav_version;
+        return d;
+      })
+      .def("act",
+           [](PolicyRunner& r, py::array_t<float, py::array::c_style | py::array::forcecast> obs,
+              py::array_t<float, py::array::c_style | py::array::forcecast> mask) {
+             if (obs.ndim() != 3 || obs.shape(2) != r.row_size()) {
+               throw py::value_error("obs must have shape (batch, rows, " +
+                                     std::to_string(r.row_size()) + ")");
+             }
+             if (mask.ndim() != 2 || mask.shape(0) != obs.shape(0) || mask.shape(1) != obs.shape(1)) {
+               throw py::value_error("mask must have shape (batch, rows)");
+             }
+             const int batch = static_cast<int>(obs.shape(0)), rows = static_cast<int>(obs.shape(1));
+             py::array_t<float> out({static_cast<py::ssize_t>(batch), py::ssize_t{2}});
+             float* o = out.mutable_data();
+             const float* ob = obs.data();
+             const float* mk = mask.data();
+             py::gil_scoped_release nogil;
+             r.act(ob, mk, batch, rows, o);
+             return out;
+           },
+           py::arg("obs"), py::arg("mask"),
+           "Deterministic actions (batch, 2): the Gaussian mean clipped to [-1, 1].");
+#else
+  (void)m;
+#endif
+}
+
+}  // namespace sinav::py_bind
