@@ -4,6 +4,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,7 @@ struct RobotPolicy {
   // Observation layout the policy needs (-1: any). The evaluator uses it for the env config.
   int history = -1;
   int max_humans = -1;
+  bool ego_frame = false;
 };
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy);
@@ -52,5 +54,15 @@ EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const Ev
 // Time limit for the humans' walk after the robot's success: the largest of the robot's limit and
 // every human's 2 |goal - start| / v_pref + 10 s.
 double human_time_limit(const Scene& scene);
+
+}  // namespace sinav
+
+namespace sinav {
+
+class PolicyRunner;
+
+// A learned policy (policy_runner.h) as a RobotPolicy: deterministic actions from the model on the
+// env's observation. The observation history is the model's; rows follow the scenario.
+RobotPolicy model_robot_policy(std::shared_ptr<PolicyRunner> runner, const std::string& name);
 
 }  // namespace sinav

@@ -1,0 +1,92 @@
+// `sinav eval`: the Table II metrics of one policy on one or more scenarios.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "commands.h"
+#include "policy_arg.h"
+#include "sinav/eval_report.h"
+#include "sinav/evaluate.h"
+
+namespace sinav::cli {
+namespace {
+
+struct EvalArgs {
+  std::string policy = "orca";
+  std::string scenarios = "circle_crossing_ho,circle_crossing_he";
+  int episodes = 100;
+  uint64_t seed = 0;
+  int humans = -1;
+  bool json = false;
+  std::string out;
+};
+
+std::vector<std::string> split_commas(const std::string& s) {
+  std::vector<std::string> parts;
+  std::stringstream in(s);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!item.empty()) parts.push_back(item);
+  }
+  return parts;
+}
+
+int run_eval(const EvalArgs& args) {
+  if (args.episodes <= 0) throw UsageError("--episodes must be positive");
+  if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
+  const std::vector<std::string> names = split_commas(args.scenarios);
+  if (names.empty()) throw UsageError("--scenario needs at least one name");
+  std::vector<ScenarioSpec> specs;
+  for (const std::string& n : names) {
+    try {
+      specs.push_back(scenario_by_name(n, args.humans));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(e.what());
+    }
+  }
+  const RobotPolicy policy = load_robot_policy(args.policy);
+  if (!args.out.empty()) std::filesystem::create_directories(args.out);
+
+  EvalOptions opt;
+  opt.episodes = args.episodes;
+  opt.seed = args.seed;
+  std::vector<ScenarioMetrics> all;
+  for (const ScenarioSpec& spec : specs) {
+    const EnvConfig cfg = eval_env_config(spec, policy);
+    check_policy_fits(args.policy, cfg);
+    const EvalResult r = evaluate(cfg, policy, opt);
+    all.push_back(r.summary);
+    if (!args.out.empty()) {
+      std::string file = std::filesystem::path(spec.name).stem().string();
+      write_episode_csv(args.out + "/episodes_" + file + ".csv", r.episodes);
+    }
+  }
+  if (args.json) {
+    std::cout << scenario_metrics_json_array(all) << "\n";
+  } else {
+    print_metrics_table(std::cout, all);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_eval(CLI::App& app) {
+  auto args = std::make_shared<EvalArgs>();
+  CLI::App* sub = app.add_subcommand("eval", "Table II metrics of a policy on scenarios");
+  sub->add_option("--policy", args->policy, "orca, straight, or a trained MODEL.pt")
+      ->capture_default_str();
+  sub->add_option("--scenario", args->scenarios, "scenario names, comma separated")
+      ->capture_default_str();
+  sub->add_option("--episodes", args->episodes, "episodes per scenario (> 0)")
+      ->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed; episode e uses a stream derived from it")
+      ->capture_default_str();
+  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
+  sub->add_option("--out", args->out, "directory for per-episode CSV files");
+  register_command(sub, [args] { return run_eval(*args); });
+}
+
+}  // namespace sinav::cli

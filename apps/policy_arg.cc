@@ -1,0 +1,54 @@
+#include "policy_arg.h"
+
+#include <map>
+#include <memory>
+
+#include "commands.h"
+#include "sinav/policy_runner.h"
+
+namespace sinav::cli {
+namespace {
+
+bool is_baseline(const std::string& arg) {
+  for (const std::string& n : baseline_policy_names()) {
+    if (n == arg) return true;
+  }
+  return false;
+}
+
+#ifdef SINAV_WITH_TORCH
+// Models are loaded once per process and shared by every scenario evaluated.
+std::shared_ptr<PolicyRunner> runner_for(const std::string& path) {
+  static std::map<std::string, std::shared_ptr<PolicyRunner>> cache;
+  auto it = cache.find(path);
+  if (it == cache.end()) it = cache.emplace(path, PolicyRunner::load(path)).first;
+  return it->second;
+}
+#endif
+
+}  // namespace
+
+RobotPolicy load_robot_policy(const std::string& arg) {
+  if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
+  if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
+    throw UsageError("unknown policy '" + arg + "' (valid: orca, straight, or a MODEL.pt file)");
+  }
+#ifdef SINAV_WITH_TORCH
+  return model_robot_policy(runner_for(arg), arg);
+#else
+  throw std::runtime_error("cannot load " + arg + ": this sinav was built without libtorch");
+#endif
+}
+
+void check_policy_fits(const std::string& arg, const EnvConfig& config) {
+  if (is_baseline(arg)) return;
+#ifdef SINAV_WITH_TORCH
+  try {
+    runner_for(arg)->check_compatible(config.observation, config.scenario.sim.kinematics);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(arg + ": " + e.what());
+  }
+#endif
+}
+
+}  // namespace sinav::cli

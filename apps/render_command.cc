@@ -1,0 +1,76 @@
+// `sinav render`: draw one episode (PNG/SVG/PDF figure, or an HTML replay page).
+#include <iostream>
+#include <memory>
+
+#include "commands.h"
+#include "policy_arg.h"
+#include "sinav/evaluate.h"
+#include "sinav/rng.h"
+#include "sinav/viz/figure.h"
+#include "sinav/viz/replay_html.h"
+
+namespace sinav::cli {
+namespace {
+
+struct RenderArgs {
+  std::string policy = "orca";
+  std::string scenario = "passing_prox";
+  uint64_t seed = 0;
+  int episode = 0;
+  int humans = -1;
+  std::string out;
+};
+
+bool has_extension(const std::string& path, const std::string& ext) {
+  return path.size() >= ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+}
+
+int run_render(const RenderArgs& args) {
+  if (!(has_extension(args.out, ".png") || has_extension(args.out, ".svg") ||
+        has_extension(args.out, ".pdf") || has_extension(args.out, ".html"))) {
+    throw UsageError("--out must end in .png, .svg, .pdf or .html (got '" + args.out + "')");
+  }
+  if (args.episode < 0) throw UsageError("--episode must be >= 0");
+  ScenarioSpec spec;
+  try {
+    spec = scenario_by_name(args.scenario, args.humans);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const RobotPolicy policy = load_robot_policy(args.policy);
+  const EnvConfig cfg = eval_env_config(spec, policy);
+  check_policy_fits(args.policy, cfg);
+  // The same episode `sinav eval --seed S` evaluates as its episode number `--episode`.
+  EpisodeRecord rec;
+  const EpisodeMetrics m = run_eval_episode(
+      cfg, policy, mix_seed(args.seed, static_cast<uint64_t>(args.episode)), &rec);
+  if (has_extension(args.out, ".html")) {
+    write_replay_html(rec, args.out);
+  } else {
+    RenderOptions opt;
+    opt.title = spec.name + " — " + policy.name;
+    render_episode(rec, args.out, opt);
+  }
+  std::cout << args.out << ": " << spec.name << ", " << policy.name << ", "
+            << episode_end_name(m.end) << " after " << m.steps << " steps, "
+            << m.proxemic_violations << " proxemic violations\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_render(CLI::App& app) {
+  auto args = std::make_shared<RenderArgs>();
+  CLI::App* sub = app.add_subcommand("render", "Draw one episode as a figure or an HTML replay");
+  sub->add_option("--policy", args->policy, "orca, straight, or a trained MODEL.pt")
+      ->capture_default_str();
+  sub->add_option("--scenario", args->scenario, "scenario name or FILE.yaml")->capture_default_str();
+  sub->add_option("--seed", args->seed, "seed (as for sinav eval)")->capture_default_str();
+  sub->add_option("--episode", args->episode, "which episode of that seed's sequence")
+      ->capture_default_str();
+  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_option("--out", args->out, "FILE.png, .svg, .pdf or .html")->required();
+  register_command(sub, [args] { return run_render(*args); });
+}
+
+}  // namespace sinav::cli

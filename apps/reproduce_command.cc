@@ -1,0 +1,261 @@
+// `sinav reproduce`: the main job. Trains the socially integrated policy and the socially aware
+// baselines (k = 0 and k = 15), evaluates them on the paper's scenarios and writes a report with
+// Table II beside the paper's numbers, training curves and Fig. 6-style figures. Finished
+// trainings in the output directory are reused; killed ones are resumed.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <thread>
+
+#include "commands.h"
+#include "sinav/eval_report.h"
+#include "sinav/evaluate.h"
+#include "sinav/io/config_yaml.h"
+#include "sinav/policy_runner.h"
+#include "sinav/report.h"
+#include "sinav/viz/figure.h"
+#include "sinav/viz/plot.h"
+#include "sinav/viz/replay_html.h"
+
+#ifdef SINAV_WITH_TORCH
+#include "rl/trainer.h"
+#endif
+
+namespace sinav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ReproduceArgs {
+  std::string budget = "quick";
+  int seeds = 1;
+  std::string out = "runs/reproduce";
+  int episodes = 100;
+  uint64_t eval_seed = 1000;
+  std::string configs = SINAV_CONFIG_DIR;
+  long long steps = -1;  // overrides the budget
+  int envs = -1;
+};
+
+struct Method {
+  const char* key;
+  const char* label;
+  const char* config;
+};
+const Method kMethods[] = {
+    {"sa_k0", "SA (k=0)", "socially_aware_k0.yaml"},
+    {"sa_k15", "SA (k=15)", "socially_aware_k15.yaml"},
+    {"si", "Ours (SI)", "socially_integrated.yaml"},
+};
+const char* kScenarios[] = {"circle_crossing_ho", "circle_crossing_he", "passing_prox",
+                            "passing_noprox"};
+
+// Steps per training run. quick: about 15 minutes for all three methods on a 2-core machine.
+long long budget_steps(const std::string& budget) {
+  if (budget == "quick") return 600'000;
+  if (budget == "paper") return 2'000'000;
+  throw UsageError("--budget must be quick or paper (got '" + budget + "')");
+}
+
+struct Curve2 {
+  std::vector<double> steps, success;
+};
+
+Curve2 read_success_curve(const std::string& csv_path) {
+  Curve2 c;
+  std::ifstream in(csv_path);
+  std::string line;
+  if (!std::getline(in, line)) return c;
+  // Find the columns by name.
+  std::vector<std::string> cols;
+  {
+    std::stringstream h(line);
+    std::string col;
+    while (std::getline(h, col, ',')) cols.push_back(col);
+  }
+  int step_col = -1, success_col = -1;
+  for (size_t k = 0; k < cols.size(); ++k) {
+    if (cols[k] == "step") step_col = static_cast<int>(k);
+    if (cols[k] == "success_rate") success_col = static_cast<int>(k);
+  }
+  if (step_col < 0 || success_col < 0) return c;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    if (static_cast<int>(cells.size()) <= std::max(step_col, success_col)) continue;
+    c.steps.push_back(std::stod(cells[step_col]));
+    c.success.push_back(std::stod(cells[success_col]));
+  }
+  return c;
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nlohmann::json();
+  }
+}
+
+#ifdef SINAV_WITH_TORCH
+// Trains one run unless a finished run with the same number of steps is there already.
+double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir) {
+  const nlohmann::json summary = read_json(dir + "/summary.json");
+  if (summary.is_object() && summary.value("steps", 0LL) >= cfg.train.total_steps &&
+      fs::exists(dir + "/model.pt")) {
+    std::cerr << "reproduce: reusing " << dir << "\n";
+    const nlohmann::json timing = read_json(dir + "/reproduce_timing.json");
+    return timing.value("train_seconds", summary.value("wall_seconds_this_process", 0.0));
+  }
+  rl::TrainOptions opt;
+  opt.out_dir = dir;
+  opt.resume = !rl::latest_checkpoint(dir + "/checkpoints").empty();
+  opt.force = !opt.resume;
+  std::cerr << "reproduce: " << (opt.resume ? "resuming " : "training ") << dir << " ("
+            << cfg.train.total_steps << " steps)\n";
+  const double before = read_json(dir + "/reproduce_timing.json").value("train_seconds", 0.0);
+  const rl::TrainOutcome outcome = rl::run_training(cfg, opt);
+  const double total = (opt.resume ? before : 0.0) + outcome.wall_seconds;
+  std::ofstream(dir + "/reproduce_timing.json") << nlohmann::json{{"train_seconds", total}}.dump();
+  return total;
+}
+#endif
+
+int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
+#ifndef SINAV_WITH_TORCH
+  (void)args;
+  (void)command_line;
+  throw std::runtime_error("sinav reproduce needs training; this sinav was built without libtorch");
+#else
+  long long steps = budget_steps(args.budget);
+  if (args.steps > 0) steps = args.steps;
+  if (args.seeds < 1) throw UsageError("--seeds must be >= 1");
+  if (args.episodes < 1) throw UsageError("--episodes must be >= 1");
+  fs::create_directories(args.out + "/figures");
+  fs::create_directories(args.out + "/eval");
+
+  ReproduceReport report;
+  report.budget = args.budget;
+  report.steps_per_run = steps;
+  report.episodes = args.episodes;
+  report.command = command_line;
+  report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+
+  std::vector<Curve> curves;
+  std::map<std::string, std::vector<EpisodeRecord>> figure_records;  // scenario -> per method
+  std::vector<EpisodeRecord> replay_records;
+  std::vector<std::string> replay_titles;
+  for (const Method& method : kMethods) {
+    MethodResults mr;
+    mr.key = method.key;
+    mr.label = method.label;
+    for (int seed = 0; seed < args.seeds; ++seed) {
+      const std::string dir = args.out + "/train/" + method.key + "_seed" + std::to_string(seed);
+      std::vector<std::string> overrides = {"train.total_steps=" + std::to_string(steps),
+                                            "train.seed=" + std::to_string(seed)};
+      if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
+      const ExperimentConfig cfg =
+          load_experiment_config(args.configs + "/" + method.config, overrides);
+      mr.train_seconds.push_back(train_or_reuse(cfg, dir));
+      mr.run_dirs.push_back(dir);
+      const Curve2 c = read_success_curve(dir + "/progress.csv");
+      mr.final_success_rate.push_back(c.success.empty() ? 0.0 : c.success.back());
+      curves.push_back({std::string(method.label) + " seed " + std::to_string(seed), c.steps,
+                        c.success});
+
+      // Evaluate this seed's model on every scenario.
+      std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(dir + "/model.pt");
+      const RobotPolicy policy = model_robot_policy(runner, method.label);
+      std::map<std::string, ScenarioMetrics> per_scenario;
+      nlohmann::json eval_json = nlohmann::json::array();
+      for (const char* scenario : kScenarios) {
+        const EnvConfig ecfg = eval_env_config(scenario_by_name(scenario), policy);
+        runner->check_compatible(ecfg.observation, ecfg.scenario.sim.kinematics);
+        EvalOptions eo;
+        eo.episodes = args.episodes;
+        eo.seed = args.eval_seed;
+        eo.record_episodes = seed == 0 ? 1 : 0;
+        EvalResult r = evaluate(ecfg, policy, eo);
+        r.summary.scenario = scenario;
+        per_scenario[scenario] = r.summary;
+        eval_json.push_back(nlohmann::json::parse(scenario_metrics_json(r.summary)));
+        write_episode_csv(args.out + "/eval/" + method.key + "_seed" + std::to_string(seed) + "_" +
+                              scenario + ".csv",
+                          r.episodes);
+        if (!r.records.empty()) {
+          figure_records[scenario].push_back(r.records[0]);
+          replay_records.push_back(r.records[0]);
+          replay_titles.push_back(std::string(scenario) + " — " + method.label);
+        }
+      }
+      std::ofstream(args.out + "/eval/" + method.key + "_seed" + std::to_string(seed) + ".json")
+          << eval_json.dump(2) << "\n";
+      mr.seeds.push_back(per_scenario);
+      std::cerr << "reproduce: evaluated " << dir << "\n";
+    }
+    report.methods.push_back(mr);
+  }
+
+  // Figures.
+  plot_curves(curves, "Training success rate", "environment steps",
+              "success rate (last 100 episodes)", args.out + "/figures/training_success.png");
+  report.figures.push_back({"figures/training_success.png",
+                            "Success rate during training (window of the last 100 episodes)."});
+  std::vector<std::string> titles;
+  for (const Method& m : kMethods) titles.push_back(m.label);
+  for (const char* scenario : kScenarios) {
+    const std::string path = std::string("figures/") + scenario + ".png";
+    render_side_by_side(figure_records[scenario], titles, args.out + "/" + path);
+    report.figures.push_back(
+        {path, std::string(scenario) +
+                   ", first evaluation episode, seed-0 models: personal spaces as faded discs, "
+                   "red marks at violations (Fig. 6 style)."});
+  }
+  write_replay_html(replay_records, replay_titles, args.out + "/replay.html");
+
+  std::ofstream(args.out + "/report.md") << report_markdown(report);
+  std::ofstream(args.out + "/report.html") << report_html(report, args.out);
+  std::cout << "reproduce: wrote " << args.out << "/report.md, " << args.out
+            << "/report.html and " << args.out << "/replay.html\n";
+  return 0;
+#endif
+}
+
+}  // namespace
+
+void add_reproduce(CLI::App& app) {
+  auto args = std::make_shared<ReproduceArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "reproduce", "Train SI, SA k=0 and SA k=15, evaluate them and write the paper's Table II");
+  sub->add_option("--budget", args->budget,
+                  "quick (about 15 minutes on 2 cores) or paper (2 M steps per run)")
+      ->capture_default_str();
+  sub->add_option("--seeds", args->seeds, "training seeds per method")->capture_default_str();
+  sub->add_option("--out", args->out, "output directory")->capture_default_str();
+  sub->add_option("--episodes", args->episodes, "evaluation episodes per scenario")
+      ->capture_default_str();
+  sub->add_option("--eval-seed", args->eval_seed, "seed of the evaluation episodes")
+      ->capture_default_str();
+  sub->add_option("--configs", args->configs, "directory holding the experiment configs")
+      ->capture_default_str();
+  sub->add_option("--steps", args->steps, "env steps per run (overrides --budget)");
+  sub->add_option("--envs", args->envs, "parallel envs per run (overrides the configs)");
+  register_command(sub, [args, sub] {
+    std::string cmd = "sinav reproduce";
+    for (const std::string& a : sub->remaining()) cmd += " " + a;
+    cmd += " --budget " + args->budget + " --seeds " + std::to_string(args->seeds) + " --out " +
+           args->out;
+    return run_reproduce(*args, cmd);
+  });
+}
+
+}  // namespace sinav::cli

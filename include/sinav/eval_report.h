@@ -1,0 +1,22 @@
+// Printing evaluation results: the text table, the JSON objects (`sinav eval --json`) and the
+// per-episode CSV (`--out`).
+#pragma once
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "sinav/evaluate.h"
+
+namespace sinav {
+
+// One JSON object (as text) with the Table II keys of SPEC §8.
+std::string scenario_metrics_json(const ScenarioMetrics& m);
+// A JSON array of scenario_metrics_json objects.
+std::string scenario_metrics_json_array(const std::vector<ScenarioMetrics>& all);
+// An aligned text table, one row per scenario.
+void print_metrics_table(std::ostream& out, const std::vector<ScenarioMetrics>& all);
+// One row per episode: seed, end, steps, ratios, violations, human return, ...
+void write_episode_csv(const std::string& path, const std::vector<EpisodeMetrics>& episodes);
+
+}  // namespace sinav

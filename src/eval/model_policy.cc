@@ -1,0 +1,20 @@
+// Adapts a loaded model (PolicyRunner, implemented with libtorch in src/rl) to the evaluator's
+// RobotPolicy. Only the torch-free interface is used here.
+#include "sinav/evaluate.h"
+#include "sinav/policy_runner.h"
+
+namespace sinav {
+
+RobotPolicy model_robot_policy(std::shared_ptr<PolicyRunner> runner, const std::string& name) {
+  RobotPolicy p;
+  p.name = name;
+  p.history = runner->history();
+  p.max_humans = -1;  // the LSTM reads any number of rows
+  p.ego_frame = runner->info().ego_frame;
+  p.act = [runner](const Env& env, const float* obs, const float* mask, float* action) {
+    runner->act(obs, mask, 1, env.max_humans(), action);
+  };
+  return p;
+}
+
+}  // namespace sinav
