@@ -7,7 +7,32 @@
 
 namespace sinav::io {
 
-std::string located(const std::string& file, const YAML::Node& at, const std::string& message) {
+void NodeOrigins::add(const YAML::Node& node, const std::string& label) {
+  if (!node.IsDefined()) return;
+  nodes_.emplace_back(node, label);
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      add(kv.first, label);
+      add(kv.second, label);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) add(item, label);
+  }
+}
+
+const std::string* NodeOrigins::find(const YAML::Node& node) const {
+  if (!node.IsDefined()) return nullptr;
+  for (const auto& [n, label] : nodes_) {
+    if (n.is(node)) return &label;
+  }
+  return nullptr;
+}
+
+std::string located(const std::string& file, const YAML::Node& at, const std::string& message,
+                    const NodeOrigins* origins) {
+  if (origins != nullptr) {
+    if (const std::string* label = origins->find(at)) return *label + ": " + message;
+  }
   std::ostringstream s;
   s << file;
   if (at.IsDefined() && at.Mark().line >= 0) s << ":" << at.Mark().line + 1;
@@ -33,12 +58,18 @@ std::string read_text_file(const std::string& path) {
   return s.str();
 }
 
-StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path)
-    : node_(node), file_(std::move(file)), path_(std::move(path)) {
+StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path,
+                     std::shared_ptr<const NodeOrigins> origins)
+    // A missing key's node is invalid in yaml-cpp (any Type() query throws): hold a null instead.
+    : node_(node.IsDefined() ? node : YAML::Node()),
+      file_(std::move(file)),
+      path_(std::move(path)),
+      origins_(std::move(origins)) {
   if (node_.IsDefined() && !node_.IsNull() && !node_.IsMap()) {
-    throw std::invalid_argument(
-        located(file_, node_, "'" + (path_.empty() ? std::string("<top>") : path_) +
-                                   "' must be a map of key: value"));
+    throw std::invalid_argument(located(
+        file_, node_,
+        "'" + (path_.empty() ? std::string("<top>") : path_) + "' must be a map of key: value",
+        origins_.get()));
   }
 }
 
@@ -57,8 +88,8 @@ YAML::Node StrictMap::node(const std::string& key) const {
 }
 
 void StrictMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-  throw std::invalid_argument(
-      located(file_, at.IsDefined() ? at : node_, "key '" + key_path(key) + "': " + what));
+  throw std::invalid_argument(located(file_, at.IsDefined() ? at : node_,
+                                      "key '" + key_path(key) + "': " + what, origins_.get()));
 }
 
 double StrictMap::number(const std::string& key, double fallback, double lo, double hi,
@@ -82,8 +113,7 @@ int StrictMap::integer(const std::string& key, int fallback, int lo, int hi) {
   if (!n.IsDefined() || n.IsNull()) return fallback;
   long long v;
   if (!n.IsScalar() || !YAML::convert<long long>::decode(n, v)) {
-    fail(n, key,
-         "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") + "'");
+    fail(n, key, "expected an integer, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") + "'");
   }
   if (v < lo || v > hi) {
     fail(n, key,
@@ -98,8 +128,8 @@ bool StrictMap::boolean(const std::string& key, bool fallback) {
   if (!n.IsDefined() || n.IsNull()) return fallback;
   bool v;
   if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
-    fail(n, key, "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") +
-                     "'");
+    fail(n, key,
+         "expected true or false, got '" + (n.IsScalar() ? n.Scalar() : "a non-scalar") + "'");
   }
   return v;
 }
@@ -134,7 +164,7 @@ Vec2 StrictMap::vec2(const std::string& key) {
 }
 
 StrictMap StrictMap::child(const std::string& key) {
-  return StrictMap(node(key), file_, key_path(key));
+  return StrictMap(node(key), file_, key_path(key), origins_);
 }
 
 void StrictMap::finish() const {
@@ -144,9 +174,9 @@ void StrictMap::finish() const {
     if (known_.count(key) == 0) {
       std::string list;
       for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
-      throw std::invalid_argument(located(file_, kv.first,
-                                          "unknown key '" + key_path(key) + "' (allowed: " + list +
-                                              ")"));
+      throw std::invalid_argument(
+          located(file_, kv.first, "unknown key '" + key_path(key) + "' (allowed: " + list + ")",
+                  origins_.get()));
     }
   }
 }

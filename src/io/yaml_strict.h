@@ -5,6 +5,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <functional>
+#include <memory>
 #include <set>
 #include <string>
 #include <vector>
@@ -13,17 +14,31 @@
 
 namespace sinav::io {
 
+// Nodes that did not come from the file (command-line overrides): an error at such a node names
+// its label ("--set reward.r_si") instead of FILE:LINE.
+class NodeOrigins {
+ public:
+  // Labels `node` and every node below it (keys, values, list items).
+  void add(const YAML::Node& node, const std::string& label);
+  // The label of `node`, or nullptr when it came from the file.
+  const std::string* find(const YAML::Node& node) const;
+
+ private:
+  std::vector<std::pair<YAML::Node, std::string>> nodes_;
+};
+
 class StrictMap {
  public:
-  // `path` is the key path of this map ("" at the top, "humans[2]" inside a list).
-  StrictMap(const YAML::Node& node, std::string file, std::string path);
+  // `path` is the key path of this map ("" at the top, "humans[2]" inside a list). `origins`
+  // (optional) labels the nodes that came from overrides; children share it.
+  StrictMap(const YAML::Node& node, std::string file, std::string path,
+            std::shared_ptr<const NodeOrigins> origins = nullptr);
 
   bool has(const std::string& key) const;
   YAML::Node node(const std::string& key) const;  // marks the key as known
   std::string key_path(const std::string& key) const;
 
-  double number(const std::string& key, double fallback, double lo, double hi,
-                const char* allowed);
+  double number(const std::string& key, double fallback, double lo, double hi, const char* allowed);
   int integer(const std::string& key, int fallback, int lo, int hi);
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback,
@@ -37,16 +52,19 @@ class StrictMap {
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const;
   const std::string& file() const { return file_; }
+  const NodeOrigins* origins() const { return origins_.get(); }
 
  private:
   YAML::Node node_;
   std::string file_;
   std::string path_;
+  std::shared_ptr<const NodeOrigins> origins_;
   mutable std::set<std::string> known_;
 };
 
-// "FILE:LINE: message"
-std::string located(const std::string& file, const YAML::Node& at, const std::string& message);
+// "FILE:LINE: message", or "LABEL: message" when `origins` labels the node.
+std::string located(const std::string& file, const YAML::Node& at, const std::string& message,
+                    const NodeOrigins* origins = nullptr);
 
 // Parses text into a YAML node, turning yaml-cpp's parse errors into messages with file and line.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
