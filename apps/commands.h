@@ -19,5 +19,6 @@ void register_command(CLI::App* sub, std::function<int()> run);
 int run_selected(const CLI::App& app);
 
 void add_simulate(CLI::App& app);
+void add_config(CLI::App& app);
 
 }  // namespace sinav::cli

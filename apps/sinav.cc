@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every subcommand");
   sinav::cli::add_simulate(app);
+  sinav::cli::add_config(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
