@@ -96,6 +96,12 @@ Curve2 read_success_curve(const std::string& csv_path) {
   return c;
 }
 
+// The number under `key` of a JSON object, or `fallback` (missing file, not an object, no key).
+double json_number(const nlohmann::json& j, const char* key, double fallback) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
+  return j[key].get<double>();
+}
+
 nlohmann::json read_json(const std::string& path) {
   std::ifstream in(path);
   if (!in) return nlohmann::json();
@@ -110,11 +116,12 @@ nlohmann::json read_json(const std::string& path) {
 // Trains one run unless a finished run with the same number of steps is there already.
 double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir) {
   const nlohmann::json summary = read_json(dir + "/summary.json");
-  if (summary.is_object() && summary.value("steps", 0LL) >= cfg.train.total_steps &&
+  if (json_number(summary, "steps", 0.0) >= static_cast<double>(cfg.train.total_steps) &&
       fs::exists(dir + "/model.pt")) {
     std::cerr << "reproduce: reusing " << dir << "\n";
     const nlohmann::json timing = read_json(dir + "/reproduce_timing.json");
-    return timing.value("train_seconds", summary.value("wall_seconds_this_process", 0.0));
+    return json_number(timing, "train_seconds",
+                       json_number(summary, "wall_seconds_this_process", 0.0));
   }
   rl::TrainOptions opt;
   opt.out_dir = dir;
@@ -122,7 +129,7 @@ double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir) {
   opt.force = !opt.resume;
   std::cerr << "reproduce: " << (opt.resume ? "resuming " : "training ") << dir << " ("
             << cfg.train.total_steps << " steps)\n";
-  const double before = read_json(dir + "/reproduce_timing.json").value("train_seconds", 0.0);
+  const double before = json_number(read_json(dir + "/reproduce_timing.json"), "train_seconds", 0.0);
   const rl::TrainOutcome outcome = rl::run_training(cfg, opt);
   const double total = (opt.resume ? before : 0.0) + outcome.wall_seconds;
   std::ofstream(dir + "/reproduce_timing.json") << nlohmann::json{{"train_seconds", total}}.dump();
@@ -144,7 +151,7 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
   fs::create_directories(args.out + "/eval");
 
   ReproduceReport report;
-  report.budget = args.budget;
+  report.budget = args.steps > 0 ? "custom (--steps)" : args.budget;
   report.steps_per_run = steps;
   report.episodes = args.episodes;
   report.command = command_line;
@@ -249,11 +256,12 @@ void add_reproduce(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--steps", args->steps, "env steps per run (overrides --budget)");
   sub->add_option("--envs", args->envs, "parallel envs per run (overrides the configs)");
-  register_command(sub, [args, sub] {
-    std::string cmd = "sinav reproduce";
-    for (const std::string& a : sub->remaining()) cmd += " " + a;
-    cmd += " --budget " + args->budget + " --seeds " + std::to_string(args->seeds) + " --out " +
-           args->out;
+  register_command(sub, [args] {
+    std::string cmd = "sinav reproduce --budget " + args->budget + " --seeds " +
+                      std::to_string(args->seeds) + " --out " + args->out + " --episodes " +
+                      std::to_string(args->episodes);
+    if (args->steps > 0) cmd += " --steps " + std::to_string(args->steps);
+    if (args->envs > 0) cmd += " --envs " + std::to_string(args->envs);
     return run_reproduce(*args, cmd);
   });
 }

@@ -41,7 +41,7 @@ double t975(int dof) {
 std::string seed_cell(const std::vector<double>& v, const char* f) {
   const SeedStats s = seed_stats(v);
   if (s.n == 0) return "–";
-  if (s.n == 1) return fmt(f, s.mean);
+  if (s.n == 1) return s.mean == std::floor(s.mean) ? fmt("%.0f", s.mean) : fmt(f, s.mean);
   return fmt(f, s.mean) + " ± " + fmt(f, s.ci95);
 }
 

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# End to end: `sinav reproduce` on a tiny budget writes the report, the figures and the replay,
+# reuses finished trainings on a second call, and `sinav eval`/`render` accept the trained model.
+# Usage: reproduce_test.sh SINAV_BINARY SOURCE_DIR
+set -u
+sinav=$1
+src=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+check() {  # check NAME COMMAND...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $name"; fi
+}
+
+out="$work/rep"
+timeout 600 "$sinav" reproduce --steps 2048 --envs 4 --episodes 2 --out "$out" \
+  --configs "$src/configs" >"$work/log1" 2>&1
+rc=$?
+check "reproduce exits 0" test $rc -eq 0
+[ $rc -eq 0 ] || tail -20 "$work/log1"
+check "report.md written" test -s "$out/report.md"
+check "report.html written" test -s "$out/report.html"
+check "replay.html written" test -s "$out/replay.html"
+check "Table II in the report" grep -q "Table II" "$out/report.md"
+check "paper numbers beside ours" grep -q "1.14 ± 0.04" "$out/report.md"
+for m in si sa_k0 sa_k15; do
+  check "model for $m" test -s "$out/train/${m}_seed0/model.pt"
+  check "eval json for $m" python3 -c "import json,sys; d=json.load(open('$out/eval/${m}_seed0.json')); sys.exit(0 if len(d)==4 and all(x['episodes']==2 for x in d) else 1)"
+done
+for f in training_success circle_crossing_ho circle_crossing_he passing_prox passing_noprox; do
+  check "figure $f is a PNG" python3 -c "import sys; sys.exit(0 if open('$out/figures/$f.png','rb').read(8)==b'\x89PNG\r\n\x1a\n' else 1)"
+done
+check "html embeds the figures" grep -q "data:image/png;base64" "$out/report.html"
+
+# A second call reuses the trainings.
+timeout 600 "$sinav" reproduce --steps 2048 --envs 4 --episodes 2 --out "$out" \
+  --configs "$src/configs" >"$work/log2" 2>&1
+check "second call exits 0" test $? -eq 0
+check "second call reuses the trainings" test "$(grep -c 'reusing' "$work/log2")" -eq 3
+check "second call trains nothing" bash -c "! grep -q 'reproduce: training' '$work/log2'"
+
+# The trained model in eval and render; a model for another layout is refused.
+model="$out/train/si_seed0/model.pt"
+"$sinav" eval --policy "$model" --scenario passing_prox --episodes 2 --json >"$work/eval.json"
+check "eval with the model" python3 -c "import json; d=json.load(open('$work/eval.json')); assert d[0]['episodes']==2"
+check "render with the model" "$sinav" render --policy "$model" --scenario passing_prox --out "$work/f.svg"
+echo "garbage" >"$work/bad.pt"
+"$sinav" eval --policy "$work/bad.pt" --scenario passing_prox --episodes 1 >/dev/null 2>"$work/err"
+rc=$?
+check "corrupt model exits 1" test $rc -eq 1
+check "corrupt model error names the file" grep -q "bad.pt" "$work/err"
+
+echo "$passed passed, $failed failed"
+[ $failed -eq 0 ]
