@@ -49,8 +49,10 @@ endif()
 file(GLOB SINAV_CLI_SOURCES CONFIGURE_DEPENDS apps/*.cc)
 add_executable(sinav ${SINAV_CLI_SOURCES})
 target_link_libraries(sinav PRIVATE sinav_core nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_definitions(sinav PRIVATE SINAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 if(SINAV_WITH_TORCH)
   target_link_libraries(sinav PRIVATE sinav_rl)
+  target_include_directories(sinav PRIVATE src)  # apps use src/rl/trainer.h (torch-free)
 endif()
 
 # Figures and the HTML replay (cairo).
@@ -72,6 +74,12 @@ if(SINAV_EVAL_SOURCES)
   target_link_libraries(sinav_eval PUBLIC sinav_core PRIVATE nlohmann_json::nlohmann_json)
   target_link_libraries(sinav PRIVATE sinav_eval)
 endif()
+
+# The report of `sinav reproduce` (tables as Markdown and HTML).
+add_library(sinav_report src/report/report.cc)
+target_include_directories(sinav_report PUBLIC include)
+target_link_libraries(sinav_report PUBLIC sinav_core)
+target_link_libraries(sinav PRIVATE sinav_report)
 
 # The Python module (pybind11), python/.
 if(SINAV_WITH_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)

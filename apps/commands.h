@@ -19,6 +19,11 @@ void register_command(CLI::App* sub, std::function<int()> run);
 int run_selected(const CLI::App& app);
 
 void add_simulate(CLI::App& app);
+void add_train(CLI::App& app);
+void add_bench(CLI::App& app);
 void add_config(CLI::App& app);
+void add_eval(CLI::App& app);
+void add_render(CLI::App& app);
+void add_reproduce(CLI::App& app);
 
 }  // namespace sinav::cli

@@ -14,7 +14,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_help_all_flag("--help-all", "Show help for every subcommand");
   sinav::cli::add_simulate(app);
+  sinav::cli::add_train(app);
+  sinav::cli::add_bench(app);
   sinav::cli::add_config(app);
+  sinav::cli::add_eval(app);
+  sinav::cli::add_render(app);
+  sinav::cli::add_reproduce(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -41,3 +41,9 @@ if(SINAV_APP_TEST_SOURCES)
   gtest_discover_tests(sinav_eval_tests DISCOVERY_TIMEOUT 60)
 endif()
 add_test(NAME viz_html_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/html_chromium_test.sh $<TARGET_FILE:sinav_eval_tests>)
+
+# `sinav reproduce` end to end on a tiny budget (needs the trainer).
+if(SINAV_WITH_TORCH)
+  add_test(NAME reproduce_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(reproduce_end_to_end PROPERTIES TIMEOUT 900)
+endif()
