@@ -38,11 +38,12 @@ int run_bench_train(const BenchTrainArgs& a) {
   const rl::BlasInfo blas = rl::detect_blas();
   nlohmann::json results = nlohmann::json::array();
   if (!a.json) {
-    std::printf("bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
-                "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 torch thread\n%s\n",
-                a.history, a.envs, blas.describe().c_str());
-    std::printf("%-8s %12s %12s %12s %12s %12s\n", "threads", "steps/s", "rollout ms",
-                "(infer ms)", "(env ms)", "update ms");
+    std::printf(
+        "bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
+        "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 torch thread\n%s\n",
+        a.history, a.envs, blas.describe().c_str());
+    std::printf("%-8s %12s %12s %12s %12s %12s\n", "threads", "steps/s", "rollout ms", "(infer ms)",
+                "(env ms)", "update ms");
   }
   for (int threads : a.threads) {
     if (threads < 1) throw UsageError("--threads values must be >= 1");
@@ -78,9 +79,9 @@ int run_bench_train(const BenchTrainArgs& a) {
     }
   }
   if (a.json) {
-    std::cout << nlohmann::json{{"case", "train"}, {"blas", blas.library}, {"results", results}}
-                     .dump(2)
-              << "\n";
+    std::cout
+        << nlohmann::json{{"case", "train"}, {"blas", blas.library}, {"results", results}}.dump(2)
+        << "\n";
   }
   return 0;
 #endif

@@ -12,11 +12,11 @@
 namespace sinav {
 
 struct PolicyModelInfo {
-  int history = 0;      // observation history k the model was trained with
-  int max_humans = 0;   // rows per observation in training (the LSTM accepts any number)
-  int row_size = 0;     // values per row
+  int history = 0;     // observation history k the model was trained with
+  int max_humans = 0;  // rows per observation in training (the LSTM accepts any number)
+  int row_size = 0;    // values per row
   int lstm_hidden = 0;
-  bool ego_frame = false;  // observation vectors in the robot's heading frame
+  bool ego_frame = false;    // observation vectors in the robot's heading frame
   std::string kinematics;    // unicycle | holonomic
   std::string reward_model;  // what it was trained with (informational)
   std::string sinav_version;

@@ -22,9 +22,12 @@ std::string list(const std::vector<int>& v) {
 
 const char* proxemics_name(ProxemicMode m) {
   switch (m) {
-    case ProxemicMode::kHomogeneous: return "homogeneous";
-    case ProxemicMode::kHeterogeneous: return "heterogeneous";
-    case ProxemicMode::kMixed: return "mixed";
+    case ProxemicMode::kHomogeneous:
+      return "homogeneous";
+    case ProxemicMode::kHeterogeneous:
+      return "heterogeneous";
+    case ProxemicMode::kMixed:
+      return "mixed";
   }
   return "?";
 }
@@ -78,9 +81,9 @@ std::string local_yaml(const ExperimentConfig& c) {
     << ", robot_r_prox: " << w.robot_r_prox << ", weighting: "
     << (w.weighting == SocialWeighting::kUniform ? "uniform" : "inverse_distance") << "}\n";
   const PolicyConfig& p = c.policy;
-  s << "policy:\n  lstm_hidden: " << p.lstm_hidden << "\n  policy_layers: "
-    << list(p.policy_layers) << "\n  value_layers: " << list(p.value_layers)
-    << "\n  activation: " << p.activation << "\n  log_std_init: " << p.log_std_init << "\n";
+  s << "policy:\n  lstm_hidden: " << p.lstm_hidden << "\n  policy_layers: " << list(p.policy_layers)
+    << "\n  value_layers: " << list(p.value_layers) << "\n  activation: " << p.activation
+    << "\n  log_std_init: " << p.log_std_init << "\n";
   const PpoConfig& q = c.ppo;
   s << "ppo:\n  learning_rate: " << q.learning_rate << "\n  n_steps: " << q.n_steps
     << "\n  batch_size: " << q.batch_size << "\n  n_epochs: " << q.n_epochs

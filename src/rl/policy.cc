@@ -35,8 +35,8 @@ ActorCriticImpl::ActorCriticImpl(const PolicyConfig& config, int row_size)
   const double gain = std::sqrt(2.0);
   int in = feat;
   for (size_t i = 0; i < config.policy_layers.size(); ++i) {
-    pi_layers.push_back(register_module("pi" + std::to_string(i),
-                                        torch::nn::Linear(in, config.policy_layers[i])));
+    pi_layers.push_back(
+        register_module("pi" + std::to_string(i), torch::nn::Linear(in, config.policy_layers[i])));
     init_linear(pi_layers.back(), gain);
     in = config.policy_layers[i];
   }

@@ -68,9 +68,9 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     info.reward_model = m.attr("reward_model").toStringRef();
     info.sinav_version = m.attr("sinav_version").toStringRef();
   } catch (const std::exception& e) {
-    throw std::runtime_error("policy model " + path +
-                             " is a TorchScript file but not a sinav policy: " +
-                             trim_c10(e.what()));
+    throw std::runtime_error(
+        "policy model " + path +
+        " is a TorchScript file but not a sinav policy: " + trim_c10(e.what()));
   }
   m.eval();
   return std::make_unique<TorchScriptRunner>(std::move(m), std::move(info), path);
@@ -91,11 +91,11 @@ void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kin
             (obs.ego_frame ? "ego" : "world") + ";";
   }
   const std::string k = kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
-  if (k != info_.kinematics) diff += " kinematics: expected " + info_.kinematics + ", got " + k + ";";
+  if (k != info_.kinematics)
+    diff += " kinematics: expected " + info_.kinematics + ", got " + k + ";";
   if (!diff.empty()) {
     diff.pop_back();
-    throw std::runtime_error("policy model " + path_ +
-                             " does not fit these observations:" + diff);
+    throw std::runtime_error("policy model " + path_ + " does not fit these observations:" + diff);
   }
 }
 

@@ -16,11 +16,11 @@ const char* const kProgressColumns =
 
 std::string format_progress_row(const ProgressRow& r) {
   char buf[512];
-  std::snprintf(buf, sizeof(buf), "%lld,%lld,%.4f,%.4f,%.4f,%.5g,%.5g,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g",
-                static_cast<long long>(r.step), static_cast<long long>(r.episodes),
-                r.success_rate, r.collision_rate, r.timeout_rate, r.ep_return_mean,
-                r.ep_length_mean, r.fps, r.policy_loss, r.value_loss, r.entropy, r.approx_kl,
-                r.clip_fraction, r.explained_variance);
+  std::snprintf(
+      buf, sizeof(buf), "%lld,%lld,%.4f,%.4f,%.4f,%.5g,%.5g,%.1f,%.6g,%.6g,%.6g,%.6g,%.6g,%.6g",
+      static_cast<long long>(r.step), static_cast<long long>(r.episodes), r.success_rate,
+      r.collision_rate, r.timeout_rate, r.ep_return_mean, r.ep_length_mean, r.fps, r.policy_loss,
+      r.value_loss, r.entropy, r.approx_kl, r.clip_fraction, r.explained_variance);
   return buf;
 }
 
@@ -78,9 +78,12 @@ void append_line(const std::string& path, const std::string& line) {
 namespace {
 std::string human(double v) {
   char buf[32];
-  if (v >= 1e6) std::snprintf(buf, sizeof(buf), "%.2fM", v / 1e6);
-  else if (v >= 1e3) std::snprintf(buf, sizeof(buf), "%.1fk", v / 1e3);
-  else std::snprintf(buf, sizeof(buf), "%.0f", v);
+  if (v >= 1e6)
+    std::snprintf(buf, sizeof(buf), "%.2fM", v / 1e6);
+  else if (v >= 1e3)
+    std::snprintf(buf, sizeof(buf), "%.1fk", v / 1e3);
+  else
+    std::snprintf(buf, sizeof(buf), "%.0f", v);
   return buf;
 }
 }  // namespace

@@ -13,11 +13,11 @@ namespace sinav::rl {
 
 // One row of progress.csv, written after every update.
 struct ProgressRow {
-  int64_t step = 0;        // env steps so far
-  int64_t episodes = 0;    // episodes finished so far
+  int64_t step = 0;                                               // env steps so far
+  int64_t episodes = 0;                                           // episodes finished so far
   double success_rate = 0, collision_rate = 0, timeout_rate = 0;  // over the window (below)
   double ep_return_mean = 0, ep_length_mean = 0;                  // over the window
-  double fps = 0;          // env steps per second of this update (rollout + learning)
+  double fps = 0;  // env steps per second of this update (rollout + learning)
   double policy_loss = 0, value_loss = 0, entropy = 0, approx_kl = 0, clip_fraction = 0,
          explained_variance = 0;
   // Not in the CSV:

@@ -8,10 +8,10 @@
 namespace sinav::rl {
 
 struct RolloutBuffer {
-  int steps = 0;       // per env
+  int steps = 0;  // per env
   int envs = 0;
-  int rows = 0;        // max_humans
-  int row_size = 0;    // values per row
+  int rows = 0;      // max_humans
+  int row_size = 0;  // values per row
   static constexpr int kActionSize = 2;
 
   std::vector<float> obs;         // (steps, envs, rows, row_size)

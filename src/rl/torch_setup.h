@@ -11,7 +11,7 @@ namespace sinav::rl {
 void configure_torch_threads(int torch_threads = 1);
 
 struct BlasInfo {
-  std::string library;  // path of the BLAS shared library mapped into the process ("" if none)
+  std::string library;     // path of the BLAS shared library mapped into the process ("" if none)
   bool reference = false;  // the slow reference BLAS (Debian's /usr/lib/.../blas/libblas.so.3)
   bool openblas = false;
   std::string describe() const;  // one line for the log

@@ -61,8 +61,7 @@ PolicyLayout layout_of(const ExperimentConfig& c) {
   l.max_humans = c.env.observation.max_humans;
   l.row_size = c.env.observation.row_size();
   l.ego_frame = c.env.observation.ego_frame;
-  l.kinematics =
-      c.env.scenario.sim.kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
+  l.kinematics = c.env.scenario.sim.kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
   l.reward_model = reward_model_name(c.env.reward_model);
   return l;
 }
@@ -158,7 +157,8 @@ void Trainer::Impl::collect_rollout() {
       if (trunc && !term) {
         // Bootstrap a truncated (not terminated) episode from its final observation, as SB3.
         const int64_t r = venv.max_humans(), rs = venv.row_size();
-        const torch::Tensor fo = torch::from_blob(venv.final_observations() + i * r * rs, {1, r, rs});
+        const torch::Tensor fo =
+            torch::from_blob(venv.final_observations() + i * r * rs, {1, r, rs});
         const torch::Tensor fm = torch::from_blob(venv.final_masks() + i * r, {1, r});
         reward += static_cast<float>(gamma * infer(fo, fm, false).value.item<float>());
       }
@@ -175,9 +175,9 @@ void Trainer::Impl::collect_rollout() {
   const PolicyOutput out = infer(obs_t, mask_t, all_ones(venv.masks(), mask_n));
   inference += seconds_since(ti);
   std::memcpy(last_values.data(), out.value.data_ptr<float>(), sizeof(float) * n);
-  compute_gae(buffer.rewards.data(), buffer.values.data(), buffer.dones.data(),
-              last_values.data(), buffer.steps, n, config.ppo.gamma, config.ppo.gae_lambda,
-              buffer.advantages.data(), buffer.returns.data());
+  compute_gae(buffer.rewards.data(), buffer.values.data(), buffer.dones.data(), last_values.data(),
+              buffer.steps, n, config.ppo.gamma, config.ppo.gae_lambda, buffer.advantages.data(),
+              buffer.returns.data());
   steps += buffer.size();
   timing.inference_s = inference;
   timing.env_s = env;
@@ -192,8 +192,7 @@ ProgressRow Trainer::Impl::iterate() {
   ++updates;
   if (!s.finite) {
     throw TrainingDiverged("the loss or the parameters became NaN/inf in update " +
-                           std::to_string(updates) + " (env step " + std::to_string(steps) +
-                           ")");
+                           std::to_string(updates) + " (env step " + std::to_string(steps) + ")");
   }
   ProgressRow row;
   row.step = steps;
@@ -233,8 +232,8 @@ void Trainer::save_checkpoint(const std::string& path) const {
   uint64_t rng_state = m.rng.state();
   int64_t rng_bits;
   std::memcpy(&rng_bits, &rng_state, sizeof(rng_bits));
-  ar.write("counters", torch::tensor(std::vector<int64_t>{m.steps, m.updates, m.episodes,
-                                                          rng_bits}, torch::kLong));
+  ar.write("counters", torch::tensor(std::vector<int64_t>{m.steps, m.updates, m.episodes, rng_bits},
+                                     torch::kLong));
   const auto& eps = m.window.episodes();
   torch::Tensor window = torch::zeros({static_cast<int64_t>(eps.size()), 3}, torch::kDouble);
   for (size_t i = 0; i < eps.size(); ++i) {
@@ -475,24 +474,24 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
   outcome.model_path = (out / "model.pt").string();
   trainer.export_model(outcome.model_path);
   const ProgressRow& r = outcome.last;
-  nlohmann::json j = {{"steps", outcome.steps},
-                      {"updates", outcome.updates},
-                      {"episodes", r.episodes},
-                      {"wall_seconds_this_process", outcome.wall_seconds},
-                      {"steps_per_second", (outcome.steps - start_step) /
-                                               std::max(outcome.wall_seconds, 1e-9)},
-                      {"success_rate", r.success_rate},
-                      {"collision_rate", r.collision_rate},
-                      {"timeout_rate", r.timeout_rate},
-                      {"ep_return_mean", r.ep_return_mean},
-                      {"ep_length_mean", r.ep_length_mean},
-                      {"window_episodes", 100},
-                      {"seed", config.train.seed},
-                      {"num_envs", config.train.num_envs},
-                      {"threads", config.train.threads},
-                      {"blas", blas.library},
-                      {"model", "model.pt"},
-                      {"checkpoint", fs::path(last_ckpt).filename().string()}};
+  nlohmann::json j = {
+      {"steps", outcome.steps},
+      {"updates", outcome.updates},
+      {"episodes", r.episodes},
+      {"wall_seconds_this_process", outcome.wall_seconds},
+      {"steps_per_second", (outcome.steps - start_step) / std::max(outcome.wall_seconds, 1e-9)},
+      {"success_rate", r.success_rate},
+      {"collision_rate", r.collision_rate},
+      {"timeout_rate", r.timeout_rate},
+      {"ep_return_mean", r.ep_return_mean},
+      {"ep_length_mean", r.ep_length_mean},
+      {"window_episodes", 100},
+      {"seed", config.train.seed},
+      {"num_envs", config.train.num_envs},
+      {"threads", config.train.threads},
+      {"blas", blas.library},
+      {"model", "model.pt"},
+      {"checkpoint", fs::path(last_ckpt).filename().string()}};
   write_file_atomic((out / "summary.json").string(), j.dump(2) + "\n");
   return outcome;
 }

@@ -17,8 +17,8 @@ TEST(Gae, HandComputedWithTerminalSteps) {
   const std::vector<uint8_t> dones = {0, 0, 1, 0, 0, 1};
   const std::vector<float> last = {2, 100};
   std::vector<float> adv(T * N), ret(T * N);
-  compute_gae(rewards.data(), values.data(), dones.data(), last.data(), T, N, 0.5, 0.5,
-              adv.data(), ret.data());
+  compute_gae(rewards.data(), values.data(), dones.data(), last.data(), T, N, 0.5, 0.5, adv.data(),
+              ret.data());
   // env 0: t=2: 3 + 0.5*2 - 1.5 = 2.5; t=1 (terminal): 2 - 1 = 1; t=0: 1 + 0.5*1 - 0.5 +
   // 0.25 * 1 = 1.25.
   EXPECT_FLOAT_EQ(adv[0 * N + 0], 1.25f);
@@ -40,8 +40,8 @@ TEST(Gae, LambdaOneIsDiscountedReturnMinusValue) {
   const std::vector<uint8_t> dones = {0, 0, 0, 0};
   const std::vector<float> last = {2};
   std::vector<float> adv(4), ret(4);
-  compute_gae(rewards.data(), values.data(), dones.data(), last.data(), 4, 1, 0.9, 1.0,
-              adv.data(), ret.data());
+  compute_gae(rewards.data(), values.data(), dones.data(), last.data(), 4, 1, 0.9, 1.0, adv.data(),
+              ret.data());
   const double g = 0.9;
   const double mc0 = 1 + g + g * g + g * g * g + g * g * g * g * 2;
   EXPECT_NEAR(ret[0], mc0, 1e-5);

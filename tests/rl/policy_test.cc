@@ -128,8 +128,7 @@ TEST(TorchScript, RunnerRejectsOtherLayouts) {
     const std::string what = e.what();
     EXPECT_NE(what.find("history k: expected 15, got 0"), std::string::npos) << what;
     EXPECT_NE(what.find("row size: expected 88, got 13"), std::string::npos) << what;
-    EXPECT_NE(what.find("kinematics: expected unicycle, got holonomic"), std::string::npos)
-        << what;
+    EXPECT_NE(what.find("kinematics: expected unicycle, got holonomic"), std::string::npos) << what;
   }
 }
 
