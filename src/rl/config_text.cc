@@ -112,7 +112,6 @@ std::string config_fingerprint(const ExperimentConfig& config) {
   ExperimentConfig c = config;
   c.train.total_steps = 0;
   c.train.checkpoint_every = 0;
-  c.train.threads = 1;
   return local_yaml(c);
 }
 

@@ -12,7 +12,8 @@ namespace sinav::rl {
 std::string config_to_yaml(const ExperimentConfig& config);
 
 // The part of the config that must not change across --resume: everything except
-// train.total_steps, train.checkpoint_every and train.threads (env threads never change results).
+// train.total_steps and train.checkpoint_every. (train.threads stays: the PPO update splits each
+// minibatch over that many threads, and the summation order changes the last bits.)
 std::string config_fingerprint(const ExperimentConfig& config);
 
 }  // namespace sinav::rl

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <thread>
 
 namespace sinav::rl {
 
@@ -48,7 +49,10 @@ double explained_variance(const std::vector<float>& values, const std::vector<fl
   return var_y == 0.0 ? std::nan("") : 1.0 - var_r / var_y;
 }
 
-Ppo::Ppo(ActorCritic model, const PpoConfig& config) : model_(std::move(model)), config_(config) {
+Ppo::Ppo(ActorCritic model, const PpoConfig& config, int threads)
+    : model_(std::move(model)), config_(config), threads_(std::max(1, threads)) {
+  no_norm_config_ = config;
+  no_norm_config_.normalize_advantage = false;
   params_ = model_->parameters();
   optimizer_ = std::make_unique<torch::optim::Adam>(
       params_, torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
@@ -83,20 +87,55 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, Rng& rng) {
     for (int64_t start = 0; start < n; start += bs) {
       const int64_t len = std::min(bs, n - start);
       index = torch::from_blob(perm.data() + start, {len}, torch::kLong);
-      const torch::Tensor mb_obs = obs.index_select(0, index);
-      const torch::Tensor mb_mask = all_real ? torch::Tensor() : mask.index_select(0, index);
-      ActionEvaluation ev =
-          model_->evaluate_actions(mb_obs, mb_mask, actions.index_select(0, index), all_real);
-      LossTerms t = ppo_loss(ev.log_prob, old_log_prob.index_select(0, index),
-                             advantages.index_select(0, index), ev.value,
-                             returns.index_select(0, index), ev.entropy, config_);
-      optimizer_->zero_grad();
-      t.loss.backward();
+      torch::Tensor mb_adv = advantages.index_select(0, index);
+      if (config_.normalize_advantage && len > 1) {
+        mb_adv = (mb_adv - mb_adv.mean()) / (mb_adv.std() + 1e-8);  // over the whole minibatch
+      }
+      // The minibatch loss is a mean, so it splits into parts (one per thread) whose gradients,
+      // weighted by their share, add up to the full gradient. Summed in a fixed order:
+      // deterministic for a given thread count.
+      const int parts = len >= 2 * threads_ ? threads_ : 1;
+      std::vector<std::vector<torch::Tensor>> grads(parts);
+      std::vector<torch::Tensor> part_stats(parts);
+      std::vector<double> weight(parts);
+      auto run_part = [&](int p) {
+        const int64_t b = len * p / parts, e = len * (p + 1) / parts;
+        const torch::Tensor idx = index.slice(0, b, e);
+        const torch::Tensor mb_obs = obs.index_select(0, idx);
+        const torch::Tensor mb_mask = all_real ? torch::Tensor() : mask.index_select(0, idx);
+        ActionEvaluation ev =
+            model_->evaluate_actions(mb_obs, mb_mask, actions.index_select(0, idx), all_real);
+        LossTerms t =
+            ppo_loss(ev.log_prob, old_log_prob.index_select(0, idx), mb_adv.slice(0, b, e),
+                     ev.value, returns.index_select(0, idx), ev.entropy, no_norm_config_);
+        weight[p] = static_cast<double>(e - b) / static_cast<double>(len);
+        grads[p] = torch::autograd::grad({t.loss}, params_);
+        part_stats[p] = torch::stack({t.policy_loss.detach(), t.value_loss.detach(),
+                                      -t.entropy_loss.detach(), t.approx_kl, t.clip_fraction}) *
+                        weight[p];
+      };
+      if (parts == 1) {
+        run_part(0);
+      } else {
+        std::vector<std::thread> workers;
+        for (int p = 1; p < parts; ++p) workers.emplace_back(run_part, p);
+        run_part(0);
+        for (auto& w : workers) w.join();
+      }
+      {
+        torch::NoGradGuard no_grad;
+        for (size_t i = 0; i < params_.size(); ++i) {
+          torch::Tensor g = parts == 1 ? grads[0][i] : grads[0][i] * weight[0];
+          for (int p = 1; p < parts; ++p) g = g + grads[p][i] * weight[p];
+          params_[i].mutable_grad() = g;
+        }
+      }
       if (hook_) hook_(params_);
       grad_norm_sum += torch::nn::utils::clip_grad_norm_(params_, config_.max_grad_norm);
       optimizer_->step();
-      stats.push_back(torch::stack({t.policy_loss.detach(), t.value_loss.detach(),
-                                    -t.entropy_loss.detach(), t.approx_kl, t.clip_fraction}));
+      torch::Tensor st = part_stats[0];
+      for (int p = 1; p < parts; ++p) st = st + part_stats[p];
+      stats.push_back(st);
     }
   }
   const torch::Tensor mean = torch::stack(stats).mean(0);

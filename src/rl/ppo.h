@@ -42,7 +42,9 @@ double explained_variance(const std::vector<float>& values, const std::vector<fl
 
 class Ppo {
  public:
-  Ppo(ActorCritic model, const PpoConfig& config);
+  // threads: each minibatch's forward/backward is split over this many threads (one torch
+  // thread each); the result depends on the count (summation order), not on timing.
+  Ppo(ActorCritic model, const PpoConfig& config, int threads = 1);
 
   // Called after backward and before clipping and the optimizer step with every parameter
   // (their .grad() filled): the place to all-reduce gradients across processes.
@@ -58,6 +60,8 @@ class Ppo {
  private:
   ActorCritic model_;
   PpoConfig config_;
+  PpoConfig no_norm_config_;  // advantages are normalised once per minibatch, before the split
+  int threads_ = 1;
   std::vector<torch::Tensor> params_;
   std::unique_ptr<torch::optim::Adam> optimizer_;
   GradientHook hook_;

@@ -80,7 +80,7 @@ struct Trainer::Impl {
       : config(c),
         venv((validate_for_training(c), c.env), c.train.num_envs, c.train.seed, c.train.threads),
         model((torch::manual_seed(c.train.seed), ActorCritic(c.policy, venv.row_size()))),
-        ppo(model, c.ppo),
+        ppo(model, c.ppo, c.train.threads),
         rng(mix_seed(c.train.seed, kActionNoiseStream)) {
     configure_torch_threads(1);
     const int n = venv.num_envs();
@@ -266,8 +266,8 @@ void Trainer::load_checkpoint(const std::string& path) {
     ar.read("config", config);
     if (config.toStringRef() != config_fingerprint(m.config)) {
       throw std::runtime_error(
-          "it was written with another configuration (only train.total_steps, "
-          "train.checkpoint_every and train.threads may change on resume); saved:\n" +
+          "it was written with another configuration (only train.total_steps and "
+          "train.checkpoint_every may change on resume; keep --threads too); saved:\n" +
           config.toStringRef());
     }
     torch::serialize::InputArchive model_ar, optim_ar;

@@ -75,6 +75,7 @@ TEST(Trainer, TinyTaskIsLearned) {
   ExperimentConfig c = tiny_config();
   c.ppo.n_epochs = 10;
   c.ppo.learning_rate = 1e-3;
+  if (const char* e = std::getenv("TINY_EGO")) c.env.observation.ego_frame = *e == '1';
   if (const char* e = std::getenv("TINY_SEED")) c.train.seed = std::atoi(e);
   if (const char* e = std::getenv("TINY_EPOCHS")) c.ppo.n_epochs = std::atoi(e);
   if (const char* e = std::getenv("TINY_LR")) c.ppo.learning_rate = std::atof(e);
@@ -164,6 +165,31 @@ TEST(Trainer, ResumeAfterKillReachesTheSameParameters) {
   const std::vector<float> live = ta.act_deterministic(obs, mask, 1);
   EXPECT_NEAR(act[0], std::clamp(live[0], -1.0f, 1.0f), 1e-5);
   EXPECT_NEAR(act[1], std::clamp(live[1], -1.0f, 1.0f), 1e-5);
+}
+
+TEST(Trainer, TwoUpdateThreadsAreDeterministicAndResumeExactly) {
+  ExperimentConfig c = tiny_config();
+  c.train.threads = 2;
+  Trainer a(c), b(c);
+  a.iterate();
+  b.iterate();
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());
+  const std::string path = fresh_dir("threads2") + ".pt";
+  a.save_checkpoint(path);
+  Trainer r(c);
+  r.load_checkpoint(path);
+  a.iterate();
+  r.iterate();
+  EXPECT_EQ(a.flat_parameters(), r.flat_parameters());
+  // A single-threaded update of the same data differs only in rounding.
+  ExperimentConfig c1 = tiny_config();
+  Trainer one(c1);
+  one.iterate();
+  const std::vector<float> p1 = one.flat_parameters(), p2 = b.flat_parameters();
+  ASSERT_EQ(p1.size(), p2.size());
+  double worst = 0;
+  for (size_t i = 0; i < p1.size(); ++i) worst = std::max(worst, double(std::abs(p1[i] - p2[i])));
+  EXPECT_LT(worst, 1e-4);
 }
 
 TEST(Trainer, RefusesADirectoryHoldingAnotherRun) {
