@@ -6,8 +6,9 @@
 //   (5)(k+1)  human temporal d, dp.x, dp.y, dv.x, dv.y for t, t-1, ..., t-k   (dp = p_0 - p_i,
 //                                                                             dv = v_0 - v_i)
 // Rows are sorted by centre distance, farthest first and closest last. With fewer humans than
-// max_humans the padding rows come first (all zero, mask 0), so the real rows always end at the
-// last row and an LSTM reading the rows in order finishes on the closest human.
+// max_humans the padding rows come first (mask 0; the robot part o_0 filled in, the human part
+// zero), so the real rows always end at the last row, an LSTM reading the rows in order finishes
+// on the closest human, and o_0 can be read from the last row even when there are no humans.
 #pragma once
 
 #include <cstdint>

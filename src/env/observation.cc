@@ -75,8 +75,6 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
   const int skipped = num_humans_ - used;  // the farthest humans beyond max_humans
   const int pad = max_rows - used;
 
-  std::memset(obs, 0, sizeof(float) * static_cast<size_t>(pad) * row);
-  std::fill(mask, mask + pad, 0.0f);
   const Vec2 dp_goal = robot.goal - world.pos[0];
   float robot_part[kRobotFeatures];
   robot_part[0] = static_cast<float>(norm(dp_goal));
@@ -85,6 +83,14 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
   robot_part[4] = static_cast<float>(robot.v_pref);
   robot_part[5] = static_cast<float>(robot.radius);
 
+  // Padding rows carry the robot part (so o_0 is in every row, even with no humans) and zeros
+  // for the human part; their mask is 0.
+  for (int r = 0; r < pad; ++r) {
+    float* out = obs + static_cast<size_t>(r) * row;
+    std::memcpy(out, robot_part, sizeof(robot_part));
+    std::memset(out + kRobotFeatures, 0, sizeof(float) * (row - kRobotFeatures));
+    mask[r] = 0.0f;
+  }
   for (int r = 0; r < used; ++r) {
     const int h = order_[skipped + r];
     float* out = obs + static_cast<size_t>(pad + r) * row;

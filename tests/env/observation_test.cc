@@ -67,8 +67,11 @@ TEST(Observation, PaddingRowsComeFirstAndAreMasked) {
   const int row = cfg.row_size();
   for (int r = 0; r < 3; ++r) {
     EXPECT_EQ(mask[r], 0.0f);
-    for (int k = 0; k < row; ++k) EXPECT_EQ(obs[r * row + k], 0.0f);
+    // The robot part is there (o_0 in every row); the human part is zero.
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(obs[r * row + k], obs[4 * row + k]) << "index " << k;
+    for (int k = 6; k < row; ++k) EXPECT_EQ(obs[r * row + k], 0.0f);
   }
+  EXPECT_FLOAT_EQ(obs[0], 5.0f);  // d_g
   EXPECT_EQ(mask[3], 1.0f);
   EXPECT_EQ(mask[4], 1.0f);
   EXPECT_FLOAT_EQ(obs[4 * row + 8], 1.0f);  // the last row is the closest human (d = 1)
