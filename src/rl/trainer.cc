@@ -66,6 +66,26 @@ PolicyLayout layout_of(const ExperimentConfig& c) {
   return l;
 }
 
+// The lines that differ between two config texts: " saved `a`, now `b`; ...".
+std::string config_difference(const std::string& saved, const std::string& now) {
+  std::istringstream a(saved), b(now);
+  std::string la, lb, out;
+  int shown = 0;
+  while (shown < 5) {
+    const bool ha = static_cast<bool>(std::getline(a, la));
+    const bool hb = static_cast<bool>(std::getline(b, lb));
+    if (!ha && !hb) break;
+    if (!ha) la.clear();
+    if (!hb) lb.clear();
+    if (la != lb) {
+      out += " saved `" + la + "`, now `" + lb + "`;";
+      ++shown;
+    }
+  }
+  if (!out.empty()) out.pop_back();
+  return out;
+}
+
 bool all_ones(const float* m, size_t n) {
   for (size_t i = 0; i < n; ++i) {
     if (m[i] < 0.5f) return false;
@@ -267,8 +287,8 @@ void Trainer::load_checkpoint(const std::string& path) {
     if (config.toStringRef() != config_fingerprint(m.config)) {
       throw std::runtime_error(
           "it was written with another configuration (only train.total_steps and "
-          "train.checkpoint_every may change on resume; keep --threads too); saved:\n" +
-          config.toStringRef());
+          "train.checkpoint_every may change on resume; keep --threads too):" +
+          config_difference(config.toStringRef(), config_fingerprint(m.config)));
     }
     torch::serialize::InputArchive model_ar, optim_ar;
     ar.read("model", model_ar);
