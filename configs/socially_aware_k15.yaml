@@ -28,7 +28,7 @@ policy:                   # LSTM over the human rows, then separate actor and cr
   policy_layers: [256, 256]
   value_layers: [256, 256]
   activation: relu
-  log_std_init: 0.0
+  log_std_init: -1.0       # not Table I (SB3 default 0): with 0 no baseline learns here, docs/results.md
 
 ppo:
   learning_rate: 3.0e-4   # Adam

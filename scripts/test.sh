@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds, runs every test (CTest), then builds the core
-# with AddressSanitizer + UndefinedBehaviorSanitizer and runs the core tests again.
+# without libtorch and Python, with AddressSanitizer + UndefinedBehaviorSanitizer, and runs those
+# tests again (SINAV_SKIP_SANITIZE=1 skips that part).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
@@ -10,6 +11,6 @@ PYTHONPATH=build/python /usr/bin/python3 -m pytest -q -rs python/tests
 if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINAV_SANITIZE=ON \
     -DSINAV_WITH_TORCH=OFF -DSINAV_WITH_PYTHON=OFF >/dev/null
-  cmake --build build-asan -j"$(nproc)" --target sinav_core_tests sinav
+  cmake --build build-asan -j"$(nproc)"
   (cd build-asan && ctest --output-on-failure -j"$(nproc)")
 fi

@@ -15,7 +15,7 @@ struct PolicyConfig {
   std::vector<int> policy_layers{256, 256}; // actor MLP
   std::vector<int> value_layers{256, 256};  // critic MLP
   std::string activation = "relu";          // relu | tanh
-  double log_std_init = 0.0;                // initial log standard deviation of the Gaussian
+  double log_std_init = -1.0;  // initial log std of the Gaussian (SB3: 0; see docs/ppo.md)
 };
 
 struct PpoConfig {

@@ -190,7 +190,7 @@ TEST(ConfigDefaults, EmptyFileIsTableI) {
   EXPECT_EQ(c.policy.policy_layers, (std::vector<int>{256, 256}));
   EXPECT_EQ(c.policy.value_layers, (std::vector<int>{256, 256}));
   EXPECT_EQ(c.policy.activation, "relu");
-  EXPECT_DOUBLE_EQ(c.policy.log_std_init, 0.0);
+  EXPECT_DOUBLE_EQ(c.policy.log_std_init, -1.0);  // our deviation from SB3's 0 (docs/results.md)
   EXPECT_DOUBLE_EQ(c.ppo.learning_rate, 3e-4);
   EXPECT_EQ(c.ppo.n_steps, 2048);
   EXPECT_EQ(c.ppo.batch_size, 64);
