@@ -33,6 +33,9 @@ struct RewardWeights {
   double proxemic = 1.1;        // R_prox
   double r_si = 3.0;            // m, social integration radius (centre distance)
   double robot_r_prox = 0.2;    // m, the socially aware robot's fixed personal space r_0prox
+  // R_vpref: socially integrated only, the weight of a preferred-speed term -R_vpref | |v_0| - v_pref |
+  // added to R_nav (the paper's other placement of the velocity reward). 0 = the paper's method.
+  double nav_velocity = 0.0;
   SocialWeighting weighting = SocialWeighting::kUniform;
 
   void validate() const;

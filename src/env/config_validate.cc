@@ -97,6 +97,7 @@ void RewardWeights::validate() const {
   check("reward.R_prox", proxemic, cr::kRewardWeight);
   check("reward.r_si", r_si, cr::kRSi);
   check("reward.r_0prox", robot_r_prox, cr::kRobotRProx);
+  check("reward.R_vpref", nav_velocity, cr::kRewardWeight);
   if (weighting != SocialWeighting::kUniform && weighting != SocialWeighting::kInverseDistance) {
     fail("reward.weighting", "is not a known weighting (allowed: uniform, inverse_distance)");
   }

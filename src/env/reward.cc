@@ -75,11 +75,13 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
       break;
     }
   }
+  const double speed_gap = std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
   if (model == RewardModel::kSociallyIntegrated) {
     t.social = socially_adaptive_reward(w, scene, world, &t.humans_in_range);
+    t.velocity = -w.nav_velocity * speed_gap;  // 0 unless the R_vpref variant is chosen
   } else {
     // The baselines: one preferred speed for the robot...
-    t.velocity = -w.velocity * std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
+    t.velocity = -w.velocity * speed_gap;
     if (model == RewardModel::kSociallyAware) {
       // ...and one fixed personal space around it, the same for every human.
       int m = 0, intrusions = 0;

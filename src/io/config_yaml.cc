@@ -278,6 +278,7 @@ void read_reward(StrictMap& m, RewardModel* model, RewardWeights* w) {
   w->proxemic = real(m, "R_prox", w->proxemic, cr::kRewardWeight);
   w->r_si = real(m, "r_si", w->r_si, cr::kRSi);
   w->robot_r_prox = real(m, "r_0prox", w->robot_r_prox, cr::kRobotRProx);
+  w->nav_velocity = real(m, "R_vpref", w->nav_velocity, cr::kRewardWeight);
   m.finish();
 }
 
@@ -502,6 +503,7 @@ std::string experiment_config_to_yaml(const ExperimentConfig& cfg) {
   o << "  R_prox: " << num(w.proxemic) << "\n";
   o << "  r_si: " << num(w.r_si) << "  # m\n";
   o << "  r_0prox: " << num(w.robot_r_prox) << "  # m\n";
+  o << "  R_vpref: " << num(w.nav_velocity) << "  # socially_integrated only; 0: the paper's\n";
   o << "env:\n";
   o << "  invalid_action: " << invalid_action_name(env.invalid_action) << "\n";
   const PolicyConfig& p = cfg.policy;

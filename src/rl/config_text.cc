@@ -78,7 +78,8 @@ std::string local_yaml(const ExperimentConfig& c) {
   s << "  reward: {goal: " << w.goal << ", collision: " << w.collision << ", timeout: " << w.timeout
     << ", progress_gain: " << w.progress_gain << ", progress_loss: " << w.progress_loss
     << ", velocity: " << w.velocity << ", proxemic: " << w.proxemic << ", r_si: " << w.r_si
-    << ", robot_r_prox: " << w.robot_r_prox << ", weighting: "
+    << ", robot_r_prox: " << w.robot_r_prox << ", nav_velocity: " << w.nav_velocity
+    << ", weighting: "
     << (w.weighting == SocialWeighting::kUniform ? "uniform" : "inverse_distance") << "}\n";
   const PolicyConfig& p = c.policy;
   s << "policy:\n  lstm_hidden: " << p.lstm_hidden << "\n  policy_layers: " << list(p.policy_layers)

@@ -144,6 +144,19 @@ TEST(CollisionAvoidanceReward, OnlyNavigationAndSpeed) {
   EXPECT_NEAR(t.total, 0.1 * 0.1 - 0.052 * 0.75, 1e-12);
 }
 
+TEST(SociallyIntegratedReward, OptionalPreferredSpeedTerm) {
+  HandWorld hw = hand_world({0.25, 0.0}, {{{5.0, 0.0}, {0.0, 0.0}}}, {0.0});
+  RewardWeights w;
+  const auto velocity = [&] {
+    return compute_reward(RewardModel::kSociallyIntegrated, w, hw.scene, hw.world, kNoEvents,
+                          EpisodeEnd::kRunning, 5.0, 5.0)
+        .velocity;
+  };
+  EXPECT_EQ(velocity(), 0.0);  // the paper's SI: no preferred speed
+  w.nav_velocity = 0.04;
+  EXPECT_NEAR(velocity(), -0.04 * 0.75, 1e-12);
+}
+
 TEST(RewardModelNames, ParseAndReject) {
   for (const std::string& n : reward_model_names()) {
     EXPECT_EQ(reward_model_name(parse_reward_model(n)), n);

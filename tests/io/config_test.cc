@@ -110,6 +110,7 @@ std::vector<std::string> differences(const ExperimentConfig& a, const Experiment
   cmp("reward.R_prox", wa.proxemic, wb.proxemic);
   cmp("reward.r_si", wa.r_si, wb.r_si);
   cmp("reward.r_0prox", wa.robot_r_prox, wb.robot_r_prox);
+  cmp("reward.R_vpref", wa.nav_velocity, wb.nav_velocity);
   cmp("env.invalid_action", a.env.invalid_action, b.env.invalid_action);
   cmp("policy.lstm_hidden", a.policy.lstm_hidden, b.policy.lstm_hidden);
   cmp("policy.policy_layers", a.policy.policy_layers, b.policy.policy_layers);
@@ -268,7 +269,7 @@ TEST(ConfigErrors, UnknownKeyNamesLineAndAllowedKeys) {
   const std::string e = parse_error("reward:\n  R_g: 4\n  R_goal: 5\n");
   EXPECT_NE(e.find("cfg.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'reward.R_goal'"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_time, R_v, model, r_0prox, r_si, "
+  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_time, R_v, R_vpref, model, r_0prox, r_si, "
                    "weighting"),
             std::string::npos)
       << e;
