@@ -15,10 +15,7 @@
 #ifdef SINAV_WITH_TORCH
 #include "rl/trainer.h"
 #endif
-#if __has_include("sinav/io/config_yaml.h")
 #include "sinav/io/config_yaml.h"
-#define SINAV_HAVE_CONFIG_YAML 1
-#endif
 
 namespace sinav::cli {
 namespace {
@@ -44,19 +41,9 @@ extern "C" void on_sigint(int) {
 ExperimentConfig load_config(const TrainArgs& a) {
   ExperimentConfig c;
   if (a.config == "default" || a.config == "paper") {
-    if (!a.set.empty()) {
-#ifdef SINAV_HAVE_CONFIG_YAML
-      c = load_experiment_config("", a.set);
-#else
-      throw UsageError("--set needs the YAML config support (io/config_yaml.h)");
-#endif
-    }
+    if (!a.set.empty()) c = load_experiment_config("", a.set);
   } else {
-#ifdef SINAV_HAVE_CONFIG_YAML
     c = load_experiment_config(a.config, a.set);  // errors name the file and the key
-#else
-    throw UsageError("this build reads no config files yet; use CONFIG = default (Table I)");
-#endif
   }
   if (a.steps >= 0) c.train.total_steps = a.steps;
   if (a.seed >= 0) c.train.seed = static_cast<uint64_t>(a.seed);

@@ -4,10 +4,7 @@
 #include <sstream>
 #include <variant>
 
-#if __has_include("sinav/io/config_yaml.h")
 #include "sinav/io/config_yaml.h"
-#define SINAV_HAVE_CONFIG_YAML 1
-#endif
 
 namespace sinav::rl {
 namespace {
@@ -102,11 +99,7 @@ std::string local_yaml(const ExperimentConfig& c) {
 }  // namespace
 
 std::string config_to_yaml(const ExperimentConfig& config) {
-#ifdef SINAV_HAVE_CONFIG_YAML
   return experiment_config_to_yaml(config);
-#else
-  return local_yaml(config);
-#endif
 }
 
 std::string config_fingerprint(const ExperimentConfig& config) {
