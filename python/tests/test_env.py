@@ -34,7 +34,10 @@ def test_padding_and_max_humans():
     obs, _ = env.reset(seed=0)
     assert obs["obs"].shape == (5, 13)
     np.testing.assert_array_equal(obs["mask"], [0, 0, 1, 1, 1])
-    np.testing.assert_array_equal(obs["obs"][:2], 0)
+    # Padding rows carry the robot part o_0 (indices 0-5, as in every row); the rest is zero.
+    np.testing.assert_array_equal(obs["obs"][:2, :6], np.broadcast_to(obs["obs"][4, :6], (2, 6)))
+    np.testing.assert_array_equal(obs["obs"][:2, 6:], 0)
+    assert obs["obs"][0, 0] > 0  # d_g
 
 
 def test_info_mirrors_step_info():
