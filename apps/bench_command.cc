@@ -106,6 +106,7 @@ void add_bench(CLI::App& app) {
   train->add_flag("--json", a->json, "print JSON");
   register_command(train, [a] { return run_bench_train(*a); });
 
+  add_bench_core(bench);
   register_command(bench, [bench] { return run_selected(*bench); });
 }
 

@@ -21,6 +21,7 @@ int run_selected(const CLI::App& app);
 void add_simulate(CLI::App& app);
 void add_train(CLI::App& app);
 void add_bench(CLI::App& app);
+void add_bench_core(CLI::App* bench);  // bench sim, bench env
 void add_config(CLI::App& app);
 void add_eval(CLI::App& app);
 void add_render(CLI::App& app);
