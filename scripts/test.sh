@@ -12,5 +12,7 @@ if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
   cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINAV_SANITIZE=ON \
     -DSINAV_WITH_TORCH=OFF -DSINAV_WITH_PYTHON=OFF >/dev/null
   cmake --build build-asan -j"$(nproc)"
-  (cd build-asan && ctest --output-on-failure -j"$(nproc)")
+  # fontconfig's process-lifetime cache (under cairo's text) is not a leak of ours.
+  (cd build-asan && LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \
+    ctest --output-on-failure -j"$(nproc)")
 fi
