@@ -198,6 +198,6 @@ def test_model_parity(model_path):
         assert cli_summary[key] == ours[key], key
     for key in ("distance_ratio_robot", "distance_ratio_human", "time_ratio_robot",
                 "time_ratio_human", "human_return"):
-        assert cli_summary[key]["n"] == ours[key]["count"], key
+        assert cli_summary[key]["count"] == ours[key]["count"], key
         assert cli_summary[key]["mean"] == pytest.approx(ours[key]["mean"], rel=1e-12, abs=1e-12)
         assert cli_summary[key]["std"] == pytest.approx(ours[key]["std"], rel=1e-9, abs=1e-12)

@@ -9,7 +9,7 @@
 namespace sinav {
 namespace {
 
-nlohmann::json to_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}, {"n", m.count}}; }
+nlohmann::json to_json(const MeanStd& m) { return {{"mean", m.mean}, {"std", m.std}, {"count", m.count}}; }
 
 nlohmann::json to_json(const ScenarioMetrics& m) {
   return {{"scenario", m.scenario},
