@@ -47,3 +47,6 @@ train:
   total_steps: 2000000    # the paper converges after about 1.8 M steps
   num_envs: 16
   seed: 0                 # the paper trains 15 seeds: --set train.seed=N
+  reward_warmup_steps: 500000  # not Table I: the first 0.5 M steps fade R_prox in (and the
+                               # baselines' speed term out); without it SI never learns here,
+                               # docs/results.md. The paper's reward from 0.5 M steps on.

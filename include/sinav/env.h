@@ -84,6 +84,10 @@ class Env {
   const Scene& scene() const { return scene_; }
   const World& world() const { return world_; }
   const EnvConfig& config() const { return config_; }
+  // The weights of the robot's reward, config().reward unless a training run overrides them (its
+  // reward warm-up). The metrics, human_return included, always use config().reward.
+  void set_training_reward(const RewardWeights& weights);
+  const RewardWeights& training_reward() const { return training_reward_; }
   bool done() const { return info_.end != EpisodeEnd::kRunning; }
 
   // The whole episode state (scene, world, history, info), for checkpoints. load_state throws
@@ -95,6 +99,8 @@ class Env {
   void begin_episode(float* obs, float* mask);
 
   EnvConfig config_;
+  RewardWeights training_reward_;
+  bool training_reward_overridden_ = false;
   Scene scene_;
   World world_;
   SimWorkspace ws_;

@@ -38,6 +38,9 @@ struct TrainConfig {
   int threads = 2;                  // env stepping threads
   uint64_t seed = 0;
   int64_t checkpoint_every = 100'000;  // env steps between checkpoints
+  // Env steps over which the training reward moves from the collision-avoidance shaping to the
+  // configured reward (reward_warmup_weights); 0: the configured reward from the first step.
+  int64_t reward_warmup_steps = 0;
 };
 
 struct ExperimentConfig {

@@ -55,6 +55,12 @@ const std::vector<std::string>& reward_model_names();  // socially_integrated, s
 RewardModel parse_reward_model(const std::string& name);  // throws listing the valid names
 const char* reward_model_name(RewardModel model);
 
+// The weights a training run uses `progress` (0 to 1) of the way through its reward warm-up
+// (train.reward_warmup_steps): the personal-space penalty R_prox fades in from 0 and, for the
+// socially integrated model, the baselines' preferred-speed term fades out from R_v to the
+// configured R_vpref. progress >= 1 gives `w` itself.
+RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress);
+
 // The socially integrated R_SA with the humans' true radii (also the human_return metric).
 double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
                                 int* humans_in_range = nullptr);

@@ -40,6 +40,8 @@ class VecEnv {
   // The info of the step just taken (for a finished env: of its final step).
   const StepInfo& info(int env) const { return infos_[env]; }
   const Env& env(int i) const { return envs_[i]; }
+  // Every env's robot reward weights (Env::set_training_reward).
+  void set_training_reward(const RewardWeights& weights);
 
   // Every env's state, the seeds' episode counters and the buffers, as one binary blob, so a
   // training run resumes exactly where it stopped. load_state throws std::runtime_error on a

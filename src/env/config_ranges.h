@@ -70,5 +70,6 @@ constexpr Int kTotalSteps{1, int64_t{1} << 50};
 constexpr Int kNumEnvs{1, 4096};
 constexpr Int kThreads{1, 1024};
 constexpr Int kCheckpointEvery{1, int64_t{1} << 50};
+constexpr Int kRewardWarmupSteps{0, int64_t{1} << 50};
 
 }  // namespace sinav::config_ranges

@@ -146,6 +146,7 @@ void ExperimentConfig::validate() const {
   check("train.num_envs", int64_t{train.num_envs}, cr::kNumEnvs);
   check("train.threads", int64_t{train.threads}, cr::kThreads);
   check("train.checkpoint_every", train.checkpoint_every, cr::kCheckpointEvery);
+  check("train.reward_warmup_steps", train.reward_warmup_steps, cr::kRewardWarmupSteps);
 
   // Across fields: a rollout is n_steps / num_envs steps of every env.
   if (ppo.n_steps % train.num_envs != 0) {

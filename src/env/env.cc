@@ -8,9 +8,16 @@
 
 namespace sinav {
 
-Env::Env(EnvConfig config) : config_(std::move(config)), observation_(config_.observation) {
+Env::Env(EnvConfig config)
+    : config_(std::move(config)), training_reward_(config_.reward), observation_(config_.observation) {
   config_.validate();
   ws_.per_thread.resize(1);
+}
+
+void Env::set_training_reward(const RewardWeights& weights) {
+  weights.validate();
+  training_reward_ = weights;
+  training_reward_overridden_ = true;
 }
 
 void Env::reset(uint64_t seed, float* obs, float* mask) {
@@ -59,13 +66,14 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
   info_.invalid_action_components = invalid;
   const double prev_goal_dist = goal_dist_;
   goal_dist_ = norm(scene_.agents[0].goal - world_.pos[0]);
-  info_.reward = compute_reward(config_.reward_model, config_.reward, scene_, world_,
+  info_.reward = compute_reward(config_.reward_model, training_reward_, scene_, world_,
                                 info_.events, info_.end, prev_goal_dist, goal_dist_);
 
   EpisodeSummary& ep = info_.episode;
   ep.steps += 1;
   ep.ep_return += info_.reward.total;
-  ep.human_return += config_.reward_model == RewardModel::kSociallyIntegrated
+  ep.human_return += config_.reward_model == RewardModel::kSociallyIntegrated &&
+                             !training_reward_overridden_
                          ? info_.reward.social
                          : socially_adaptive_reward(config_.reward, scene_, world_);
   ep.proxemic_violations += static_cast<int>(info_.events.robot_violations.size());

@@ -29,6 +29,16 @@ const char* reward_model_name(RewardModel model) {
   return "?";
 }
 
+RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress) {
+  const double t = std::clamp(progress, 0.0, 1.0);
+  RewardWeights out = w;
+  out.proxemic = t * w.proxemic;
+  if (model == RewardModel::kSociallyIntegrated) {
+    out.nav_velocity = (1.0 - t) * w.velocity + t * w.nav_velocity;
+  }
+  return out;
+}
+
 double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
                                 int* humans_in_range) {
   const int n = world.num_agents();

@@ -37,6 +37,10 @@ void VecEnv::reset_env(int i) {
                  &mask_[static_cast<size_t>(i) * max_humans()]);
 }
 
+void VecEnv::set_training_reward(const RewardWeights& weights) {
+  for (Env& e : envs_) e.set_training_reward(weights);
+}
+
 void VecEnv::reset() {
   pool_->parallel_for(num_envs(), [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {

@@ -318,6 +318,8 @@ void read_train(StrictMap& m, TrainConfig* t) {
   t->threads = integer32(m, "threads", t->threads, cr::kThreads);
   t->seed = unsigned64(m, "seed", t->seed);
   t->checkpoint_every = integer(m, "checkpoint_every", t->checkpoint_every, cr::kCheckpointEvery);
+  t->reward_warmup_steps =
+      integer(m, "reward_warmup_steps", t->reward_warmup_steps, cr::kRewardWarmupSteps);
   m.finish();
 }
 
@@ -533,6 +535,7 @@ std::string experiment_config_to_yaml(const ExperimentConfig& cfg) {
   o << "  threads: " << t.threads << "\n";
   o << "  seed: " << t.seed << "\n";
   o << "  checkpoint_every: " << t.checkpoint_every << "  # env steps\n";
+  o << "  reward_warmup_steps: " << t.reward_warmup_steps << "  # env steps; 0: none\n";
   return o.str();
 }
 

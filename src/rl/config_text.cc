@@ -92,7 +92,8 @@ std::string local_yaml(const ExperimentConfig& c) {
   const TrainConfig& t = c.train;
   s << "train:\n  total_steps: " << t.total_steps << "\n  num_envs: " << t.num_envs
     << "\n  threads: " << t.threads << "\n  seed: " << t.seed
-    << "\n  checkpoint_every: " << t.checkpoint_every << "\n";
+    << "\n  checkpoint_every: " << t.checkpoint_every
+    << "\n  reward_warmup_steps: " << t.reward_warmup_steps << "\n";
   return s.str();
 }
 

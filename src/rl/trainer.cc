@@ -137,6 +137,11 @@ struct Trainer::Impl {
 
 void Trainer::Impl::collect_rollout() {
   const auto t0 = Clock::now();
+  const int64_t warmup = config.train.reward_warmup_steps;
+  if (warmup > 0) {  // a function of the step count alone, so a resumed run rebuilds it exactly
+    venv.set_training_reward(reward_warmup_weights(
+        config.env.reward, config.env.reward_model, static_cast<double>(steps) / warmup));
+  }
   const int n = venv.num_envs();
   const size_t obs_n = static_cast<size_t>(n) * venv.obs_size();
   const size_t mask_n = static_cast<size_t>(n) * venv.max_humans();

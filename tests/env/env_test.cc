@@ -91,6 +91,40 @@ TEST(Env, RobotAloneDrivingStraightSucceedsWithTheGoalReward) {
   EXPECT_NEAR(env.info().episode.ep_return, 13 * 0.02 + 4.0, 1e-9);
 }
 
+TEST(Env, TrainingRewardChangesTheRobotRewardButNotTheMetrics) {
+  // Two envs on the same episode, one with the personal-space penalty switched off for the robot
+  // (the reward warm-up's start): same world, same human_return, different robot reward whenever
+  // the robot is inside a personal space.
+  Env paper(circle_config()), warm(circle_config());
+  RewardWeights no_prox = paper.config().reward;
+  no_prox.proxemic = 0.0;
+  warm.set_training_reward(no_prox);
+  std::vector<float> oa(paper.obs_size()), ob(warm.obs_size()), ma(7), mb(7);
+  paper.reset(3, oa.data(), ma.data());
+  warm.reset(3, ob.data(), mb.data());
+  Rng rng(5);
+  int steps_with_violation = 0;
+  while (!paper.done()) {
+    float act[2];
+    random_action(rng, act);
+    const StepResult a = paper.step(act, oa.data(), ma.data());
+    const StepResult b = warm.step(act, ob.data(), mb.data());
+    if (!paper.info().events.robot_violations.empty()) {
+      ++steps_with_violation;
+      EXPECT_GT(b.reward, a.reward);
+    } else {
+      EXPECT_EQ(b.reward, a.reward);
+    }
+  }
+  EXPECT_EQ(hash_world(paper.world()), hash_world(warm.world()));
+  EXPECT_GT(steps_with_violation, 0);
+  EXPECT_EQ(paper.info().episode.human_return, warm.info().episode.human_return);
+  EXPECT_EQ(paper.info().episode.proxemic_violations, warm.info().episode.proxemic_violations);
+  RewardWeights bad = no_prox;
+  bad.proxemic = -1.0;
+  EXPECT_THROW(warm.set_training_reward(bad), std::invalid_argument);
+}
+
 TEST(Env, NonFiniteActionIsRejectedOrZeroed) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float bad[2] = {nan, 0.5f};

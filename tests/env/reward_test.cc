@@ -157,6 +157,28 @@ TEST(SociallyIntegratedReward, OptionalPreferredSpeedTerm) {
   EXPECT_NEAR(velocity(), -0.04 * 0.75, 1e-12);
 }
 
+TEST(RewardWarmup, FadesPersonalSpaceInAndPreferredSpeedOut) {
+  RewardWeights w;
+  w.nav_velocity = 0.01;
+  const RewardWeights start = reward_warmup_weights(w, RewardModel::kSociallyIntegrated, 0.0);
+  EXPECT_EQ(start.proxemic, 0.0);
+  EXPECT_EQ(start.nav_velocity, w.velocity);  // the baselines' preferred-speed term
+  EXPECT_EQ(start.velocity, w.velocity);      // the humans' speed matching stays
+  const RewardWeights half = reward_warmup_weights(w, RewardModel::kSociallyIntegrated, 0.5);
+  EXPECT_NEAR(half.proxemic, 0.55, 1e-15);
+  EXPECT_NEAR(half.nav_velocity, 0.5 * 0.052 + 0.5 * 0.01, 1e-15);
+  // At the end (and after it) the configured weights, bit for bit.
+  for (double p : {1.0, 3.0}) {
+    const RewardWeights end = reward_warmup_weights(w, RewardModel::kSociallyIntegrated, p);
+    EXPECT_EQ(end.proxemic, w.proxemic);
+    EXPECT_EQ(end.nav_velocity, w.nav_velocity);
+  }
+  // The socially aware baseline has its own speed term: only R_prox fades in.
+  const RewardWeights sa = reward_warmup_weights(w, RewardModel::kSociallyAware, 0.25);
+  EXPECT_NEAR(sa.proxemic, 0.275, 1e-15);
+  EXPECT_EQ(sa.nav_velocity, w.nav_velocity);
+}
+
 TEST(RewardModelNames, ParseAndReject) {
   for (const std::string& n : reward_model_names()) {
     EXPECT_EQ(reward_model_name(parse_reward_model(n)), n);

@@ -134,6 +134,7 @@ std::vector<std::string> differences(const ExperimentConfig& a, const Experiment
   cmp("train.threads", a.train.threads, b.train.threads);
   cmp("train.seed", a.train.seed, b.train.seed);
   cmp("train.checkpoint_every", a.train.checkpoint_every, b.train.checkpoint_every);
+  cmp("train.reward_warmup_steps", a.train.reward_warmup_steps, b.train.reward_warmup_steps);
   return d;
 }
 
@@ -165,7 +166,7 @@ ppo: {learning_rate: 1.0e-3, n_steps: 1024, batch_size: 128, n_epochs: 4, gamma:
       gae_lambda: 0.9, clip_range: 0.1, vf_coef: 0.7, ent_coef: 0.01, max_grad_norm: 1.0,
       normalize_advantage: false}
 train: {total_steps: 500000, num_envs: 8, threads: 4, seed: 18446744073709551615,
-        checkpoint_every: 50000}
+        checkpoint_every: 50000, reward_warmup_steps: 100000}
 )";
 
 // ---------------------------------------------------------------------------------------------
@@ -466,7 +467,7 @@ TEST(ConfigRoundTrip, EveryFieldSurvivesShowAndParse) {
   const ExperimentConfig a = parse_experiment_config(kEverythingChanged, "all.yaml");
   // Every field really differs from its default, so a field the writer forgets fails below.
   const std::vector<std::string> changed = differences(a, ExperimentConfig{});
-  EXPECT_EQ(changed.size(), 59u) << joined(changed);
+  EXPECT_EQ(changed.size(), 60u) << joined(changed);
   const std::string yaml = experiment_config_to_yaml(a);
   const ExperimentConfig b = parse_experiment_config(yaml, "<show>");
   EXPECT_TRUE(differences(a, b).empty()) << joined(differences(a, b)) << "\n" << yaml;

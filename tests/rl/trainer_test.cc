@@ -108,6 +108,25 @@ TEST(Trainer, CheckpointRoundTripContinuesIdentically) {
   EXPECT_EQ(a.flat_parameters(), b.flat_parameters());  // model, optimizer, RNG and envs
 }
 
+TEST(Trainer, RewardWarmupChangesTrainingAndResumesExactly) {
+  ExperimentConfig c = tiny_config();
+  c.train.reward_warmup_steps = 4096;  // the preferred-speed term fades out over 8 updates
+  Trainer plain(tiny_config()), a(c);
+  plain.iterate();
+  a.iterate();
+  EXPECT_NE(plain.flat_parameters(), a.flat_parameters());  // another reward, another update
+  a.iterate();
+  const std::string path = fresh_dir("warmup") + ".pt";
+  a.save_checkpoint(path);
+  Trainer b(c);
+  b.load_checkpoint(path);  // the warm-up weights follow from the step count
+  a.iterate();
+  b.iterate();
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());
+  Trainer other(tiny_config());
+  EXPECT_THROW(other.load_checkpoint(path), std::runtime_error);  // part of the fingerprint
+}
+
 TEST(Trainer, ResumeAfterKillReachesTheSameParameters) {
   const ExperimentConfig c = tiny_config();  // 4 updates, checkpoint every 2
   std::ostringstream quiet;

@@ -9,7 +9,7 @@
 //   policy:      {lstm_hidden, policy_layers, value_layers, activation, log_std_init}
 //   ppo:         {learning_rate, n_steps, batch_size, n_epochs, gamma, gae_lambda, clip_range,
 //                 vf_coef, ent_coef, max_grad_norm, normalize_advantage}
-//   train:       {total_steps, num_envs, threads, seed, checkpoint_every}
+//   train:       {total_steps, num_envs, threads, seed, checkpoint_every, reward_warmup_steps}
 //
 // Overrides "key.path=value" (value in YAML syntax, e.g. "reward.r_si=2.0",
 // "policy.policy_layers=[128, 128]") are applied to the YAML tree before the strict reading, so
