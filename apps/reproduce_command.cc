@@ -55,9 +55,9 @@ const Method kMethods[] = {
 const char* kScenarios[] = {"circle_crossing_ho", "circle_crossing_he", "passing_prox",
                             "passing_noprox"};
 
-// Steps per training run. quick: about 15 minutes for all three methods on a 2-core machine.
+// Steps per training run. quick: about 10-15 minutes for all three methods on a 2-core machine.
 long long budget_steps(const std::string& budget) {
-  if (budget == "quick") return 600'000;
+  if (budget == "quick") return 1'000'000;
   if (budget == "paper") return 2'000'000;
   throw UsageError("--budget must be quick or paper (got '" + budget + "')");
 }
@@ -170,6 +170,14 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
       std::vector<std::string> overrides = {"train.total_steps=" + std::to_string(steps),
                                             "train.seed=" + std::to_string(seed)};
       if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
+      // A shorter (or longer) budget keeps the reward warm-up's share of the run.
+      const ExperimentConfig as_shipped = load_experiment_config(args.configs + "/" + method.config);
+      if (as_shipped.train.reward_warmup_steps > 0 && steps != as_shipped.train.total_steps) {
+        const long long warmup = static_cast<long long>(
+            static_cast<double>(as_shipped.train.reward_warmup_steps) * steps /
+            static_cast<double>(as_shipped.train.total_steps));
+        overrides.push_back("train.reward_warmup_steps=" + std::to_string(warmup));
+      }
       const ExperimentConfig cfg =
           load_experiment_config(args.configs + "/" + method.config, overrides);
       mr.train_seconds.push_back(train_or_reuse(cfg, dir));

@@ -227,7 +227,11 @@ std::string base64(const std::string& data) {
 
 const char* kIntro =
     "Reproduction of Flögel et al., \"Socially Integrated Navigation: A Social Acting Robot with "
-    "Deep Reinforcement Learning\" (IROS 2024) with sinav. Cells read *ours | paper*.";
+    "Deep Reinforcement Learning\" (IROS 2024) with sinav. Cells read *ours | paper*. "
+    "Two deviations from the paper's Table I, both in configs/: every policy starts with "
+    "log-std -1 (SB3's default is 0), and the socially integrated robot's personal-space "
+    "penalty fades in over the first quarter of its training (train.reward_warmup_steps); "
+    "from then on it is trained on the paper's reward. Why: docs/results.md.";
 
 }  // namespace
 

@@ -34,6 +34,9 @@ for f in training_success circle_crossing_ho circle_crossing_he passing_prox pas
   check "figure $f is a PNG" python3 -c "import sys; sys.exit(0 if open('$out/figures/$f.png','rb').read(8)==b'\x89PNG\r\n\x1a\n' else 1)"
 done
 check "html embeds the figures" grep -q "data:image/png;base64" "$out/report.html"
+# The SI config's warm-up (0.5 M of 2 M steps) keeps its share of the 2,048-step budget.
+check "warm-up scaled with the budget" grep -q "reward_warmup_steps: 512 " "$out/train/si_seed0/config.yaml"
+check "baselines have no warm-up" grep -q "reward_warmup_steps: 0 " "$out/train/sa_k0_seed0/config.yaml"
 
 # A second call reuses the trainings.
 timeout 600 "$sinav" reproduce --steps 2048 --envs 4 --episodes 2 --out "$out" \
