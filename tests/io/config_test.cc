@@ -229,6 +229,7 @@ struct Shipped {
   const char* file;
   RewardModel model;
   int history;
+  int64_t reward_warmup_steps;  // not Table I: docs/results.md
 };
 
 class ShippedConfig : public ::testing::TestWithParam<Shipped> {};
@@ -245,19 +246,22 @@ TEST_P(ShippedConfig, LoadsWithThePapersSettings) {
   EXPECT_EQ(c.env.observation.max_humans, 7);
   EXPECT_EQ(c.train.total_steps, 2'000'000);
   EXPECT_EQ(c.train.num_envs, 16);
+  EXPECT_EQ(c.train.reward_warmup_steps, s.reward_warmup_steps);
   // Everything else is Table I, i.e. the defaults.
   ExperimentConfig expected;
   expected.env.reward_model = s.model;
   expected.env.observation.history = s.history;
+  expected.train.reward_warmup_steps = s.reward_warmup_steps;
   EXPECT_TRUE(differences(c, expected).empty()) << joined(differences(c, expected));
 }
 
 INSTANTIATE_TEST_SUITE_P(
     All, ShippedConfig,
-    ::testing::Values(Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15},
-                      Shipped{"socially_aware_k0.yaml", RewardModel::kSociallyAware, 0},
-                      Shipped{"socially_aware_k15.yaml", RewardModel::kSociallyAware, 15},
-                      Shipped{"collision_avoidance.yaml", RewardModel::kCollisionAvoidance, 15}),
+    ::testing::Values(
+        Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15, 500'000},
+        Shipped{"socially_aware_k0.yaml", RewardModel::kSociallyAware, 0, 0},
+        Shipped{"socially_aware_k15.yaml", RewardModel::kSociallyAware, 15, 0},
+        Shipped{"collision_avoidance.yaml", RewardModel::kCollisionAvoidance, 15, 0}),
     [](const auto& info) {
       std::string n = info.param.file;
       return n.substr(0, n.find('.'));
