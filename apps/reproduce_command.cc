@@ -171,7 +171,8 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
                                             "train.seed=" + std::to_string(seed)};
       if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
       // A shorter (or longer) budget keeps the reward warm-up's share of the run.
-      const ExperimentConfig as_shipped = load_experiment_config(args.configs + "/" + method.config);
+      const ExperimentConfig as_shipped =
+          load_experiment_config(args.configs + "/" + method.config);
       if (as_shipped.train.reward_warmup_steps > 0 && steps != as_shipped.train.total_steps) {
         const long long warmup = static_cast<long long>(
             static_cast<double>(as_shipped.train.reward_warmup_steps) * steps /

@@ -87,7 +87,6 @@ class Env {
   // The weights of the robot's reward, config().reward unless a training run overrides them (its
   // reward warm-up). The metrics, human_return included, always use config().reward.
   void set_training_reward(const RewardWeights& weights);
-  const RewardWeights& training_reward() const { return training_reward_; }
   bool done() const { return info_.end != EpisodeEnd::kRunning; }
 
   // The whole episode state (scene, world, history, info), for checkpoints. load_state throws

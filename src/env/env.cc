@@ -9,7 +9,9 @@
 namespace sinav {
 
 Env::Env(EnvConfig config)
-    : config_(std::move(config)), training_reward_(config_.reward), observation_(config_.observation) {
+    : config_(std::move(config)),
+      training_reward_(config_.reward),
+      observation_(config_.observation) {
   config_.validate();
   ws_.per_thread.resize(1);
 }
