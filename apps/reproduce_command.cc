@@ -165,20 +165,17 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
     MethodResults mr;
     mr.key = method.key;
     mr.label = method.label;
+    // A shorter (or longer) budget keeps the reward warm-up's share of the shipped run.
+    const ExperimentConfig as_shipped = load_experiment_config(args.configs + "/" + method.config);
+    const long long warmup = static_cast<long long>(
+        static_cast<double>(as_shipped.train.reward_warmup_steps) * steps /
+        static_cast<double>(as_shipped.train.total_steps));
     for (int seed = 0; seed < args.seeds; ++seed) {
       const std::string dir = args.out + "/train/" + method.key + "_seed" + std::to_string(seed);
       std::vector<std::string> overrides = {"train.total_steps=" + std::to_string(steps),
-                                            "train.seed=" + std::to_string(seed)};
+                                            "train.seed=" + std::to_string(seed),
+                                            "train.reward_warmup_steps=" + std::to_string(warmup)};
       if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
-      // A shorter (or longer) budget keeps the reward warm-up's share of the run.
-      const ExperimentConfig as_shipped =
-          load_experiment_config(args.configs + "/" + method.config);
-      if (as_shipped.train.reward_warmup_steps > 0 && steps != as_shipped.train.total_steps) {
-        const long long warmup = static_cast<long long>(
-            static_cast<double>(as_shipped.train.reward_warmup_steps) * steps /
-            static_cast<double>(as_shipped.train.total_steps));
-        overrides.push_back("train.reward_warmup_steps=" + std::to_string(warmup));
-      }
       const ExperimentConfig cfg =
           load_experiment_config(args.configs + "/" + method.config, overrides);
       mr.train_seconds.push_back(train_or_reuse(cfg, dir));
