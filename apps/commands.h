@@ -26,5 +26,6 @@ void add_config(CLI::App& app);
 void add_eval(CLI::App& app);
 void add_render(CLI::App& app);
 void add_reproduce(CLI::App& app);
+void add_calibrate(CLI::App& app);
 
 }  // namespace sinav::cli

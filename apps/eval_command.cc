@@ -6,6 +6,7 @@
 
 #include "commands.h"
 #include "policy_arg.h"
+#include "scenario_arg.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 
@@ -18,6 +19,7 @@ struct EvalArgs {
   int episodes = 100;
   uint64_t seed = 0;
   int humans = -1;
+  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   bool json = false;
   std::string out;
 };
@@ -38,13 +40,7 @@ int run_eval(const EvalArgs& args) {
   const std::vector<std::string> names = split_commas(args.scenarios);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
-  for (const std::string& n : names) {
-    try {
-      specs.push_back(scenario_by_name(n, args.humans));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(e.what());
-    }
-  }
+  for (const std::string& n : names) specs.push_back(scenario_arg(n, args.humans, args.sets));
   const RobotPolicy policy = load_robot_policy(args.policy);
   if (!args.out.empty()) std::filesystem::create_directories(args.out);
 
@@ -84,6 +80,9 @@ void add_eval(CLI::App& app) {
   sub->add_option("--seed", args->seed, "seed; episode e uses a stream derived from it")
       ->capture_default_str();
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_option("--set", args->sets,
+                  "KEY=VALUE config override for every scenario, e.g. sim.human_robot_space=0 "
+                  "(repeatable; docs/configs.md)");
   sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
   sub->add_option("--out", args->out, "directory for per-episode CSV files");
   register_command(sub, [args] { return run_eval(*args); });

@@ -4,6 +4,7 @@
 
 #include "commands.h"
 #include "policy_arg.h"
+#include "scenario_arg.h"
 #include "sinav/evaluate.h"
 #include "sinav/rng.h"
 #include "sinav/viz/figure.h"
@@ -18,6 +19,7 @@ struct RenderArgs {
   uint64_t seed = 0;
   int episode = 0;
   int humans = -1;
+  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   std::string out;
 };
 
@@ -31,12 +33,7 @@ int run_render(const RenderArgs& args) {
     throw UsageError("--out must end in .png, .svg, .pdf or .html (got '" + args.out + "')");
   }
   if (args.episode < 0) throw UsageError("--episode must be >= 0");
-  ScenarioSpec spec;
-  try {
-    spec = scenario_by_name(args.scenario, args.humans);
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
-  }
+  const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
   const RobotPolicy policy = load_robot_policy(args.policy);
   const EnvConfig cfg = eval_env_config(spec, policy);
   check_policy_fits(args.policy, cfg);
@@ -69,6 +66,8 @@ void add_render(CLI::App& app) {
   sub->add_option("--episode", args->episode, "which episode of that seed's sequence")
       ->capture_default_str();
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_option("--set", args->sets,
+                  "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   sub->add_option("--out", args->out, "FILE.png, .svg, .pdf or .html")->required();
   register_command(sub, [args] { return run_render(*args); });
 }

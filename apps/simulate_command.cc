@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "scenario_arg.h"
 #include "sinav/episode.h"
 #include "sinav/io/trajectory_csv.h"
 #include "sinav/rng.h"
@@ -19,6 +20,7 @@ struct SimulateArgs {
   int episodes = 10;
   uint64_t seed = 0;
   int humans = -1;
+  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   bool json = false;
   std::string trajectories;
 };
@@ -26,25 +28,13 @@ struct SimulateArgs {
 int run_simulate(const SimulateArgs& args) {
   if (args.episodes <= 0) throw UsageError("--episodes must be positive");
   if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
-  ScenarioSpec spec;
   BaselinePolicy policy;
   try {
     policy = parse_baseline_policy(args.robot);
-    // A scene file's problems are runtime errors (exit 1); an unknown name is a usage error.
-    const bool is_file = args.scenario.find(".yaml") != std::string::npos ||
-                         args.scenario.find(".yml") != std::string::npos;
-    if (is_file) {
-      try {
-        spec = scenario_by_name(args.scenario, args.humans);
-      } catch (const std::invalid_argument& e) {
-        throw std::runtime_error(e.what());
-      }
-    } else {
-      spec = scenario_by_name(args.scenario, args.humans);
-    }
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
+  const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
 
   std::unique_ptr<TrajectoryWriter> traj;
   if (!args.trajectories.empty()) traj = std::make_unique<TrajectoryWriter>(args.trajectories);
@@ -113,6 +103,8 @@ void add_simulate(CLI::App& app) {
   sub->add_option("--seed", args->seed, "seed (episode e uses a stream derived from it)")
       ->capture_default_str();
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
+  sub->add_option("--set", args->sets,
+                  "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   sub->add_flag("--json", args->json, "print one JSON object");
   sub->add_option("--trajectories", args->trajectories,
                   "write step,episode,agent,x,y,vx,vy,r_prox to this CSV");

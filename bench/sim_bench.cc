@@ -53,7 +53,7 @@ Scene crowd(int humans, uint64_t seed) {
 World start_world(const Scene& s) {
   World w = initial_world(s);
   for (int i = 1; i < s.num_agents(); ++i) {
-    w.vel[i] = preferred_velocity(s.agents[i], w.pos[i], false, s.config.dt);
+    w.vel[i] = preferred_velocity(s, w, i);
   }
   return w;
 }

@@ -51,8 +51,14 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
 
 EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const EvalOptions& options);
 
+// The crowd alone (calibration, docs/calibration.md): the scene of `seed` with its robot moved
+// kAbsentRobotDistance away on both axes, outside every neighbour radius, and the humans walked
+// to their goals. Fills the human ratios and human-human counts; the robot's fields stay empty.
+constexpr double kAbsentRobotDistance = 1.0e4;  // m
+EpisodeMetrics run_humans_only_episode(const EnvConfig& config, uint64_t seed);
+
 // Time limit for the humans' walk after the robot's success: the largest of the robot's limit and
-// every human's 2 |goal - start| / v_pref + 10 s.
+// every human's agent_time_limit.
 double human_time_limit(const Scene& scene);
 
 }  // namespace sinav

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,8 @@ namespace sinav {
 double distance_ratio(double path_length, Vec2 start, Vec2 goal);
 // Time to goal over the ideal time |goal - start| / v_pref.
 double time_ratio(double time_to_goal, Vec2 start, Vec2 goal, double v_pref);
+
+constexpr double kNoHumans = std::numeric_limits<double>::infinity();
 
 struct EpisodeMetrics {
   uint64_t seed = 0;
@@ -26,6 +29,8 @@ struct EpisodeMetrics {
   int humans = 0;
   int humans_arrived = 0;
   int proxemic_violations = 0;     // (step, human) pairs while the robot is active
+  double closest_approach = kNoHumans;  // m, smallest robot-human surface distance while the
+                                        // robot is active (kNoHumans in a scene without humans)
   double human_return = 0.0;       // sum of the socially integrated R_SA while the robot is active
   int human_human_collisions = 0;  // (step, pair), the whole run incl. after the robot's success
   int human_human_violations = 0;  // (step, ordered pair), likewise
@@ -47,6 +52,7 @@ struct ScenarioMetrics {
   MeanStd distance_ratio_robot, distance_ratio_human;
   MeanStd time_ratio_robot, time_ratio_human;
   MeanStd human_return;
+  MeanStd closest_approach;  // m, over episodes with humans
   long long human_human_collisions = 0, human_human_violations = 0;
 };
 

@@ -28,6 +28,7 @@ struct OrcaNeighbor {
   Vec2 pos;                // m
   Vec2 vel;                // m/s, its current velocity
   double combined_radius;  // m, distance the centres must keep (radii + personal space + margin)
+  double time_horizon;     // s, tau: how far ahead collisions with this neighbour are avoided
 };
 
 struct OrcaAgent {
@@ -46,12 +47,11 @@ struct OrcaScratch {
 
 // The ORCA half-plane that neighbour `other` induces for `self` (dt: the step used when the two
 // already overlap, to resolve the overlap within one step).
-OrcaLine orca_half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double time_horizon,
-                         double dt);
+OrcaLine orca_half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double dt);
 
 // The new velocity of `self` given its neighbours.
-Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t count,
-                   double time_horizon, double dt, OrcaScratch& scratch);
+Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t count, double dt,
+                   OrcaScratch& scratch);
 
 // The linear programs, exposed for tests. Both write the optimum to *result.
 // 2-D program on the disc of `radius`: returns lines.size() on success, else the index of the

@@ -31,10 +31,21 @@ enum class ProxemicMode {
   kMixed,          // HO or HE with probability 1/2 each (the training distribution)
 };
 
+// Where the circle crossing's goals lie (SPEC §4; the paper: "uniformly sampled start and end
+// positions").
+enum class CircleGoals {
+  kAntipodal,  // the start's antipode plus uniform noise (CrowdNav's)
+  kUniform,    // a uniform point on the circle, at least min_goal_distance from the start
+};
+
+const char* circle_goals_name(CircleGoals goals);  // antipodal, uniform
+
 struct CircleCrossing {
   int num_humans = 7;
   double radius = 4.0;                // m; grows when the agents do not fit (see docs/scenarios.md)
-  double goal_noise = 0.5;            // m, goal = antipode + U[-noise, noise] per axis
+  CircleGoals goals = CircleGoals::kAntipodal;
+  double goal_noise = 0.5;            // m, antipodal: goal = antipode + U[-noise, noise] per axis
+  double min_goal_distance = 4.0;     // m, uniform: |goal - start| >= this (<= 2 radius)
   double min_separation = 1.0;        // m, between any two starts and any two goals
   ProxemicMode proxemics = ProxemicMode::kMixed;
 };
@@ -81,8 +92,5 @@ int scenario_num_humans(const ScenarioSpec& spec);
 
 // Draws one scene. Every random draw comes from `seed`.
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed);
-
-// SPEC §4: 2 |goal - start| / v_pref + 10 s.
-double robot_time_limit(const AgentParams& robot);
 
 }  // namespace sinav

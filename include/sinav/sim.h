@@ -36,13 +36,17 @@ struct SimWorkspace {
   NeighborGrid grid;
 };
 
-// Preferred velocity of a human (SPEC §2): v_pref toward the goal, shortened so as not to
-// overshoot it in one step; zero once the agent is at its goal.
-Vec2 preferred_velocity(const AgentParams& agent, Vec2 pos, bool at_goal, double dt);
+// Preferred velocity of agent i (SPEC §2): v_pref toward its current target, shortened so as not
+// to overshoot it in one step; zero once it stands at its goal (HumanAtGoal::kStop).
+Vec2 preferred_velocity(const Scene& scene, const World& world, int i);
 
-// The ORCA combined radius agent i plans with against agent j (true radii, personal space as
-// SPEC §2, plus the safety margin on both radii).
+// The ORCA combined radius agent i plans with against agent j: the true radii, the safety margin
+// on both, and the personal space of sim.human_human_space / sim.human_robot_space (SPEC §2).
 double orca_combined_radius(const Scene& scene, int i, int j);
+
+// The ORCA time horizon agent i uses against agent j (sim.human_robot_horizon for a human
+// against the robot, sim.time_horizon otherwise).
+double orca_time_horizon(const Scene& scene, int i, int j);
 
 // ORCA velocity of agent i (a human, or the robot for the `orca` robot policy) from the state in
 // `world`. `grid` may be null (brute-force neighbour search).

@@ -31,6 +31,20 @@ struct AgentParams {
   HumanPolicy policy = HumanPolicy::kOrca;
 };
 
+// How much personal space a human keeps from another human (SPEC §2: "they react according to
+// d_ij >= 0 and thus respect each proxemic radius"). The surface distance human i plans with.
+enum class HumanHumanSpace {
+  kMax,  // max(r_prox_i, r_prox_j): its own space and the other's
+  kOwn,  // r_prox_i: its own space only
+  kSum,  // r_prox_i + r_prox_j: both spaces side by side
+};
+
+// What a human does once it has reached its goal.
+enum class HumanAtGoal {
+  kStop,    // stands at its goal and stays in the world as an agent others avoid (SPEC §2)
+  kReturn,  // walks back to its start, then to its goal again, and so on
+};
+
 // Constant simulator settings; defaults are SPEC §1-2.
 struct SimConfig {
   double dt = 0.2;                // s, time step, > 0
@@ -41,6 +55,15 @@ struct SimConfig {
   double robot_cooperation = 0.5; // c used by the `orca` robot policy
   int grid_threshold = 64;        // use the uniform grid when there are at least this many agents
   Kinematics kinematics = Kinematics::kUnicycle;
+  // How humans treat the robot (SPEC §2; docs/configs.md gives the paper's sentences).
+  double human_robot_space = 1.0;    // share of r_prox_i a human keeps from the robot, [0, 1]; 0:
+                                     // collision avoidance only
+  double human_robot_horizon = 5.0;  // s, ORCA tau a human uses against the robot, > 0
+  HumanHumanSpace human_human_space = HumanHumanSpace::kMax;
+  HumanAtGoal human_at_goal = HumanAtGoal::kStop;
+  // An agent's time limit (SPEC §4): time_limit_ratio |goal - start| / v_pref + time_limit_extra.
+  double time_limit_ratio = 2.0;   // >= 0
+  double time_limit_extra = 10.0;  // s, >= 0; ratio and extra not both 0
 
   void validate() const;  // throws std::invalid_argument naming the field and its allowed range
 };
@@ -65,13 +88,26 @@ struct World {
   std::vector<uint8_t> at_goal;      // (n), 1 once the agent has reached its goal
   std::vector<double> path_length;   // m, (n), distance travelled so far
   std::vector<double> arrival_time;  // s, (n), time the agent first reached its goal, -1 before
+  std::vector<int32_t> legs;         // (n), targets reached under HumanAtGoal::kReturn (odd: the
+                                     // human walks back to its start); 0 under kStop
   double robot_heading = 0.0;        // rad, theta of the unicycle robot
 
   int num_agents() const { return static_cast<int>(pos.size()); }
 };
 
+const char* human_human_space_name(HumanHumanSpace rule);  // max, own, sum
+const char* human_at_goal_name(HumanAtGoal rule);          // stop, return
+
+// The time limit of agent i (the robot's is the episode's, SPEC §4).
+double agent_time_limit(const SimConfig& config, const AgentParams& agent);
+
 // Builds the initial World of a scene (positions at the starts, velocities zero).
 World initial_world(const Scene& scene);
+
+// Where agent i is heading now: its goal, or its start on the way back (HumanAtGoal::kReturn).
+inline Vec2 current_target(const Scene& s, const World& w, int i) {
+  return (w.legs[i] & 1) != 0 ? s.agents[i].start : s.agents[i].goal;
+}
 
 // A 64-bit FNV-1a hash of every bit of the world state: the determinism tests compare it.
 uint64_t hash_world(const World& world);

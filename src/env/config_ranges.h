@@ -38,6 +38,7 @@ constexpr Real kAgentRadius{kPositive, 10.0, "(0, 10] m"};
 constexpr Real kRobotVPref{kPositive, 10.0, "(0, 10] m/s"};
 constexpr Real kCircleRadius{kPositive, 1000.0, "(0, 1000] m"};
 constexpr Real kGoalNoise{0.0, 100.0, "[0, 100] m"};
+constexpr Real kMinGoalDistance{0.0, 2000.0, "[0, 2000] m"};
 constexpr Real kMinSeparation{0.0, 100.0, "[0, 100] m"};
 constexpr Real kSquareWidth{kPositive, 1000.0, "(0, 1000] m"};
 

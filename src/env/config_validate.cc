@@ -65,6 +65,13 @@ void validate_scenario(const ScenarioSpec& spec) {
     check("scenario.humans", int64_t{c->num_humans}, cr::kHumans);
     check("scenario.circle_radius", c->radius, cr::kCircleRadius);
     check("scenario.goal_noise", c->goal_noise, cr::kGoalNoise);
+    check("scenario.min_goal_distance", c->min_goal_distance, cr::kMinGoalDistance);
+    if (c->goals == CircleGoals::kUniform && c->min_goal_distance > 2.0 * c->radius) {
+      std::ostringstream v;
+      v << "= " << c->min_goal_distance << " is longer than the circle's diameter (allowed: <= 2 "
+        << "scenario.circle_radius = " << 2.0 * c->radius << " m)";
+      fail("scenario.min_goal_distance", v.str());
+    }
     check("scenario.min_separation", c->min_separation, cr::kMinSeparation);
   } else if (const auto* s = std::get_if<SquareCrossing>(&spec.kind)) {
     check("scenario.humans", int64_t{s->num_humans}, cr::kHumans);

@@ -11,7 +11,7 @@ namespace {
 
 constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
-constexpr uint32_t kStateVersion = 1;
+constexpr uint32_t kStateVersion = 2;  // 2: World::legs, SimConfig's human rules
 
 void save_scene(const Scene& s, BinaryWriter& out) {
   out.put_string(s.name);
@@ -36,6 +36,7 @@ void save_world(const World& w, BinaryWriter& out) {
   out.put_vector(w.at_goal);
   out.put_vector(w.path_length);
   out.put_vector(w.arrival_time);
+  out.put_vector(w.legs);
   out.put(w.robot_heading);
 }
 
@@ -47,10 +48,11 @@ void load_world(World* w, BinaryReader& in) {
   in.get_vector(&w->at_goal);
   in.get_vector(&w->path_length);
   in.get_vector(&w->arrival_time);
+  in.get_vector(&w->legs);
   w->robot_heading = in.get<double>();
   const size_t n = w->pos.size();
   if (w->vel.size() != n || w->at_goal.size() != n || w->path_length.size() != n ||
-      w->arrival_time.size() != n) {
+      w->arrival_time.size() != n || w->legs.size() != n) {
     throw std::runtime_error("env state is corrupt (world columns differ in length)");
   }
 }

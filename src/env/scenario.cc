@@ -44,13 +44,19 @@ bool far_from_all(const std::vector<Vec2>& points, Vec2 p, double min_dist) {
   return true;
 }
 
-// Every agent (robot first) on a circle, heading for the antipode plus noise.
+// Every agent (robot first) on a circle, heading for the antipode plus noise or for a uniform
+// point on the circle.
 void place_circle(const CircleCrossing& cc, int n_agents, Rng& rng, std::vector<Vec2>* starts,
                   std::vector<Vec2>* goals) {
   // Grow the circle when n agents cannot keep min_separation on it. Random sequential placement
   // on a circle jams at about 75% coverage (Renyi's parking constant 0.7476), so give every agent
   // twice the arc it needs (coverage <= 50%): rejection sampling then always succeeds quickly.
   const double radius = std::max(cc.radius, 2.0 * n_agents * cc.min_separation / (2.0 * kPi));
+  if (cc.goals == CircleGoals::kUniform && cc.min_goal_distance > 2.0 * radius) {
+    throw std::invalid_argument("circle_crossing: min_goal_distance " +
+                                std::to_string(cc.min_goal_distance) +
+                                " m is longer than the circle's diameter");
+  }
   for (int i = 0; i < n_agents; ++i) {
     for (int attempt = 0;; ++attempt) {
       if (attempt == kMaxPlacementTries) {
@@ -59,8 +65,15 @@ void place_circle(const CircleCrossing& cc, int n_agents, Rng& rng, std::vector<
       }
       const double angle = rng.uniform(0.0, 2.0 * kPi);
       const Vec2 start{radius * std::cos(angle), radius * std::sin(angle)};
-      const Vec2 goal = -start + Vec2{rng.uniform(-cc.goal_noise, cc.goal_noise),
-                                      rng.uniform(-cc.goal_noise, cc.goal_noise)};
+      Vec2 goal;
+      if (cc.goals == CircleGoals::kAntipodal) {
+        goal = -start + Vec2{rng.uniform(-cc.goal_noise, cc.goal_noise),
+                             rng.uniform(-cc.goal_noise, cc.goal_noise)};
+      } else {
+        const double goal_angle = rng.uniform(0.0, 2.0 * kPi);
+        goal = {radius * std::cos(goal_angle), radius * std::sin(goal_angle)};
+        if (norm(goal - start) < cc.min_goal_distance) continue;
+      }
       if (far_from_all(*starts, start, cc.min_separation) &&
           far_from_all(*goals, goal, cc.min_separation)) {
         starts->push_back(start);
@@ -143,6 +156,10 @@ Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) { return *f.scene;
 
 }  // namespace
 
+const char* circle_goals_name(CircleGoals goals) {
+  return goals == CircleGoals::kAntipodal ? "antipodal" : "uniform";
+}
+
 const std::vector<std::string>& scenario_names() {
   static const std::vector<std::string> names = {"circle_crossing",    "circle_crossing_ho",
                                                  "circle_crossing_he", "passing_prox",
@@ -212,16 +229,13 @@ int scenario_num_humans(const ScenarioSpec& spec) {
   return std::visit(Visitor{}, spec.kind);
 }
 
-double robot_time_limit(const AgentParams& robot) {
-  return 2.0 * norm(robot.goal - robot.start) / robot.v_pref + 10.0;
-}
 
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Rng rng(seed);
   Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);
   scene.name = spec.name;
   if (!std::holds_alternative<FileScenario>(spec.kind)) scene.config = spec.sim;
-  if (scene.time_limit <= 0.0) scene.time_limit = robot_time_limit(scene.agents[0]);
+  if (scene.time_limit <= 0.0) scene.time_limit = agent_time_limit(scene.config, scene.agents[0]);
   return scene;
 }
 

@@ -30,6 +30,43 @@ void record_step(EpisodeRecord* rec, const World& w, const StepEvents* events, b
   rec->steps.push_back(std::move(s));
 }
 
+// Steps the humans with the robot's motion fixed until every human has arrived or the humans'
+// time limit has passed, counting human-human events and arrivals.
+void walk_humans_to_goals(const Scene& scene, World& world, const RobotMotion& robot,
+                          ArrivalTracker* arrivals, EpisodeMetrics* m, EpisodeRecord* record) {
+  SimWorkspace ws;
+  StepEvents events;
+  const double limit = human_time_limit(scene);
+  auto all_arrived = [&] {
+    for (int i = 1; i < world.num_agents(); ++i) {
+      if (!world.at_goal[i]) return false;
+    }
+    return true;
+  };
+  while (!all_arrived() && world.time < limit - 1e-9) {
+    step_world(scene, world, robot, ws);
+    compute_events(scene, world, &events);
+    m->human_human_collisions += events.human_collisions;
+    m->human_human_violations += events.human_violations;
+    arrivals->update(world);
+    record_step(record, world, &events, false);
+  }
+}
+
+// The humans' distance and time ratios of those that arrived.
+void human_ratios(const Scene& scene, const World& world, const ArrivalTracker& arrivals,
+                  EpisodeMetrics* m) {
+  m->humans = scene.num_humans();
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    if (arrivals.path_at_arrival[i] < 0.0) continue;
+    const AgentParams& h = scene.agents[i];
+    ++m->humans_arrived;
+    m->human_distance_ratios.push_back(
+        distance_ratio(arrivals.path_at_arrival[i], h.start, h.goal));
+    m->human_time_ratios.push_back(time_ratio(world.arrival_time[i], h.start, h.goal, h.v_pref));
+  }
+}
+
 }  // namespace
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
@@ -64,7 +101,7 @@ double human_time_limit(const Scene& scene) {
   double limit = scene.time_limit;
   for (int i = 1; i < scene.num_agents(); ++i) {
     const AgentParams& h = scene.agents[i];
-    limit = std::max(limit, 2.0 * norm(h.goal - h.start) / h.v_pref + 10.0);
+    limit = std::max(limit, agent_time_limit(scene.config, h));
   }
   return limit;
 }
@@ -84,15 +121,16 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
   record_step(record, env.world(), nullptr, true);
 
   // The robot's episode.
+  EpisodeMetrics m;
   float action[2];
   while (!env.done()) {
     policy.act(env, obs.data(), mask.data(), action);
     env.step(action, obs.data(), mask.data());
     arrivals.update(env.world());
     record_step(record, env.world(), &env.info().events, true);
+    m.closest_approach = std::min(m.closest_approach, env.info().events.min_robot_surface);
   }
   const EpisodeSummary& ep = env.info().episode;
-  EpisodeMetrics m;
   m.seed = seed;
   m.end = ep.end;
   m.steps = ep.steps;
@@ -110,35 +148,28 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
   // After a success the robot parks at its goal and the humans walk on.
   World world = env.world();
   if (ep.end == EpisodeEnd::kSuccess) {
-    SimWorkspace ws;
-    StepEvents events;
-    const double limit = human_time_limit(scene);
-    const RobotMotion parked{Vec2{}, world.robot_heading};
-    auto all_arrived = [&] {
-      for (int i = 1; i < world.num_agents(); ++i) {
-        if (!world.at_goal[i]) return false;
-      }
-      return true;
-    };
-    while (!all_arrived() && world.time < limit - 1e-9) {
-      step_world(scene, world, parked, ws);
-      compute_events(scene, world, &events);
-      m.human_human_collisions += events.human_collisions;
-      m.human_human_violations += events.human_violations;
-      arrivals.update(world);
-      record_step(record, world, &events, false);
-    }
+    walk_humans_to_goals(scene, world, RobotMotion{Vec2{}, world.robot_heading}, &arrivals, &m,
+                         record);
   }
-
-  m.humans = scene.num_humans();
-  for (int i = 1; i < scene.num_agents(); ++i) {
-    if (arrivals.path_at_arrival[i] < 0.0) continue;
-    const AgentParams& h = scene.agents[i];
-    ++m.humans_arrived;
-    m.human_distance_ratios.push_back(distance_ratio(arrivals.path_at_arrival[i], h.start, h.goal));
-    m.human_time_ratios.push_back(time_ratio(world.arrival_time[i], h.start, h.goal, h.v_pref));
-  }
+  human_ratios(scene, world, arrivals, &m);
   if (record != nullptr) record->end = ep.end;
+  return m;
+}
+
+EpisodeMetrics run_humans_only_episode(const EnvConfig& config, uint64_t seed) {
+  Scene scene = make_scene(config.scenario, seed);
+  // The robot stands outside every human's neighbour radius: ORCA never sees it.
+  AgentParams& robot = scene.agents[0];
+  robot.start = robot.goal = Vec2{kAbsentRobotDistance, kAbsentRobotDistance};
+  World world = initial_world(scene);
+  ArrivalTracker arrivals(scene.num_agents());
+  EpisodeMetrics m;
+  m.seed = seed;
+  walk_humans_to_goals(scene, world, RobotMotion{Vec2{}, world.robot_heading}, &arrivals, &m,
+                       nullptr);
+  human_ratios(scene, world, arrivals, &m);
+  m.robot_time = world.time;
+  m.steps = static_cast<int>(world.step);
   return m;
 }
 

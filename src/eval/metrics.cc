@@ -33,7 +33,7 @@ ScenarioMetrics aggregate(const std::string& scenario, const std::string& policy
   s.scenario = scenario;
   s.policy = policy;
   s.episodes = static_cast<int>(episodes.size());
-  std::vector<double> dr_robot, tr_robot, dr_human, tr_human, ret;
+  std::vector<double> dr_robot, tr_robot, dr_human, tr_human, ret, closest;
   for (const EpisodeMetrics& e : episodes) {
     s.success += e.end == EpisodeEnd::kSuccess;
     s.collisions += e.end == EpisodeEnd::kCollision;
@@ -48,12 +48,14 @@ ScenarioMetrics aggregate(const std::string& scenario, const std::string& policy
     dr_human.insert(dr_human.end(), e.human_distance_ratios.begin(), e.human_distance_ratios.end());
     tr_human.insert(tr_human.end(), e.human_time_ratios.begin(), e.human_time_ratios.end());
     ret.push_back(e.human_return);
+    if (e.closest_approach != kNoHumans) closest.push_back(e.closest_approach);
   }
   s.distance_ratio_robot = mean_std(dr_robot);
   s.time_ratio_robot = mean_std(tr_robot);
   s.distance_ratio_human = mean_std(dr_human);
   s.time_ratio_human = mean_std(tr_human);
   s.human_return = mean_std(ret);
+  s.closest_approach = mean_std(closest);
   return s;
 }
 

@@ -203,8 +203,8 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
                  std::to_string(file_humans) + " humans");
     }
     reject(m,
-           {"humans_distribution", "robot", "circle_radius", "goal_noise", "min_separation",
-            "square_width"},
+           {"humans_distribution", "robot", "circle_radius", "goals", "goal_noise",
+            "min_goal_distance", "min_separation", "square_width"},
            "does not apply to a scene file (the file fixes every agent)");
     m.finish();
     return;
@@ -236,21 +236,28 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
   if (auto* c = std::get_if<CircleCrossing>(&spec->kind)) {
     if (humans_given) c->num_humans = humans;
     c->radius = real(m, "circle_radius", c->radius, cr::kCircleRadius);
+    const std::string goals = m.text("goals", circle_goals_name(c->goals), {"antipodal", "uniform"});
+    c->goals = goals == "antipodal" ? CircleGoals::kAntipodal : CircleGoals::kUniform;
     c->goal_noise = real(m, "goal_noise", c->goal_noise, cr::kGoalNoise);
+    c->min_goal_distance =
+        real(m, "min_goal_distance", c->min_goal_distance, cr::kMinGoalDistance);
     c->min_separation = real(m, "min_separation", c->min_separation, cr::kMinSeparation);
     reject(m, {"square_width"}, "applies only to square_crossing" + for_what);
   } else if (auto* s = std::get_if<SquareCrossing>(&spec->kind)) {
     if (humans_given) s->num_humans = humans;
     s->width = real(m, "square_width", s->width, cr::kSquareWidth);
     s->min_separation = real(m, "min_separation", s->min_separation, cr::kMinSeparation);
-    reject(m, {"circle_radius", "goal_noise"}, "applies only to circle_crossing*" + for_what);
+    reject(m, {"circle_radius", "goals", "goal_noise", "min_goal_distance"},
+           "applies only to circle_crossing*" + for_what);
   } else {  // passing: a fixed layout
     if (humans_given && humans != 2) {
       m.fail(m.node("humans"), "humans",
              std::to_string(humans) + " is not allowed (allowed: 2; " + name +
                  " has exactly 2 humans)");
     }
-    reject(m, {"circle_radius", "goal_noise", "min_separation", "square_width"},
+    reject(m,
+           {"circle_radius", "goals", "goal_noise", "min_goal_distance", "min_separation",
+            "square_width"},
            "does not apply to the fixed passing layout" + for_what);
   }
   m.finish();
@@ -458,7 +465,9 @@ void write_scenario(std::ostream& o, const ScenarioSpec& spec) {
   o << "    v_pref: " << num(spec.robot.v_pref) << "  # m/s\n";
   if (const auto* c = std::get_if<CircleCrossing>(&spec.kind)) {
     o << "  circle_radius: " << num(c->radius) << "  # m\n";
-    o << "  goal_noise: " << num(c->goal_noise) << "  # m\n";
+    o << "  goals: " << circle_goals_name(c->goals) << "\n";
+    o << "  goal_noise: " << num(c->goal_noise) << "  # m, antipodal goals\n";
+    o << "  min_goal_distance: " << num(c->min_goal_distance) << "  # m, uniform goals\n";
     o << "  min_separation: " << num(c->min_separation) << "  # m\n";
   } else if (const auto* s = std::get_if<SquareCrossing>(&spec.kind)) {
     o << "  square_width: " << num(s->width) << "  # m\n";
@@ -477,6 +486,12 @@ void write_sim(std::ostream& o, const SimConfig& c) {
   o << "  grid_threshold: " << c.grid_threshold << "  # agents\n";
   o << "  kinematics: " << (c.kinematics == Kinematics::kUnicycle ? "unicycle" : "holonomic")
     << "\n";
+  o << "  time_limit_ratio: " << num(c.time_limit_ratio) << "  # x |goal - start| / v_pref\n";
+  o << "  time_limit_extra: " << num(c.time_limit_extra) << "  # s\n";
+  o << "  human_robot_space: " << num(c.human_robot_space) << "  # share of r_prox kept from the robot\n";
+  o << "  human_robot_horizon: " << num(c.human_robot_horizon) << "  # s\n";
+  o << "  human_human_space: " << human_human_space_name(c.human_human_space) << "\n";
+  o << "  human_at_goal: " << human_at_goal_name(c.human_at_goal) << "\n";
 }
 
 }  // namespace

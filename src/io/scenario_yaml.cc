@@ -24,6 +24,22 @@ void read_sim_config(StrictMap& m, SimConfig* cfg) {
                                  cfg->kinematics == Kinematics::kUnicycle ? "unicycle" : "holonomic",
                                  {"unicycle", "holonomic"});
   cfg->kinematics = kin == "unicycle" ? Kinematics::kUnicycle : Kinematics::kHolonomic;
+  cfg->time_limit_ratio =
+      m.number("time_limit_ratio", cfg->time_limit_ratio, 0.0, 1000.0, "[0, 1000]");
+  cfg->time_limit_extra =
+      m.number("time_limit_extra", cfg->time_limit_extra, 0.0, 1.0e6, "[0, 1e6] s");
+  cfg->human_robot_space =
+      m.number("human_robot_space", cfg->human_robot_space, 0.0, 1.0, "[0, 1]");
+  cfg->human_robot_horizon =
+      m.number("human_robot_horizon", cfg->human_robot_horizon, 1e-6, kInf, "> 0 s");
+  const std::string hh = m.text("human_human_space", human_human_space_name(cfg->human_human_space),
+                                {"max", "own", "sum"});
+  cfg->human_human_space = hh == "max"   ? HumanHumanSpace::kMax
+                           : hh == "own" ? HumanHumanSpace::kOwn
+                                         : HumanHumanSpace::kSum;
+  const std::string at_goal =
+      m.text("human_at_goal", human_at_goal_name(cfg->human_at_goal), {"stop", "return"});
+  cfg->human_at_goal = at_goal == "stop" ? HumanAtGoal::kStop : HumanAtGoal::kReturn;
   m.finish();
 }
 

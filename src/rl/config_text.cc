@@ -36,7 +36,9 @@ std::string local_yaml(const ExperimentConfig& c) {
   s << "env:\n  scenario:\n    name: " << sc.name << "\n";
   if (const auto* cc = std::get_if<CircleCrossing>(&sc.kind)) {
     s << "    num_humans: " << cc->num_humans << "\n    radius: " << cc->radius
-      << "\n    goal_noise: " << cc->goal_noise << "\n    min_separation: " << cc->min_separation
+      << "\n    goals: " << circle_goals_name(cc->goals) << "\n    goal_noise: " << cc->goal_noise
+      << "\n    min_goal_distance: " << cc->min_goal_distance
+      << "\n    min_separation: " << cc->min_separation
       << "\n    proxemics: " << proxemics_name(cc->proxemics) << "\n";
   } else if (const auto* p = std::get_if<Passing>(&sc.kind)) {
     s << "    r_prox: " << p->r_prox << "\n";
@@ -66,7 +68,12 @@ std::string local_yaml(const ExperimentConfig& c) {
     << ", goal_tolerance: " << sim.goal_tolerance
     << ", robot_cooperation: " << sim.robot_cooperation
     << ", kinematics: " << (sim.kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle")
-    << "}\n";
+    << ", time_limit_ratio: " << sim.time_limit_ratio
+    << ", time_limit_extra: " << sim.time_limit_extra
+    << ", human_robot_space: " << sim.human_robot_space
+    << ", human_robot_horizon: " << sim.human_robot_horizon
+    << ", human_human_space: " << human_human_space_name(sim.human_human_space)
+    << ", human_at_goal: " << human_at_goal_name(sim.human_at_goal) << "}\n";
   const ObservationConfig& o = c.env.observation;
   s << "  observation: {history: " << o.history << ", max_humans: " << o.max_humans
     << ", ego_frame: " << (o.ego_frame ? "true" : "false") << "}\n";

@@ -175,20 +175,21 @@ void linear_program3(const std::vector<OrcaLine>& lines, size_t begin_line, doub
   }
 }
 
-OrcaLine orca_half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double time_horizon,
-                         double dt) {
-  return half_plane(self, other, 1.0 / time_horizon, 1.0 / dt);
+OrcaLine orca_half_plane(const OrcaAgent& self, const OrcaNeighbor& other, double dt) {
+  return half_plane(self, other, 1.0 / other.time_horizon, 1.0 / dt);
 }
 
-Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t count,
-                   double time_horizon, double dt, OrcaScratch& scratch) {
+Vec2 orca_velocity(const OrcaAgent& self, const OrcaNeighbor* neighbors, size_t count, double dt,
+                   OrcaScratch& scratch) {
   std::vector<OrcaLine>& lines = scratch.lines;
   lines.clear();
   // c = 0 ignores others entirely (a half-plane through v_i would still constrain it).
   if (self.cooperation <= 0.0) count = 0;
   lines.resize(count);
-  const double inv_tau = 1.0 / time_horizon, inv_dt = 1.0 / dt;
-  for (size_t k = 0; k < count; ++k) lines[k] = half_plane(self, neighbors[k], inv_tau, inv_dt);
+  const double inv_dt = 1.0 / dt;
+  for (size_t k = 0; k < count; ++k) {
+    lines[k] = half_plane(self, neighbors[k], 1.0 / neighbors[k].time_horizon, inv_dt);
+  }
   Vec2 result;
   const size_t failed = linear_program2(lines, self.max_speed, self.pref_vel, false, &result);
   if (failed < lines.size()) {

@@ -47,9 +47,8 @@ BaselinePolicy parse_baseline_policy(const std::string& name) {
 
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
                                AgentScratch& scratch) {
-  const AgentParams& robot = scene.agents[0];
   if (policy == BaselinePolicy::kStraight) {
-    return preferred_velocity(robot, world.pos[0], false, scene.config.dt);
+    return preferred_velocity(scene, world, 0);
   }
   return orca_agent_velocity(scene, world, 0, nullptr, scratch);
 }

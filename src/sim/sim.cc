@@ -7,27 +7,48 @@
 
 namespace sinav {
 
-Vec2 preferred_velocity(const AgentParams& agent, Vec2 pos, bool at_goal, double dt) {
-  if (at_goal) return {};
-  const Vec2 to_goal = agent.goal - pos;
-  const double dist = norm(to_goal);
+Vec2 preferred_velocity(const Scene& scene, const World& world, int i) {
+  const bool returns = i != 0 && scene.config.human_at_goal == HumanAtGoal::kReturn;
+  if (world.at_goal[i] && !returns) return {};
+  const Vec2 to_target = current_target(scene, world, i) - world.pos[i];
+  const double dist = norm(to_target);
   if (dist <= 0.0) return {};
-  // Do not overshoot the goal within one step.
-  const double speed = std::min(agent.v_pref, dist / dt);
-  return to_goal * (speed / dist);
+  // Do not overshoot the target within one step.
+  const double speed = std::min(scene.agents[i].v_pref, dist / scene.config.dt);
+  return to_target * (speed / dist);
 }
 
+namespace {
+
+// The personal space (surface distance beyond the radii) human i keeps from human j.
+double human_human_space(HumanHumanSpace rule, double own, double other) {
+  switch (rule) {
+    case HumanHumanSpace::kMax: return std::max(own, other);
+    case HumanHumanSpace::kOwn: return own;
+    case HumanHumanSpace::kSum: return own + other;
+  }
+  return own;
+}
+
+// The personal space agent i keeps from agent j: between humans by the human-human rule, a share
+// of its own against the robot, none for the robot (it has none and cannot see the humans').
+double personal_space(const Scene& scene, int i, int j) {
+  if (i == 0) return 0.0;
+  const double own = scene.agents[i].r_prox;
+  if (j == 0) return scene.config.human_robot_space * own;
+  return human_human_space(scene.config.human_human_space, own, scene.agents[j].r_prox);
+}
+
+}  // namespace
+
 double orca_combined_radius(const Scene& scene, int i, int j) {
-  const AgentParams& a = scene.agents[i];
-  const AgentParams& b = scene.agents[j];
-  double personal = 0.0;
-  if (i != 0 && j != 0) {
-    personal = std::max(a.r_prox, b.r_prox);  // a human respects its own space and the other's
-  } else if (i != 0) {
-    personal = a.r_prox;  // against the robot, a human keeps its own space
-  }                       // the robot (i == 0) has no personal space and cannot see the humans'
   // Summed in this order so that orca_agent_velocity's hoisted sum is bit-identical.
-  return a.radius + 2.0 * scene.config.safety_margin + b.radius + personal;
+  return scene.agents[i].radius + 2.0 * scene.config.safety_margin + scene.agents[j].radius +
+         personal_space(scene, i, j);
+}
+
+double orca_time_horizon(const Scene& scene, int i, int j) {
+  return i != 0 && j == 0 ? scene.config.human_robot_horizon : scene.config.time_horizon;
 }
 
 Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const NeighborGrid* grid,
@@ -44,22 +65,20 @@ Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const Ne
   const size_t count = scratch.neighbor_ids.size();
   scratch.neighbors.resize(count);
   const double base = agent.radius + 2.0 * cfg.safety_margin;
-  const bool human = i != 0;
   for (size_t k = 0; k < count; ++k) {
     const int j = scratch.neighbor_ids[k];
-    const AgentParams& other = scene.agents[j];
-    double personal = 0.0;
-    if (human) personal = j != 0 ? std::max(agent.r_prox, other.r_prox) : agent.r_prox;
-    scratch.neighbors[k] = {world.pos[j], world.vel[j], base + other.radius + personal};
+    scratch.neighbors[k] = {world.pos[j], world.vel[j],
+                            base + scene.agents[j].radius + personal_space(scene, i, j),
+                            orca_time_horizon(scene, i, j)};
   }
   OrcaAgent self;
   self.pos = world.pos[i];
   self.vel = world.vel[i];
-  self.pref_vel = preferred_velocity(agent, world.pos[i], world.at_goal[i] != 0, cfg.dt);
+  self.pref_vel = preferred_velocity(scene, world, i);
   self.max_speed = agent.v_pref;
   self.cooperation = i == 0 ? cfg.robot_cooperation : agent.cooperation;
-  return orca_velocity(self, scratch.neighbors.data(), scratch.neighbors.size(), cfg.time_horizon,
-                       cfg.dt, scratch.orca);
+  return orca_velocity(self, scratch.neighbors.data(), scratch.neighbors.size(), cfg.dt,
+                       scratch.orca);
 }
 
 bool uses_grid(const Scene& scene) { return scene.num_agents() >= scene.config.grid_threshold; }
@@ -98,12 +117,20 @@ void step_world(const Scene& scene, World& world, const RobotMotion& robot, SimW
   world.robot_heading = robot.heading;
   world.time += dt;
   world.step += 1;
+  const bool returns = scene.config.human_at_goal == HumanAtGoal::kReturn;
+  const double tolerance = scene.config.goal_tolerance;
   for (int i = 0; i < n; ++i) {
     world.vel[i] = ws.new_vel[i];
     world.pos[i] += ws.new_vel[i] * dt;
     world.path_length[i] += norm(ws.new_vel[i]) * dt;
-    if (!world.at_goal[i] &&
-        norm(world.pos[i] - scene.agents[i].goal) <= scene.config.goal_tolerance) {
+    if (returns && i != 0) {
+      // A returning human turns round at each end of its walk; the first arrival is its goal's.
+      if (norm(world.pos[i] - current_target(scene, world, i)) > tolerance) continue;
+      world.legs[i] += 1;
+    } else if (world.at_goal[i] || norm(world.pos[i] - scene.agents[i].goal) > tolerance) {
+      continue;
+    }
+    if (!world.at_goal[i]) {
       world.at_goal[i] = 1;
       world.arrival_time[i] = world.time;
     }

@@ -41,6 +41,33 @@ void SimConfig::validate() const {
   require(robot_cooperation >= 0.0 && robot_cooperation <= 1.0, "robot_cooperation", "[0, 1]",
           robot_cooperation);
   require(grid_threshold >= 2, "grid_threshold", ">= 2", grid_threshold);
+  require(human_robot_space >= 0.0 && human_robot_space <= 1.0, "human_robot_space", "[0, 1]",
+          human_robot_space);
+  require(time_limit_ratio >= 0.0 && time_limit_ratio <= 1000.0, "time_limit_ratio", "[0, 1000]",
+          time_limit_ratio);
+  require(time_limit_extra >= 0.0 && time_limit_extra <= 1.0e6, "time_limit_extra", "[0, 1e6] s",
+          time_limit_extra);
+  require(time_limit_ratio > 0.0 || time_limit_extra > 0.0, "time_limit_extra",
+          "> 0 s when time_limit_ratio is 0", time_limit_extra);
+  require(human_robot_horizon > 0.0, "human_robot_horizon", "> 0 s", human_robot_horizon);
+}
+
+const char* human_human_space_name(HumanHumanSpace rule) {
+  switch (rule) {
+    case HumanHumanSpace::kMax: return "max";
+    case HumanHumanSpace::kOwn: return "own";
+    case HumanHumanSpace::kSum: return "sum";
+  }
+  return "?";
+}
+
+const char* human_at_goal_name(HumanAtGoal rule) {
+  return rule == HumanAtGoal::kStop ? "stop" : "return";
+}
+
+double agent_time_limit(const SimConfig& config, const AgentParams& agent) {
+  return config.time_limit_ratio * norm(agent.goal - agent.start) / agent.v_pref +
+         config.time_limit_extra;
 }
 
 World initial_world(const Scene& scene) {
@@ -51,6 +78,7 @@ World initial_world(const Scene& scene) {
   w.at_goal.assign(n, 0);
   w.path_length.assign(n, 0.0);
   w.arrival_time.assign(n, -1.0);
+  w.legs.assign(n, 0);
   for (int i = 0; i < n; ++i) w.pos[i] = scene.agents[i].start;
   w.robot_heading = n > 0 ? scene.agents[0].start_heading : 0.0;
   return w;
@@ -66,6 +94,7 @@ uint64_t hash_world(const World& world) {
   h.add_bytes(world.at_goal.data(), world.at_goal.size());
   h.add_bytes(world.path_length.data(), world.path_length.size() * sizeof(double));
   h.add_bytes(world.arrival_time.data(), world.arrival_time.size() * sizeof(double));
+  h.add_bytes(world.legs.data(), world.legs.size() * sizeof(int32_t));
   return h.value();
 }
 

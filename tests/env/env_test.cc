@@ -72,7 +72,7 @@ TEST(Env, RobotAloneDrivingStraightSucceedsWithTheGoalReward) {
   EnvConfig cfg = circle_config(0);
   Env env(cfg);
   Scene scene = test::scene_of({test::agent({0, 0}, {3, 0})});
-  scene.time_limit = robot_time_limit(scene.agents[0]);
+  scene.time_limit = agent_time_limit(scene.config, scene.agents[0]);
   std::vector<float> obs(env.obs_size()), mask(7);
   env.reset_scene(scene, obs.data(), mask.data());
   for (float m : mask) EXPECT_EQ(m, 0.0f);  // no humans: all padding

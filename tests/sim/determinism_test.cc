@@ -26,11 +26,13 @@ uint64_t hash_after_200_steps(const Scene& scene, ThreadPool* pool) {
 }
 
 // Golden hashes, computed once with this implementation (x86-64, g++ 12, -ffp-contract=off).
-// A change here means the simulation's results changed: say why in the commit.
+// A change here means the simulation's results changed: say why in the commit. (2026-12-16: the
+// hash now covers World::legs; the positions and velocities are those of the earlier constants
+// 0x9e72e940e8bb0cd2 and 0x026d7b792e8c18ac.)
 constexpr uint64_t kGoldenLarge =
-    0x9e72e940e8bb0cd2ull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
+    0x889a695e66e2dd52ull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
 constexpr uint64_t kGoldenSmall =
-    0x026d7b792e8c18acull;  // circle_crossing_he, 7 humans (brute force), seed 7
+    0x0016a878080b6eacull;  // circle_crossing_he, 7 humans (brute force), seed 7
 
 TEST(Determinism, LargeCrowdSameHashForAnyThreadCount) {
   const Scene scene = make_scene(scenario_by_name("circle_crossing_he", 99), 7);

@@ -189,10 +189,10 @@ TEST(OrcaHalfPlane, HeadOnSplitsTheAvoidanceByCooperation) {
   a.pos = {0, 0};
   a.vel = {1, 0};
   a.max_speed = 1.0;
-  OrcaNeighbor b{{4, 0}, {-1, 0}, 1.0};
+  OrcaNeighbor b{{4, 0}, {-1, 0}, 1.0, 5.0};
   for (double c : {0.25, 0.5, 1.0}) {
     a.cooperation = c;
-    const OrcaLine l = orca_half_plane(a, b, 5.0, 0.2);
+    const OrcaLine l = orca_half_plane(a, b, 0.2);
     // u on the cone's leg: the leg at angle asin(1/4) from the axis, rel_vel projected onto it.
     const double s = 0.25, cs = std::sqrt(1.0 - s * s);
     const Vec2 leg{cs, s};
@@ -214,8 +214,8 @@ TEST(OrcaHalfPlane, OverlapIsResolvedWithinOneStep) {
   OrcaAgent a;
   a.pos = {0, 0};
   a.cooperation = 0.5;
-  OrcaNeighbor b{{0.5, 0}, {0, 0}, 1.0};
-  const OrcaLine l = orca_half_plane(a, b, 5.0, 0.2);
+  OrcaNeighbor b{{0.5, 0}, {0, 0}, 1.0, 5.0};
+  const OrcaLine l = orca_half_plane(a, b, 0.2);
   EXPECT_NEAR(l.point.x, -0.5 * 0.5 / 0.2, 1e-12);
   EXPECT_NEAR(l.point.y, 0.0, 1e-12);
   // Permitted side: moving away (-x).
@@ -229,9 +229,9 @@ TEST(OrcaVelocity, ZeroCooperationIgnoresOthers) {
   a.vel = {1, 0};
   a.pref_vel = {1, 0};
   a.cooperation = 0.0;
-  const OrcaNeighbor b{{1, 0}, {-1, 0}, 0.6};
+  const OrcaNeighbor b{{1, 0}, {-1, 0}, 0.6, 5.0};
   OrcaScratch scratch;
-  const Vec2 v = orca_velocity(a, &b, 1, 5.0, 0.2, scratch);
+  const Vec2 v = orca_velocity(a, &b, 1, 0.2, scratch);
   EXPECT_EQ(v, Vec2(1, 0));
 }
 

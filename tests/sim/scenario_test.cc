@@ -28,7 +28,7 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
     const Scene s = make_scene(spec, seed);
     ASSERT_EQ(s.num_humans(), humans);
     EXPECT_NO_THROW(s.config.validate());
-    EXPECT_NEAR(s.time_limit, robot_time_limit(s.agents[0]), 1e-12);
+    EXPECT_NEAR(s.time_limit, agent_time_limit(s.config, s.agents[0]), 1e-12);
     const AgentParams& robot = s.agents[0];
     EXPECT_EQ(robot.r_prox, 0.0);
     EXPECT_EQ(robot.v_pref, 1.0);
@@ -148,7 +148,7 @@ TEST(Scenario, TimeLimitFollowsTheSpec) {
   r.start = {-4, 0};
   r.goal = {4, 0};
   r.v_pref = 1.0;
-  EXPECT_DOUBLE_EQ(robot_time_limit(r), 26.0);
+  EXPECT_DOUBLE_EQ(agent_time_limit(SimConfig{}, r), 26.0);
 }
 
 constexpr const char* kGoodScene = R"(name: two_humans

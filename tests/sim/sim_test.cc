@@ -17,16 +17,22 @@ using test::humans_only;
 using test::step_humans;
 
 TEST(PreferredVelocity, PointsAtGoalAndDoesNotOvershoot) {
-  const AgentParams a = agent({0, 0}, {3, 4}, 0.8);
-  const Vec2 far = preferred_velocity(a, {0, 0}, false, 0.2);
+  const Scene s = humans_only({agent({0, 0}, {3, 4}, 0.8)});
+  World w = initial_world(s);
+  auto pref_at = [&](Vec2 p, bool at_goal) {
+    w.pos[1] = p;
+    w.at_goal[1] = at_goal;
+    return preferred_velocity(s, w, 1);
+  };
+  const Vec2 far = pref_at({0, 0}, false);
   EXPECT_NEAR(far.x, 0.8 * 0.6, 1e-12);
   EXPECT_NEAR(far.y, 0.8 * 0.8, 1e-12);
   // 0.1 m from the goal: the step covers exactly that distance (0.5 m/s for 0.2 s).
-  const Vec2 near = preferred_velocity(a, {3, 3.9}, false, 0.2);
+  const Vec2 near = pref_at({3, 3.9}, false);
   EXPECT_NEAR(near.x, 0.0, 1e-12);
   EXPECT_NEAR(near.y, 0.5, 1e-12);
-  EXPECT_EQ(preferred_velocity(a, {1, 1}, true, 0.2), Vec2());
-  EXPECT_EQ(preferred_velocity(a, {3, 4}, false, 0.2), Vec2());
+  EXPECT_EQ(pref_at({1, 1}, true), Vec2());
+  EXPECT_EQ(pref_at({3, 4}, false), Vec2());
 }
 
 // Steps until agent 1 is at its goal; returns the number of steps (or -1 after max_steps).
@@ -91,7 +97,7 @@ HeadOnResult run_head_on(const Scene& s, int steps = 150) {
   SimWorkspace ws;
   HeadOnResult r;
   for (int k = 0; k < steps; ++k) {
-    const Vec2 pref = preferred_velocity(s.agents[1], w.pos[1], w.at_goal[1] != 0, s.config.dt);
+    const Vec2 pref = preferred_velocity(s, w, 1);
     const World old = w;
     step_humans(s, w, ws);
     if (w.vel[1] != pref) r.straight0 = false;

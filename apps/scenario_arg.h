@@ -1,0 +1,16 @@
+// Turns --scenario NAME, --humans N and --set KEY=VALUE (the world's config keys, e.g.
+// sim.human_robot_space=0) into a ScenarioSpec, through the strict config reader.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sinav/scenario.h"
+
+namespace sinav::cli {
+
+// Throws UsageError for an unknown scenario name, std::invalid_argument naming the key for a bad
+// override (exit 1, as in `sinav train`), std::runtime_error for a bad scene file.
+ScenarioSpec scenario_arg(const std::string& name, int humans, const std::vector<std::string>& sets);
+
+}  // namespace sinav::cli

@@ -1,0 +1,65 @@
+#include "sinav/io/calibration_plan.h"
+
+#include <set>
+#include <stdexcept>
+
+#include "yaml_strict.h"
+
+namespace sinav {
+namespace {
+
+std::vector<std::string> string_list(io::StrictMap& m, const char* key) {
+  const YAML::Node n = m.node(key);
+  std::vector<std::string> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) m.fail(n, key, "expected a list of key.path=value overrides");
+  for (const YAML::Node& item : n) {
+    if (!item.IsScalar() || item.Scalar().find('=') == std::string::npos) {
+      m.fail(item, key, "expected an override key.path=value");
+    }
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+}  // namespace
+
+CalibrationPlan parse_calibration_plan(const std::string& text, const std::string& source_name) {
+  const YAML::Node root = io::parse_yaml(text, source_name);
+  if (!root.IsMap()) {
+    throw std::invalid_argument(io::located(source_name, root,
+                                            "a calibration plan must be a map with keys "
+                                            "episodes, seed, worlds"));
+  }
+  io::StrictMap top(root, source_name, "");
+  CalibrationPlan plan;
+  plan.episodes = top.integer("episodes", plan.episodes, 1, 1000000);
+  plan.seed = static_cast<uint64_t>(top.integer("seed", static_cast<int>(plan.seed), 0, 1 << 30));
+  const YAML::Node worlds = top.node("worlds");
+  if (!worlds.IsSequence() || worlds.size() == 0) {
+    top.fail(worlds, "worlds", "must be a non-empty list of worlds");
+  }
+  std::set<std::string> names;
+  for (size_t k = 0; k < worlds.size(); ++k) {
+    io::StrictMap w(worlds[k], source_name, "worlds[" + std::to_string(k) + "]");
+    CalibrationWorld world;
+    world.name = w.text("name", "");
+    if (world.name.empty()) w.fail(worlds[k], "name", "is required");
+    if (!names.insert(world.name).second) {
+      w.fail(w.node("name"), "name", "'" + world.name + "' appears twice");
+    }
+    world.about = w.text("about", "");
+    world.set = string_list(w, "set");
+    world.circle_set = string_list(w, "circle_set");
+    w.finish();
+    plan.worlds.push_back(std::move(world));
+  }
+  top.finish();
+  return plan;
+}
+
+CalibrationPlan load_calibration_plan(const std::string& path) {
+  return parse_calibration_plan(io::read_text_file(path), path);
+}
+
+}  // namespace sinav
