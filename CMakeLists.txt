@@ -33,6 +33,17 @@ add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp)
 
+# The actor-critic and its PPO update with hand-written gradients on OpenBLAS (no libtorch).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+file(GLOB SINAV_NN_SOURCES CONFIGURE_DEPENDS src/nn/*.cc)
+add_library(sinav_nn ${SINAV_NN_SOURCES})
+target_include_directories(sinav_nn PUBLIC include PRIVATE src)
+target_link_libraries(sinav_nn PUBLIC sinav_core PRIVATE PkgConfig::OPENBLAS)
+# -fno-trapping-math and -fno-math-errno let the element-wise loops (selects in exp, sqrt in
+# Adam) vectorise; they change no result (sinav reads neither the FP exception flags nor errno).
+target_compile_options(sinav_nn PRIVATE -O3 -fno-trapping-math -fno-math-errno)
+
 # Learning: the policy network, PPO, the trainer, checkpoints. The only part that sees libtorch.
 if(SINAV_WITH_TORCH)
   find_package(Torch REQUIRED)
@@ -42,7 +53,7 @@ if(SINAV_WITH_TORCH)
   endif()
   add_library(sinav_rl ${SINAV_RL_SOURCES})
   target_include_directories(sinav_rl PUBLIC include PRIVATE src)
-  target_link_libraries(sinav_rl PUBLIC sinav_core PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
+  target_link_libraries(sinav_rl PUBLIC sinav_core sinav_nn PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
   target_compile_definitions(sinav_rl PUBLIC SINAV_WITH_TORCH=1)
 endif()
 
@@ -56,7 +67,6 @@ if(SINAV_WITH_TORCH)
 endif()
 
 # Figures and the HTML replay (cairo).
-find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(GLOB SINAV_VIZ_SOURCES CONFIGURE_DEPENDS src/viz/*.cc)
 if(SINAV_VIZ_SOURCES)

@@ -23,6 +23,7 @@ struct BenchTrainArgs {
   int updates = 6;  // measured iterations per thread count (after one warm-up)
   int envs = 16;
   std::vector<int> threads{1, 2};
+  std::vector<std::string> backends{"fused", "torch"};
   int history = 15;
   bool json = false;
 };
@@ -42,12 +43,17 @@ int run_bench_train(const BenchTrainArgs& a) {
         "bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
         "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 torch thread\n%s\n",
         a.history, a.envs, blas.describe().c_str());
-    std::printf("%-8s %12s %12s %12s %12s %12s\n", "threads", "steps/s", "rollout ms", "(infer ms)",
-                "(env ms)", "update ms");
+    std::printf("%-8s %-8s %12s %12s %12s %12s %12s\n", "backend", "threads", "steps/s",
+                "rollout ms", "(infer ms)", "(env ms)", "update ms");
+  }
+  for (const std::string& backend : a.backends) {
+  if (backend != "fused" && backend != "torch") {
+    throw UsageError("--backend values must be fused or torch, got '" + backend + "'");
   }
   for (int threads : a.threads) {
     if (threads < 1) throw UsageError("--threads values must be >= 1");
     ExperimentConfig c;
+    c.train.backend = backend == "fused" ? TrainBackend::kFused : TrainBackend::kTorch;
     c.train.num_envs = a.envs;
     c.train.threads = threads;
     c.env.observation.history = a.history;
@@ -65,7 +71,8 @@ int run_bench_train(const BenchTrainArgs& a) {
     }
     const double n = a.updates;
     const double steps_per_s = c.ppo.n_steps * n / (sum.rollout_s + sum.update_s);
-    results.push_back({{"threads", threads},
+    results.push_back({{"backend", backend},
+                       {"threads", threads},
                        {"steps_per_second", steps_per_s},
                        {"rollout_ms", 1e3 * sum.rollout_s / n},
                        {"inference_ms", 1e3 * sum.inference_s / n},
@@ -73,10 +80,11 @@ int run_bench_train(const BenchTrainArgs& a) {
                        {"update_ms", 1e3 * sum.update_s / n},
                        {"steps_per_update", c.ppo.n_steps}});
     if (!a.json) {
-      std::printf("%-8d %12.0f %12.1f %12.1f %12.1f %12.1f\n", threads, steps_per_s,
-                  1e3 * sum.rollout_s / n, 1e3 * sum.inference_s / n, 1e3 * sum.env_s / n,
-                  1e3 * sum.update_s / n);
+      std::printf("%-8s %-8d %12.0f %12.1f %12.1f %12.1f %12.1f\n", backend.c_str(), threads,
+                  steps_per_s, 1e3 * sum.rollout_s / n, 1e3 * sum.inference_s / n,
+                  1e3 * sum.env_s / n, 1e3 * sum.update_s / n);
     }
+  }
   }
   if (a.json) {
     std::cout
@@ -100,6 +108,9 @@ void add_bench(CLI::App& app) {
       ->capture_default_str();
   train->add_option("--envs", a->envs, "parallel envs")->capture_default_str();
   train->add_option("--threads", a->threads, "env thread counts to measure")
+      ->delimiter(',')
+      ->capture_default_str();
+  train->add_option("--backend", a->backends, "back ends to measure (fused, torch)")
       ->delimiter(',')
       ->capture_default_str();
   train->add_option("--history", a->history, "observation history k")->capture_default_str();

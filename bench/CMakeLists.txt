@@ -7,3 +7,8 @@ target_link_libraries(sinav_bench_sim PRIVATE sinav_core benchmark::benchmark)
 # Env steps/s, k = 0 and 15, single env and a 16-env VecEnv on 1 and 2 threads (README).
 add_executable(sinav_bench_env env_bench.cc)
 target_link_libraries(sinav_bench_env PRIVATE sinav_core benchmark::benchmark)
+
+# The fused actor-critic: inference, one minibatch's gradient on 1 and 2 threads, Adam (docs/ppo.md).
+add_executable(sinav_bench_nn nn_bench.cc)
+target_include_directories(sinav_bench_nn PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sinav_bench_nn PRIVATE sinav_nn benchmark::benchmark)

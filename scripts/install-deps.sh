@@ -5,7 +5,7 @@ packages=(
   build-essential cmake pkg-config
   libgtest-dev libbenchmark-dev librapidcheck-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
-  libtorch-dev libopenblas0-pthread libgloo-dev
+  libtorch-dev libopenblas0-pthread libopenblas-pthread-dev libgloo-dev
   libcairo2-dev chromium
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch
 )

@@ -32,6 +32,13 @@ struct PpoConfig {
   bool normalize_advantage = true;  // per minibatch
 };
 
+// How the network and its PPO update are computed (docs/ppo.md).
+enum class TrainBackend {
+  kFused,  // hand-written forward/backward on OpenBLAS (src/nn)
+  kTorch,  // libtorch autograd, the reference
+};
+const char* train_backend_name(TrainBackend backend);  // fused, torch
+
 struct TrainConfig {
   int64_t total_steps = 2'000'000;  // env steps
   int num_envs = 16;                // parallel envs (n_steps must be divisible by it)
@@ -41,6 +48,7 @@ struct TrainConfig {
   // Env steps over which the training reward moves from the collision-avoidance shaping to the
   // configured reward (reward_warmup_weights); 0: the configured reward from the first step.
   int64_t reward_warmup_steps = 0;
+  TrainBackend backend = TrainBackend::kFused;
 };
 
 struct ExperimentConfig {

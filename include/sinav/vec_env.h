@@ -15,6 +15,11 @@ namespace sinav {
 
 class VecEnv {
  public:
+  // A step fans out to the pool only when the envs hold at least this many agents in all (rows
+  // counted): below, the hand-off costs more than it saves (measured: 16 envs of 8 agents take
+  // 6 ms per 128 steps inline, 13 ms on 2 threads).
+  static constexpr int64_t kParallelAgents = 512;
+
   VecEnv(const EnvConfig& config, int num_envs, uint64_t seed, int threads = 1);
 
   int num_envs() const { return static_cast<int>(envs_.size()); }

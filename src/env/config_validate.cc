@@ -89,6 +89,10 @@ void validate_scenario(const ScenarioSpec& spec) {
 
 }  // namespace
 
+const char* train_backend_name(TrainBackend backend) {
+  return backend == TrainBackend::kFused ? "fused" : "torch";
+}
+
 void ObservationConfig::validate() const {
   check("observation.history", int64_t{history}, cr::kHistory);
   check("observation.max_humans", int64_t{max_humans}, cr::kMaxHumans);

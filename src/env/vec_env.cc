@@ -64,7 +64,9 @@ void VecEnv::step(const float* actions) {
     }
   }
   const int obs = obs_size(), rows = max_humans();
-  pool_->parallel_for(num_envs(), [&](int begin, int end, int) {
+  // Small steps (a few microseconds in all) are faster on this thread than handed to the pool.
+  const bool fan_out = static_cast<int64_t>(num_envs()) * (max_humans() + 1) >= kParallelAgents;
+  auto step_envs = [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {
       float* o = &obs_[static_cast<size_t>(i) * obs];
       float* m = &mask_[static_cast<size_t>(i) * rows];
@@ -79,7 +81,12 @@ void VecEnv::step(const float* actions) {
         reset_env(i);  // auto-reset in the same step
       }
     }
-  });
+  };
+  if (fan_out) {
+    pool_->parallel_for(num_envs(), step_envs);
+  } else {
+    step_envs(0, num_envs(), 0);
+  }
 }
 
 }  // namespace sinav

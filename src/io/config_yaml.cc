@@ -327,6 +327,9 @@ void read_train(StrictMap& m, TrainConfig* t) {
   t->checkpoint_every = integer(m, "checkpoint_every", t->checkpoint_every, cr::kCheckpointEvery);
   t->reward_warmup_steps =
       integer(m, "reward_warmup_steps", t->reward_warmup_steps, cr::kRewardWarmupSteps);
+  const std::string backend =
+      m.text("backend", train_backend_name(t->backend), {"fused", "torch"});
+  t->backend = backend == "fused" ? TrainBackend::kFused : TrainBackend::kTorch;
   m.finish();
 }
 
@@ -551,6 +554,7 @@ std::string experiment_config_to_yaml(const ExperimentConfig& cfg) {
   o << "  seed: " << t.seed << "\n";
   o << "  checkpoint_every: " << t.checkpoint_every << "  # env steps\n";
   o << "  reward_warmup_steps: " << t.reward_warmup_steps << "  # env steps; 0: none\n";
+  o << "  backend: " << train_backend_name(t.backend) << "\n";
   return o.str();
 }
 

@@ -100,7 +100,8 @@ std::string local_yaml(const ExperimentConfig& c) {
   s << "train:\n  total_steps: " << t.total_steps << "\n  num_envs: " << t.num_envs
     << "\n  threads: " << t.threads << "\n  seed: " << t.seed
     << "\n  checkpoint_every: " << t.checkpoint_every
-    << "\n  reward_warmup_steps: " << t.reward_warmup_steps << "\n";
+    << "\n  reward_warmup_steps: " << t.reward_warmup_steps
+    << "\n  backend: " << train_backend_name(t.backend) << "\n";
   return s.str();
 }
 

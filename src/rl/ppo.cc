@@ -32,23 +32,6 @@ LossTerms ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_p
   return t;
 }
 
-double explained_variance(const std::vector<float>& values, const std::vector<float>& returns) {
-  const size_t n = values.size();
-  if (n == 0) return std::nan("");
-  auto variance = [n](auto&& at) {
-    double mean = 0.0;
-    for (size_t i = 0; i < n; ++i) mean += at(i);
-    mean /= n;
-    double var = 0.0;
-    for (size_t i = 0; i < n; ++i) var += (at(i) - mean) * (at(i) - mean);
-    return var / n;
-  };
-  const double var_y = variance([&](size_t i) { return static_cast<double>(returns[i]); });
-  const double var_r = variance(
-      [&](size_t i) { return static_cast<double>(returns[i]) - static_cast<double>(values[i]); });
-  return var_y == 0.0 ? std::nan("") : 1.0 - var_r / var_y;
-}
-
 Ppo::Ppo(ActorCritic model, const PpoConfig& config, int threads)
     : model_(std::move(model)), config_(config), threads_(std::max(1, threads)) {
   no_norm_config_ = config;
@@ -58,13 +41,14 @@ Ppo::Ppo(ActorCritic model, const PpoConfig& config, int threads)
       params_, torch::optim::AdamOptions(config.learning_rate).eps(1e-5));
 }
 
-UpdateStats Ppo::update(const RolloutBuffer& buf, Rng& rng) {
-  const int64_t n = buf.size();
-  const bool all_real = buf.all_rows_real();
+UpdateStats Ppo::update(const nn::RolloutView& buf, Rng& rng) {
+  const int64_t n = buf.size;
+  bool all_real = true;
+  for (int64_t i = 0; i < n * buf.rows && all_real; ++i) all_real = buf.mask[i] > 0.5f;
   // Views of the rollout (no copies); minibatches are gathered with index_select.
   auto f32 = torch::TensorOptions().dtype(torch::kFloat);
-  auto view = [&](const std::vector<float>& v, std::vector<int64_t> shape) {
-    return torch::from_blob(const_cast<float*>(v.data()), shape, f32);
+  auto view = [&](const float* v, std::vector<int64_t> shape) {
+    return torch::from_blob(const_cast<float*>(v), shape, f32);
   };
   const torch::Tensor obs = view(buf.obs, {n, buf.rows, buf.row_size});
   const torch::Tensor mask = view(buf.mask, {n, buf.rows});
@@ -147,7 +131,7 @@ UpdateStats Ppo::update(const RolloutBuffer& buf, Rng& rng) {
   s.approx_kl = m[3];
   s.clip_fraction = m[4];
   s.grad_norm = grad_norm_sum / static_cast<double>(stats.size());
-  s.explained_variance = explained_variance(buf.values, buf.returns);
+  s.explained_variance = nn::explained_variance(buf.values, buf.returns, buf.size);
   s.finite = std::isfinite(s.policy_loss) && std::isfinite(s.value_loss) &&
              std::isfinite(s.entropy) && std::isfinite(s.grad_norm);
   for (const auto& p : params_) {

@@ -9,22 +9,13 @@
 #include <vector>
 
 #include "rl/policy.h"
-#include "rl/rollout.h"
+#include "nn/ppo_update.h"
 #include "sinav/experiment_config.h"
 #include "sinav/rng.h"
 
 namespace sinav::rl {
 
-struct UpdateStats {
-  double policy_loss = 0.0;         // mean over minibatches of the clipped surrogate loss
-  double value_loss = 0.0;          // mean squared error of the value head
-  double entropy = 0.0;             // mean policy entropy (nats)
-  double approx_kl = 0.0;           // mean of (ratio - 1) - log ratio
-  double clip_fraction = 0.0;       // fraction of samples with |ratio - 1| > clip
-  double explained_variance = 0.0;  // of the rollout's values for its returns
-  double grad_norm = 0.0;           // mean pre-clip gradient norm
-  bool finite = true;               // false if a loss or gradient was NaN/inf
-};
+using UpdateStats = nn::UpdateStats;
 
 struct LossTerms {
   torch::Tensor policy_loss, value_loss, entropy_loss, loss, approx_kl, clip_fraction;
@@ -36,9 +27,6 @@ LossTerms ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_p
                    const torch::Tensor& advantages, const torch::Tensor& values,
                    const torch::Tensor& returns, const torch::Tensor& entropy,
                    const PpoConfig& config);
-
-// 1 - Var(returns - values) / Var(returns); NaN when Var(returns) = 0 (as SB3).
-double explained_variance(const std::vector<float>& values, const std::vector<float>& returns);
 
 class Ppo {
  public:
@@ -52,9 +40,10 @@ class Ppo {
   void set_gradient_hook(GradientHook hook) { hook_ = std::move(hook); }
 
   // n_epochs passes over the buffer in minibatches drawn with `rng` (Fisher-Yates).
-  UpdateStats update(const RolloutBuffer& buffer, Rng& rng);
+  UpdateStats update(const nn::RolloutView& rollout, Rng& rng);
 
   torch::optim::Adam& optimizer() { return *optimizer_; }
+  const torch::optim::Adam& optimizer() const { return *optimizer_; }
   const PpoConfig& config() const { return config_; }
 
  private:

@@ -1,6 +1,6 @@
-// The training loop: rollouts from a VecEnv with batched policy inference, PPO updates,
-// checkpoints with the complete state (model, optimizer, RNG, counters, environments), and the
-// run directory of `sinav train`. Torch-free header (pimpl); the CLI and the bench include it.
+// The training loop: rollouts from a VecEnv with batched policy inference, PPO updates by the
+// learner of train.backend (learner.h), checkpoints with the complete state (checkpoint.h), and
+// the run directory of `sinav train`. Torch-free.
 #pragma once
 
 #include <atomic>
@@ -16,7 +16,7 @@
 
 namespace sinav::rl {
 
-// Time spent in one iteration (rollout + update).
+// Time spent in one iteration (rollout + update), wall clock.
 struct IterationTiming {
   double inference_s = 0;  // policy forward passes during the rollout
   double env_s = 0;        // VecEnv::step
@@ -43,15 +43,15 @@ class Trainer {
   int updates() const;
   const ExperimentConfig& config() const;
 
-  // Checkpoint: model, optimizer, RNG, counters, episode window and every env's state. save is
-  // atomic; load throws std::runtime_error naming the file if it is missing, corrupt, or from
-  // another configuration.
+  // Checkpoint: learner (parameters, Adam), RNG, counters, episode window and every env's state.
+  // save is atomic; load throws std::runtime_error naming the file if it is missing, damaged, or
+  // from another configuration.
   void save_checkpoint(const std::string& path) const;
   void load_checkpoint(const std::string& path);
   // The TorchScript policy (see policy_runner.h), written atomically.
   void export_model(const std::string& path) const;
 
-  // Every parameter, flattened in registration order (tests compare them bit for bit).
+  // Every parameter in nn's flat layout (tests compare them bit for bit).
   std::vector<float> flat_parameters() const;
   // Deterministic action means for observations (batch, max_humans, row_size) and masks.
   std::vector<float> act_deterministic(const std::vector<float>& obs,
@@ -94,7 +94,8 @@ struct TrainOutcome {
 // checkpoint on resume, or a config that differs from the checkpoint's.
 TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& options);
 
-// The newest loadable checkpoint in dir ("" if none).
+// The checkpoint files in dir (ckpt_<step>.bin), newest first, and the newest one ("" if none).
+std::vector<std::string> checkpoints_newest_first(const std::string& checkpoint_dir);
 std::string latest_checkpoint(const std::string& checkpoint_dir);
 
 }  // namespace sinav::rl

@@ -58,10 +58,14 @@ TEST(Gaussian, LogProbAndEntropy) {
               -0.5 - std::log(2.0) - 2 * c, 1e-6);
 }
 
+double ev(const std::vector<float>& values, const std::vector<float>& returns) {
+  return nn::explained_variance(values.data(), returns.data(), static_cast<int>(values.size()));
+}
+
 TEST(ExplainedVariance, PerfectAndConstant) {
-  EXPECT_NEAR(explained_variance({1, 2, 3}, {1, 2, 3}), 1.0, 1e-12);
-  EXPECT_NEAR(explained_variance({0, 0, 0}, {1, 2, 3}), 0.0, 1e-12);
-  EXPECT_TRUE(std::isnan(explained_variance({1, 1}, {2, 2})));
+  EXPECT_NEAR(ev({1, 2, 3}, {1, 2, 3}), 1.0, 1e-12);
+  EXPECT_NEAR(ev({0, 0, 0}, {1, 2, 3}), 0.0, 1e-12);
+  EXPECT_TRUE(std::isnan(ev({1, 1}, {2, 2})));
 }
 
 }  // namespace

@@ -258,8 +258,8 @@ TEST(Trainer, MissingOrCorruptCheckpointIsAClearError) {
 
 TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
   ExperimentConfig c = tiny_config();
-  c.ppo.learning_rate = 1e30;  // diverges
-  c.ppo.max_grad_norm = 1e30;
+  c.env.reward.progress_gain = c.env.reward.progress_loss = 1e38;  // float rewards overflow: NaN
+  c.env.reward.timeout = c.env.reward.collision = 1e38;
   Trainer t(c);
   try {
     for (int i = 0; i < 20; ++i) t.iterate();

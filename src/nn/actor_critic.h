@@ -1,0 +1,109 @@
+// The paper's actor-critic (SPEC §7, docs/ppo.md) with hand-written forward and backward passes
+// over contiguous float buffers: an LSTM over the human rows (masked: a padding row leaves the
+// state unchanged), its last hidden state joined with the robot part o_0 of the last row, two
+// MLPs (policy mean, value). Matrix products go to OpenBLAS sgemm, the rest are plain loops; no
+// allocation once a Workspace has seen its batch size. Torch-free.
+//
+// Parameters are one flat float array in libtorch's registration order (src/rl/policy.cc), so
+// the two back ends exchange them as they are: lstm weight_ih (4H, F), weight_hh (4H, H), bias_ih
+// (4H), bias_hh (4H); for each policy layer weight (out, in), bias (out); pi_out (2, in), (2);
+// the value layers; v_out (1, in), (1); log_std (2). Gate order i, f, g, o, as torch's.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace sinav::nn {
+
+constexpr int kRobotPart = 6;   // o_0: the first values of every row
+constexpr int kActionSize = 2;
+
+struct NetShape {
+  int rows = 7;        // human rows per observation (T)
+  int row_size = 88;   // values per row (F)
+  int hidden = 64;     // LSTM hidden size (H)
+  std::vector<int> policy_layers{256, 256};
+  std::vector<int> value_layers{256, 256};
+  bool tanh = false;   // MLP activation: ReLU (false) or tanh
+
+  int features() const { return hidden + kRobotPart; }
+};
+
+// One tensor of the flat parameter array.
+struct ParamTensor {
+  std::string name;            // libtorch's name ("lstm.weight_ih_l0", "pi0.weight", ...)
+  size_t offset = 0, size = 0;
+  std::vector<long> shape;
+};
+
+// Where every tensor lives; `total` floats in all.
+struct ParamLayout {
+  std::vector<ParamTensor> tensors;
+  size_t total = 0;
+  // Indices into `tensors`.
+  int w_ih = 0, w_hh = 0, b_ih = 0, b_hh = 0, log_std = 0;
+  std::vector<int> pi_w, pi_b, v_w, v_b;  // hidden layers, then the output layer last
+};
+ParamLayout param_layout(const NetShape& shape);
+
+// Every intermediate of one forward pass that the backward pass reads, sized for `batch`.
+struct Workspace {
+  int batch = 0;
+  std::vector<float> x;        // (T, B, F): the rows, time-major
+  std::vector<float> gates;    // (T, B, 4H): activated gates i, f, g, o
+  std::vector<float> h, c;     // (T + 1, B, H): state before step t (h[0] = c[0] = 0)
+  std::vector<float> tanh_c;   // (T, B, H): tanh of the new cell state of step t
+  std::vector<float> keep;     // (T, B): 1 for a real row, 0 for padding
+  std::vector<float> features; // (B, H + 6)
+  std::vector<std::vector<float>> pi_act, v_act;  // per layer (B, width), after the activation
+  std::vector<float> mean, value;                 // (B, 2), (B)
+  // Backward scratch.
+  std::vector<float> d_gates;  // (T, B, 4H)
+  std::vector<float> dh, dc, dh_next;  // (B, H)
+  std::vector<float> d_features, d_a, d_b;  // (B, max width)
+  void resize(const NetShape& shape, int batch);
+};
+
+class ActorCritic {
+ public:
+  explicit ActorCritic(NetShape shape);
+
+  const NetShape& shape() const { return shape_; }
+  const ParamLayout& layout() const { return layout_; }
+  size_t num_params() const { return layout_.total; }
+
+  // SB3's initialisation as the torch back end: orthogonal weights (gain sqrt 2 for hidden
+  // layers, 0.01 for the mean, 1 for the value), zero biases, torch's LSTM default U(-1/sqrt H,
+  // 1/sqrt H), log_std = log_std_init. Uses `seed` (not bit-equal to torch's generator).
+  std::vector<float> initial_params(unsigned long long seed, double log_std_init) const;
+
+  // obs (B, T, F), mask (B, T) (nullptr: every row real). Fills ws->mean (B, 2), ws->value (B)
+  // and everything backward needs.
+  void forward(const float* params, const float* obs, const float* mask, int batch,
+               Workspace* ws) const;
+
+  // Adds the gradient of L to `grad` (num_params floats) given dL/dmean (B, 2) and dL/dvalue (B)
+  // of the last forward on `ws`. log_std's gradient is the caller's (it does not depend on the
+  // observations).
+  void backward(const float* params, const float* d_mean, const float* d_value, Workspace* ws,
+                float* grad) const;
+
+ private:
+  const float* tensor(const float* params, int index) const {
+    return params + layout_.tensors[index].offset;
+  }
+  float* tensor(float* params, int index) const { return params + layout_.tensors[index].offset; }
+  void mlp_forward(const float* params, const std::vector<int>& w, const std::vector<int>& b,
+                   const std::vector<int>& widths, int out, int batch, const float* features,
+                   std::vector<std::vector<float>>* act, float* result) const;
+  void mlp_backward(const float* params, const std::vector<int>& w, const std::vector<int>& b,
+                    const std::vector<int>& widths, int out, int batch,
+                    const std::vector<std::vector<float>>& act, const float* d_out,
+                    Workspace* ws, float* grad, float beta_features) const;
+
+  NetShape shape_;
+  ParamLayout layout_;
+};
+
+}  // namespace sinav::nn

@@ -1,0 +1,94 @@
+// PPO's update (SB3's formulas, docs/ppo.md) on the fused actor-critic: per minibatch the clipped
+// surrogate, the value loss and the entropy term with their gradients written by hand, the
+// global gradient-norm clip and Adam as libtorch computes them. Each minibatch may be split over
+// a ThreadPool's threads; the parts' gradients are summed in a fixed order, so a run is
+// bit-for-bit the same for a given thread count. Torch-free.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "nn/actor_critic.h"
+#include "sinav/experiment_config.h"
+#include "sinav/rng.h"
+#include "sinav/thread_pool.h"
+
+namespace sinav::nn {
+
+struct UpdateStats {
+  double policy_loss = 0.0;         // mean over minibatches of the clipped surrogate loss
+  double value_loss = 0.0;          // mean squared error of the value head
+  double entropy = 0.0;             // mean policy entropy (nats)
+  double approx_kl = 0.0;           // mean of (ratio - 1) - log ratio
+  double clip_fraction = 0.0;       // fraction of samples with |ratio - 1| > clip
+  double explained_variance = 0.0;  // of the rollout's values for its returns
+  double grad_norm = 0.0;           // mean pre-clip gradient norm
+  bool finite = true;               // false if a loss or gradient was NaN/inf
+};
+
+// One rollout as PPO reads it (rows of n samples, row-major).
+struct RolloutView {
+  int size = 0;                      // n
+  int rows = 0, row_size = 0;
+  const float* obs = nullptr;        // (n, rows, row_size)
+  const float* mask = nullptr;       // (n, rows)
+  const float* actions = nullptr;    // (n, 2), unclipped samples
+  const float* log_probs = nullptr;  // (n)
+  const float* advantages = nullptr; // (n)
+  const float* returns = nullptr;    // (n)
+  const float* values = nullptr;     // (n), for the explained variance
+};
+
+// 1 - Var(returns - values) / Var(returns); NaN when Var(returns) = 0 (as SB3).
+double explained_variance(const float* values, const float* returns, int n);
+
+// Adam as torch::optim::Adam (betas 0.9, 0.999, no weight decay): its moments and step count.
+struct AdamState {
+  std::vector<float> exp_avg, exp_avg_sq;  // (num_params)
+  int64_t step = 0;
+};
+
+// One optimizer step after libtorch's clip_grad_norm_ (the gradient scaled by
+// max_grad_norm / (norm + 1e-6) when that is < 1), then Adam with eps. Returns the gradient norm
+// before clipping. The elements are split over `pool` (may be null); the norm's partial sums are
+// added in a fixed order, so the result depends on the thread count only.
+double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad, float* params,
+                          AdamState* state, ThreadPool* pool);
+
+class PpoUpdate {
+ public:
+  // pool: null or a pool whose threads split every minibatch (deterministic per thread count).
+  PpoUpdate(const ActorCritic& net, const PpoConfig& config, ThreadPool* pool);
+  ~PpoUpdate();
+
+  // Called with the summed gradient of each minibatch before clipping (an all-reduce goes here).
+  using GradientHook = std::function<void(float* grad, size_t n)>;
+  void set_gradient_hook(GradientHook hook) { hook_ = std::move(hook); }
+
+  // n_epochs passes over the rollout in minibatches drawn with `rng` (the same Fisher-Yates draws
+  // as the torch back end), one Adam step each.
+  UpdateStats update(const RolloutView& rollout, Rng& rng, float* params, AdamState* adam);
+
+  // The minibatch gradient of the loss at `params` (exposed for the tests against libtorch):
+  // rows `index` of the rollout, advantages normalised over them when the config says so.
+  // Returns the minibatch statistics (policy_loss, value_loss, entropy, approx_kl, clip_fraction).
+  UpdateStats minibatch_gradient(const RolloutView& rollout, const int64_t* index, int len,
+                                 const float* params, float* grad);
+
+ private:
+  struct Part;
+  void run_part(const RolloutView& r, const int64_t* index, int begin, int end, int len,
+                const float* params, Part* part);
+
+  const ActorCritic& net_;
+  PpoConfig config_;
+  ThreadPool* pool_;
+  std::vector<std::unique_ptr<Part>> parts_;
+  std::vector<float> normalized_adv_;
+  std::vector<float> grad_;
+  GradientHook hook_;
+};
+
+}  // namespace sinav::nn

@@ -1,0 +1,72 @@
+// The fused back end (train.backend: fused): nn::ActorCritic and nn::PpoUpdate on a flat array.
+#include <stdexcept>
+
+#include "rl/learner.h"
+#include "rl/learner_torch.h"
+
+namespace sinav::rl {
+namespace {
+
+class FusedLearner : public Learner {
+ public:
+  FusedLearner(const ExperimentConfig& config, ThreadPool* pool)
+      : net_(net_shape(config)), update_(net_, config.ppo, pool) {
+    params_ = torch_initial_params(config);
+    const nn::ParamLayout& l = net_.layout();
+    log_std_offset_ = l.tensors[l.log_std].offset;
+  }
+
+  void act(const float* obs, const float* mask, int batch, float* mean, float* value) override {
+    net_.forward(params_.data(), obs, mask, batch, &ws_);
+    std::copy_n(ws_.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, mean);
+    std::copy_n(ws_.value.data(), batch, value);
+  }
+
+  std::array<float, 2> log_std() const override {
+    return {params_[log_std_offset_], params_[log_std_offset_ + 1]};
+  }
+
+  UpdateStats update(const nn::RolloutView& rollout, Rng& rng) override {
+    return update_.update(rollout, rng, params_.data(), &adam_);
+  }
+
+  LearnerState state() const override { return {params_, adam_}; }
+
+  void set_state(const LearnerState& s) override {
+    if (s.params.size() != net_.num_params()) {
+      throw std::runtime_error("the saved network has " + std::to_string(s.params.size()) +
+                               " parameters, this config's has " +
+                               std::to_string(net_.num_params()));
+    }
+    params_ = s.params;
+    adam_ = s.adam;
+  }
+
+ private:
+  nn::ActorCritic net_;
+  nn::PpoUpdate update_;
+  nn::Workspace ws_;
+  std::vector<float> params_;
+  nn::AdamState adam_;
+  size_t log_std_offset_ = 0;
+};
+
+}  // namespace
+
+nn::NetShape net_shape(const ExperimentConfig& c) {
+  nn::NetShape s;
+  s.rows = c.env.observation.max_humans;
+  s.row_size = c.env.observation.row_size();
+  s.hidden = c.policy.lstm_hidden;
+  s.policy_layers = c.policy.policy_layers;
+  s.value_layers = c.policy.value_layers;
+  s.tanh = c.policy.activation == "tanh";
+  return s;
+}
+
+std::unique_ptr<Learner> make_learner(const ExperimentConfig& config, ThreadPool* pool) {
+  if (config.train.backend == TrainBackend::kTorch) return make_torch_learner(config);
+  return std::make_unique<FusedLearner>(config, pool);
+}
+
+}  // namespace sinav::rl

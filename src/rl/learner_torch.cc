@@ -1,0 +1,160 @@
+// The torch back end and the conversions between rl::ActorCritic and nn's flat layout.
+#include "rl/learner_torch.h"
+
+#include <torch/torch.h>
+
+#include <sstream>
+#include <stdexcept>
+
+#include "rl/files.h"
+#include "rl/policy.h"
+#include "rl/ppo.h"
+
+namespace sinav::rl {
+namespace {
+
+// The model's tensors in nn's layout, by name.
+std::vector<float> to_flat(const ActorCritic& model, const nn::ParamLayout& layout) {
+  std::vector<float> out(layout.total);
+  auto named = model->named_parameters();
+  for (const nn::ParamTensor& t : layout.tensors) {
+    const torch::Tensor* p = named.find(t.name);
+    if (p == nullptr || static_cast<size_t>(p->numel()) != t.size) {
+      throw std::logic_error("nn layout and rl::ActorCritic disagree on " + t.name);
+    }
+    const torch::Tensor c = p->detach().contiguous();
+    std::copy_n(c.data_ptr<float>(), t.size, out.data() + t.offset);
+  }
+  return out;
+}
+
+void from_flat(const std::vector<float>& flat, const nn::ParamLayout& layout, ActorCritic& model) {
+  torch::NoGradGuard no_grad;
+  auto named = model->named_parameters();
+  for (const nn::ParamTensor& t : layout.tensors) {
+    torch::Tensor* p = named.find(t.name);
+    if (p == nullptr || static_cast<size_t>(p->numel()) != t.size) {
+      throw std::logic_error("nn layout and rl::ActorCritic disagree on " + t.name);
+    }
+    p->copy_(torch::from_blob(const_cast<float*>(flat.data() + t.offset), p->sizes()));
+  }
+}
+
+ActorCritic seeded_model(const ExperimentConfig& config) {
+  torch::manual_seed(config.train.seed);
+  return ActorCritic(config.policy, config.env.observation.row_size());
+}
+
+PolicyLayout layout_of(const ExperimentConfig& c) {
+  PolicyLayout l;
+  l.history = c.env.observation.history;
+  l.max_humans = c.env.observation.max_humans;
+  l.row_size = c.env.observation.row_size();
+  l.ego_frame = c.env.observation.ego_frame;
+  l.kinematics = c.env.scenario.sim.kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
+  l.reward_model = reward_model_name(c.env.reward_model);
+  return l;
+}
+
+class TorchLearner : public Learner {
+ public:
+  explicit TorchLearner(const ExperimentConfig& config)
+      : layout_(nn::param_layout(net_shape(config))),
+        rows_(config.env.observation.max_humans),
+        model_(seeded_model(config)),
+        ppo_(model_, config.ppo, config.train.threads) {}
+
+  void act(const float* obs, const float* mask, int batch, float* mean, float* value) override {
+    c10::InferenceMode guard;
+    const int64_t rows = rows_, row = model_->row_size();
+    const torch::Tensor o = torch::from_blob(const_cast<float*>(obs), {batch, rows, row});
+    const torch::Tensor m = torch::from_blob(const_cast<float*>(mask), {batch, rows});
+    bool real = true;
+    for (int64_t i = 0; i < batch * rows && real; ++i) real = mask[i] > 0.5f;
+    const PolicyOutput out = model_->forward(o, m, real);
+    std::copy_n(out.mean.data_ptr<float>(), 2 * batch, mean);
+    std::copy_n(out.value.data_ptr<float>(), batch, value);
+  }
+
+  std::array<float, 2> log_std() const override {
+    const torch::Tensor& l = model_->log_std();
+    return {l[0].item<float>(), l[1].item<float>()};
+  }
+
+  UpdateStats update(const nn::RolloutView& rollout, Rng& rng) override {
+    return ppo_.update(rollout, rng);
+  }
+
+  LearnerState state() const override {
+    LearnerState s;
+    s.params = to_flat(model_, layout_);
+    s.adam.exp_avg.assign(layout_.total, 0.0f);
+    s.adam.exp_avg_sq.assign(layout_.total, 0.0f);
+    auto named = model_->named_parameters();
+    const auto& state = ppo_.optimizer().state();
+    for (const nn::ParamTensor& t : layout_.tensors) {
+      const torch::Tensor& p = *named.find(t.name);
+      auto it = state.find(c10::guts::to_string(p.unsafeGetTensorImpl()));
+      if (it == state.end()) continue;  // no step taken yet
+      const auto& a = static_cast<const torch::optim::AdamParamState&>(*it->second);
+      s.adam.step = a.step();
+      std::copy_n(a.exp_avg().contiguous().data_ptr<float>(), t.size,
+                  s.adam.exp_avg.data() + t.offset);
+      std::copy_n(a.exp_avg_sq().contiguous().data_ptr<float>(), t.size,
+                  s.adam.exp_avg_sq.data() + t.offset);
+    }
+    return s;
+  }
+
+  void set_state(const LearnerState& s) override {
+    if (s.params.size() != layout_.total) {
+      throw std::runtime_error("the saved network has " + std::to_string(s.params.size()) +
+                               " parameters, this config's has " + std::to_string(layout_.total));
+    }
+    from_flat(s.params, layout_, model_);
+    auto named = model_->named_parameters();
+    auto& state = ppo_.optimizer().state();
+    state.clear();
+    if (s.adam.step == 0) return;
+    for (const nn::ParamTensor& t : layout_.tensors) {
+      const torch::Tensor& p = *named.find(t.name);
+      auto a = std::make_unique<torch::optim::AdamParamState>();
+      a->step(s.adam.step);
+      a->exp_avg(torch::from_blob(const_cast<float*>(s.adam.exp_avg.data() + t.offset), p.sizes())
+                     .clone());
+      a->exp_avg_sq(
+          torch::from_blob(const_cast<float*>(s.adam.exp_avg_sq.data() + t.offset), p.sizes())
+              .clone());
+      state[c10::guts::to_string(p.unsafeGetTensorImpl())] = std::move(a);
+    }
+  }
+
+ private:
+  nn::ParamLayout layout_;
+  int64_t rows_;
+  ActorCritic model_;
+  Ppo ppo_;
+};
+
+}  // namespace
+
+std::unique_ptr<Learner> make_torch_learner(const ExperimentConfig& config) {
+  return std::make_unique<TorchLearner>(config);
+}
+
+std::vector<float> torch_initial_params(const ExperimentConfig& config) {
+  ActorCritic model = seeded_model(config);
+  return to_flat(model, nn::param_layout(net_shape(config)));
+}
+
+void export_policy(const ExperimentConfig& config, const std::vector<float>& params,
+                   const std::string& path) {
+  ActorCritic model(config.policy, config.env.observation.row_size());
+  from_flat(params, nn::param_layout(net_shape(config)), model);
+  torch::jit::Module script = make_torchscript(model, layout_of(config));
+  std::ostringstream os;
+  script.save(os);
+  write_file_atomic(path, os.str());
+}
+
+}  // namespace sinav::rl
