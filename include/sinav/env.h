@@ -87,6 +87,10 @@ class Env {
   // The weights of the robot's reward, config().reward unless a training run overrides them (its
   // reward warm-up). The metrics, human_return included, always use config().reward.
   void set_training_reward(const RewardWeights& weights);
+  // The share of personal space humans keep from the robot (sim.human_robot_space) in the
+  // episodes that start from now on, when a training run overrides it (its world warm-up,
+  // train.world_warmup_steps). A running episode keeps its world. Throws for a share outside [0, 1].
+  void set_training_human_robot_space(double share);
   bool done() const { return info_.end != EpisodeEnd::kRunning; }
 
   // The whole episode state (scene, world, history, info), for checkpoints. load_state throws
@@ -100,6 +104,7 @@ class Env {
   EnvConfig config_;
   RewardWeights training_reward_;
   bool training_reward_overridden_ = false;
+  double training_human_robot_space_ = -1.0;  // < 0: the configured one
   Scene scene_;
   World world_;
   SimWorkspace ws_;

@@ -24,6 +24,7 @@ struct RobotPolicy {
   int history = -1;
   int max_humans = -1;
   bool ego_frame = false;
+  bool normalize = false;
 };
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy);

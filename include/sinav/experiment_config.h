@@ -48,8 +48,18 @@ struct TrainConfig {
   // Env steps over which the training reward moves from the collision-avoidance shaping to the
   // configured reward (reward_warmup_weights); 0: the configured reward from the first step.
   int64_t reward_warmup_steps = 0;
+  // The world warm-up (world_warmup_share): the episodes that start before env step
+  // world_warmup_start have humans keep their whole personal space from the robot; from there
+  // the share falls linearly to sim.human_robot_space, reached at world_warmup_steps. 0: the
+  // configured world from the first step. The reward is untouched.
+  int64_t world_warmup_steps = 0;
+  int64_t world_warmup_start = 0;  // <= world_warmup_steps
   TrainBackend backend = TrainBackend::kFused;
 };
+
+struct ExperimentConfig;
+// The human-robot space share of the episodes that start after `steps` env steps of a run.
+double world_warmup_share(const ExperimentConfig& config, int64_t steps);
 
 struct ExperimentConfig {
   EnvConfig env;

@@ -27,6 +27,11 @@ struct ObservationConfig {
   int history = 15;     // k >= 0: past temporal parts kept per human (paper: 0 or 15)
   int max_humans = 7;   // rows per observation, >= 1; scenes with more humans keep the closest
   bool ego_frame = false;  // rotate vectors into the robot's heading frame (default: world frame)
+  // Scale distances and relative positions by 1 / kPositionScale and the heading by 1 / pi, as
+  // gym-collision-avoidance (the paper's env's model) normalises its observations; velocities and
+  // radii stay in m/s and m.
+  bool normalize = false;
+  static constexpr double kPositionScale = 5.0;  // m
 
   int row_size() const { return kRobotFeatures + kHumanConstantFeatures + kTemporalFeatures * (history + 1); }
   int obs_size() const { return max_humans * row_size(); }
@@ -37,7 +42,7 @@ struct ObservationConfig {
 // reset for a given number of humans.
 class ObservationBuilder {
  public:
-  explicit ObservationBuilder(const ObservationConfig& config) : config_(config) {}
+  explicit ObservationBuilder(const ObservationConfig& config);
 
   // Starts an episode: the history is filled with copies of the first temporal part.
   void reset(const Scene& scene, const World& world);
@@ -59,6 +64,7 @@ class ObservationBuilder {
   int num_humans_ = 0;
   int newest_ = 0;             // ring index of the newest temporal part
   std::vector<float> history_; // (num_humans, history + 1, 5), ring over the middle axis
+  std::vector<float> column_scale_;  // (row_size), 1 unless config_.normalize
   mutable std::vector<int> order_;
   mutable std::vector<double> dist_;
 };

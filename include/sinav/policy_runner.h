@@ -17,6 +17,7 @@ struct PolicyModelInfo {
   int row_size = 0;    // values per row
   int lstm_hidden = 0;
   bool ego_frame = false;    // observation vectors in the robot's heading frame
+  bool normalize = false;    // observation.normalize
   std::string kinematics;    // unicycle | holonomic
   std::string reward_model;  // what it was trained with (informational)
   std::string sinav_version;

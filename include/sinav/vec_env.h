@@ -47,6 +47,8 @@ class VecEnv {
   const Env& env(int i) const { return envs_[i]; }
   // Every env's robot reward weights (Env::set_training_reward).
   void set_training_reward(const RewardWeights& weights);
+  // Every env's Env::set_training_human_robot_space.
+  void set_training_human_robot_space(double share);
 
   // Every env's state, the seeds' episode counters and the buffers, as one binary blob, so a
   // training run resumes exactly where it stopped. load_state throws std::runtime_error on a

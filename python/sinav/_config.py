@@ -13,6 +13,7 @@ ALIASES = {
     "history": "observation.history",
     "max_humans": "observation.max_humans",
     "ego_frame": "observation.ego_frame",
+    "normalize": "observation.normalize",
     "humans": "scenario.humans",
     "reward_model": "reward.model",
     "weighting": "reward.weighting",

@@ -25,6 +25,7 @@ void bind_policy(py::module_& m) {
         d["row_size"] = i.row_size;
         d["lstm_hidden"] = i.lstm_hidden;
         d["ego_frame"] = i.ego_frame;
+        d["normalize"] = i.normalize;
         d["kinematics"] = i.kinematics;
         d["reward_model"] = i.reward_model;
         d["sinav_version"] = i.sinav_version;

@@ -89,6 +89,15 @@ void validate_scenario(const ScenarioSpec& spec) {
 
 }  // namespace
 
+double world_warmup_share(const ExperimentConfig& c, int64_t steps) {
+  const double target = c.env.scenario.sim.human_robot_space;
+  const int64_t start = c.train.world_warmup_start, end = c.train.world_warmup_steps;
+  if (end <= 0 || steps >= end) return target;
+  if (steps < start) return 1.0;
+  const double t = static_cast<double>(steps - start) / static_cast<double>(end - start);
+  return 1.0 + t * (target - 1.0);
+}
+
 const char* train_backend_name(TrainBackend backend) {
   return backend == TrainBackend::kFused ? "fused" : "torch";
 }
@@ -158,6 +167,13 @@ void ExperimentConfig::validate() const {
   check("train.threads", int64_t{train.threads}, cr::kThreads);
   check("train.checkpoint_every", train.checkpoint_every, cr::kCheckpointEvery);
   check("train.reward_warmup_steps", train.reward_warmup_steps, cr::kRewardWarmupSteps);
+  check("train.world_warmup_steps", train.world_warmup_steps, cr::kRewardWarmupSteps);
+  check("train.world_warmup_start", train.world_warmup_start, cr::kRewardWarmupSteps);
+  if (train.world_warmup_start > train.world_warmup_steps) {
+    fail("train.world_warmup_start", "= " + std::to_string(train.world_warmup_start) +
+                                         " must be <= train.world_warmup_steps = " +
+                                         std::to_string(train.world_warmup_steps));
+  }
 
   // Across fields: a rollout is n_steps / num_envs steps of every env.
   if (ppo.n_steps % train.num_envs != 0) {

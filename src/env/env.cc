@@ -22,8 +22,19 @@ void Env::set_training_reward(const RewardWeights& weights) {
   training_reward_overridden_ = true;
 }
 
+void Env::set_training_human_robot_space(double share) {
+  if (!(share >= 0.0 && share <= 1.0)) {
+    throw std::invalid_argument("human-robot space share " + std::to_string(share) +
+                                " is out of range (allowed: [0, 1])");
+  }
+  training_human_robot_space_ = share;
+}
+
 void Env::reset(uint64_t seed, float* obs, float* mask) {
   scene_ = make_scene(config_.scenario, seed);
+  if (training_human_robot_space_ >= 0.0) {
+    scene_.config.human_robot_space = training_human_robot_space_;
+  }
   begin_episode(obs, mask);
 }
 

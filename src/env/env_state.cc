@@ -1,5 +1,7 @@
 // Saving and restoring the env state (checkpoints). Every field of Scene and World is written, so
-// a restored env continues bit for bit.
+// a restored env continues bit for bit. Fields go one by one (never a struct's raw bytes, whose
+// padding is undefined), so two identical runs write identical bytes; enums are range-checked on
+// load.
 #include <stdexcept>
 
 #include "sinav/env.h"
@@ -11,21 +13,92 @@ namespace {
 
 constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
-constexpr uint32_t kStateVersion = 2;  // 2: World::legs, SimConfig's human rules
+constexpr uint32_t kStateVersion = 3;  // 3: field by field; 2: World::legs, the human rules
+
+template <typename E>
+void put_enum(BinaryWriter& out, E e) {
+  out.put<int32_t>(static_cast<int32_t>(e));
+}
+
+template <typename E>
+E get_enum(BinaryReader& in, E last, const char* what) {
+  const int32_t v = in.get<int32_t>();
+  if (v < 0 || v > static_cast<int32_t>(last)) {
+    throw std::runtime_error(std::string("env state is corrupt (") + what + ")");
+  }
+  return static_cast<E>(v);
+}
+
+void put_vec2(BinaryWriter& out, Vec2 v) {
+  out.put(v.x);
+  out.put(v.y);
+}
+
+Vec2 get_vec2(BinaryReader& in) {
+  const double x = in.get<double>();
+  return {x, in.get<double>()};
+}
+
+void save_sim_config(const SimConfig& c, BinaryWriter& out) {
+  for (double v : {c.dt, c.time_horizon, c.neighbor_dist, c.safety_margin, c.goal_tolerance,
+                   c.robot_cooperation, c.human_robot_space, c.human_robot_horizon,
+                   c.time_limit_ratio, c.time_limit_extra}) {
+    out.put(v);
+  }
+  out.put<int32_t>(c.grid_threshold);
+  put_enum(out, c.kinematics);
+  put_enum(out, c.human_human_space);
+  put_enum(out, c.human_at_goal);
+}
+
+SimConfig load_sim_config(BinaryReader& in) {
+  SimConfig c;
+  for (double* v : {&c.dt, &c.time_horizon, &c.neighbor_dist, &c.safety_margin, &c.goal_tolerance,
+                    &c.robot_cooperation, &c.human_robot_space, &c.human_robot_horizon,
+                    &c.time_limit_ratio, &c.time_limit_extra}) {
+    *v = in.get<double>();
+  }
+  c.grid_threshold = in.get<int32_t>();
+  c.kinematics = get_enum(in, Kinematics::kHolonomic, "kinematics");
+  c.human_human_space = get_enum(in, HumanHumanSpace::kSum, "human-human space");
+  c.human_at_goal = get_enum(in, HumanAtGoal::kReturn, "human at goal");
+  return c;
+}
+
+void save_agent(const AgentParams& a, BinaryWriter& out) {
+  put_vec2(out, a.start);
+  put_vec2(out, a.goal);
+  for (double v : {a.radius, a.v_pref, a.cooperation, a.r_prox, a.start_heading}) out.put(v);
+  put_enum(out, a.policy);
+}
+
+AgentParams load_agent(BinaryReader& in) {
+  AgentParams a;
+  a.start = get_vec2(in);
+  a.goal = get_vec2(in);
+  for (double* v : {&a.radius, &a.v_pref, &a.cooperation, &a.r_prox, &a.start_heading}) {
+    *v = in.get<double>();
+  }
+  a.policy = get_enum(in, HumanPolicy::kStatic, "human policy");
+  return a;
+}
 
 void save_scene(const Scene& s, BinaryWriter& out) {
   out.put_string(s.name);
-  out.put(s.config);
-  out.put_vector(s.agents);
+  save_sim_config(s.config, out);
+  out.put<uint64_t>(s.agents.size());
+  for (const AgentParams& a : s.agents) save_agent(a, out);
   out.put(s.time_limit);
 }
 
 void load_scene(Scene* s, BinaryReader& in) {
   s->name = in.get_string();
-  s->config = in.get<SimConfig>();
-  in.get_vector(&s->agents, 1 << 20);
+  s->config = load_sim_config(in);
+  const uint64_t n = in.get<uint64_t>();
+  if (n == 0 || n > (1u << 20)) throw std::runtime_error("env state is corrupt (agent count)");
+  s->agents.clear();
+  for (uint64_t i = 0; i < n; ++i) s->agents.push_back(load_agent(in));
   s->time_limit = in.get<double>();
-  if (s->agents.empty()) throw std::runtime_error("env state is corrupt (no robot)");
 }
 
 void save_world(const World& w, BinaryWriter& out) {
@@ -57,30 +130,70 @@ void load_world(World* w, BinaryReader& in) {
   }
 }
 
+void save_reward_terms(const RewardTerms& t, BinaryWriter& out) {
+  for (double v : {t.terminal, t.progress, t.social, t.velocity, t.proxemic, t.total}) out.put(v);
+  out.put<int32_t>(t.humans_in_range);
+}
+
+RewardTerms load_reward_terms(BinaryReader& in) {
+  RewardTerms t;
+  for (double* v : {&t.terminal, &t.progress, &t.social, &t.velocity, &t.proxemic, &t.total}) {
+    *v = in.get<double>();
+  }
+  t.humans_in_range = in.get<int32_t>();
+  return t;
+}
+
+void save_summary(const EpisodeSummary& e, BinaryWriter& out) {
+  put_enum(out, e.end);
+  for (double v : {e.ep_return, e.human_return, e.robot_time, e.robot_path_length,
+                   e.straight_distance}) {
+    out.put(v);
+  }
+  for (int v : {e.steps, e.proxemic_violations, e.human_human_collisions,
+                e.human_human_violations}) {
+    out.put<int32_t>(v);
+  }
+}
+
+EpisodeSummary load_summary(BinaryReader& in) {
+  EpisodeSummary e;
+  e.end = get_enum(in, EpisodeEnd::kTimeout, "episode end");
+  for (double* v : {&e.ep_return, &e.human_return, &e.robot_time, &e.robot_path_length,
+                    &e.straight_distance}) {
+    *v = in.get<double>();
+  }
+  for (int* v : {&e.steps, &e.proxemic_violations, &e.human_human_collisions,
+                 &e.human_human_violations}) {
+    *v = in.get<int32_t>();
+  }
+  return e;
+}
+
 void save_info(const StepInfo& info, BinaryWriter& out) {
-  out.put(info.reward);
+  save_reward_terms(info.reward, out);
   out.put_vector(info.events.robot_collisions);
   out.put_vector(info.events.robot_violations);
   out.put(info.events.human_collisions);
   out.put(info.events.human_violations);
-  out.put(info.events.robot_at_goal);
+  out.put<uint8_t>(info.events.robot_at_goal ? 1 : 0);
   out.put(info.events.min_robot_surface);
-  out.put(info.end);
-  out.put(info.invalid_action_components);
-  out.put(info.episode);
+  put_enum(out, info.end);
+  out.put<int32_t>(info.invalid_action_components);
+  save_summary(info.episode, out);
 }
 
 void load_info(StepInfo* info, BinaryReader& in) {
-  info->reward = in.get<RewardTerms>();
+  info->reward = load_reward_terms(in);
   in.get_vector(&info->events.robot_collisions);
   in.get_vector(&info->events.robot_violations);
   info->events.human_collisions = in.get<int>();
   info->events.human_violations = in.get<int>();
-  info->events.robot_at_goal = in.get<bool>();
+  info->events.robot_at_goal = in.get<uint8_t>() != 0;
   info->events.min_robot_surface = in.get<double>();
-  info->end = in.get<EpisodeEnd>();
-  info->invalid_action_components = in.get<int>();
-  info->episode = in.get<EpisodeSummary>();
+  info->end = get_enum(in, EpisodeEnd::kTimeout, "episode end");
+  info->invalid_action_components = in.get<int32_t>();
+  info->episode = load_summary(in);
 }
 
 }  // namespace

@@ -7,6 +7,18 @@
 
 namespace sinav {
 
+ObservationBuilder::ObservationBuilder(const ObservationConfig& config) : config_(config) {
+  column_scale_.assign(config_.row_size(), 1.0f);
+  if (!config_.normalize) return;
+  const float position = static_cast<float>(1.0 / ObservationConfig::kPositionScale);
+  for (int k : {0, 1, 2}) column_scale_[k] = position;  // d_g, dp_g
+  column_scale_[3] = static_cast<float>(1.0 / kPi);      // theta
+  for (int j = 0; j <= config_.history; ++j) {
+    const int t = kRobotFeatures + kHumanConstantFeatures + j * kTemporalFeatures;
+    for (int k : {0, 1, 2}) column_scale_[t + k] = position;  // d, dp
+  }
+}
+
 void ObservationBuilder::temporal(const Scene&, const World& world, int human, float* out) const {
   const Vec2 dp = world.pos[0] - world.pos[human];
   const Vec2 dv = world.vel[0] - world.vel[human];
@@ -107,6 +119,12 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
       frame(src[1], src[2], &t[1]);
       frame(src[3], src[4], &t[3]);
       t += kTemporalFeatures;
+    }
+  }
+  if (config_.normalize) {
+    for (int r = 0; r < max_rows; ++r) {
+      float* out = obs + static_cast<size_t>(r) * row;
+      for (int k = 0; k < row; ++k) out[k] *= column_scale_[k];
     }
   }
 }

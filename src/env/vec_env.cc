@@ -41,6 +41,10 @@ void VecEnv::set_training_reward(const RewardWeights& weights) {
   for (Env& e : envs_) e.set_training_reward(weights);
 }
 
+void VecEnv::set_training_human_robot_space(double share) {
+  for (Env& e : envs_) e.set_training_human_robot_space(share);
+}
+
 void VecEnv::reset() {
   pool_->parallel_for(num_envs(), [&](int begin, int end, int) {
     for (int i = begin; i < end; ++i) {

@@ -11,6 +11,7 @@ RobotPolicy model_robot_policy(std::shared_ptr<PolicyRunner> runner, const std::
   p.history = runner->history();
   p.max_humans = -1;  // the LSTM reads any number of rows
   p.ego_frame = runner->info().ego_frame;
+  p.normalize = runner->info().normalize;
   p.act = [runner](const Env& env, const float* obs, const float* mask, float* action) {
     runner->act(obs, mask, 1, env.max_humans(), action);
   };

@@ -267,6 +267,7 @@ void read_observation(StrictMap& m, int num_humans, ObservationConfig* o) {
   o->history = integer32(m, "history", o->history, cr::kHistory);
   o->max_humans = integer32(m, "max_humans", std::max(1, num_humans), cr::kMaxHumans);
   o->ego_frame = m.boolean("ego_frame", o->ego_frame);
+  o->normalize = m.boolean("normalize", o->normalize);
   m.finish();
 }
 
@@ -327,6 +328,10 @@ void read_train(StrictMap& m, TrainConfig* t) {
   t->checkpoint_every = integer(m, "checkpoint_every", t->checkpoint_every, cr::kCheckpointEvery);
   t->reward_warmup_steps =
       integer(m, "reward_warmup_steps", t->reward_warmup_steps, cr::kRewardWarmupSteps);
+  t->world_warmup_steps =
+      integer(m, "world_warmup_steps", t->world_warmup_steps, cr::kRewardWarmupSteps);
+  t->world_warmup_start =
+      integer(m, "world_warmup_start", t->world_warmup_start, cr::kRewardWarmupSteps);
   const std::string backend =
       m.text("backend", train_backend_name(t->backend), {"fused", "torch"});
   t->backend = backend == "fused" ? TrainBackend::kFused : TrainBackend::kTorch;
@@ -510,6 +515,7 @@ std::string experiment_config_to_yaml(const ExperimentConfig& cfg) {
   o << "  history: " << env.observation.history << "\n";
   o << "  max_humans: " << env.observation.max_humans << "\n";
   o << "  ego_frame: " << (env.observation.ego_frame ? "true" : "false") << "\n";
+  o << "  normalize: " << (env.observation.normalize ? "true" : "false") << "\n";
   const RewardWeights& w = env.reward;
   o << "reward:\n";
   o << "  model: " << reward_model_name(env.reward_model) << "\n";
@@ -554,6 +560,8 @@ std::string experiment_config_to_yaml(const ExperimentConfig& cfg) {
   o << "  seed: " << t.seed << "\n";
   o << "  checkpoint_every: " << t.checkpoint_every << "  # env steps\n";
   o << "  reward_warmup_steps: " << t.reward_warmup_steps << "  # env steps; 0: none\n";
+  o << "  world_warmup_steps: " << t.world_warmup_steps << "  # env steps; 0: none\n";
+  o << "  world_warmup_start: " << t.world_warmup_start << "  # env steps\n";
   o << "  backend: " << train_backend_name(t.backend) << "\n";
   return o.str();
 }

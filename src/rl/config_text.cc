@@ -76,7 +76,8 @@ std::string local_yaml(const ExperimentConfig& c) {
     << ", human_at_goal: " << human_at_goal_name(sim.human_at_goal) << "}\n";
   const ObservationConfig& o = c.env.observation;
   s << "  observation: {history: " << o.history << ", max_humans: " << o.max_humans
-    << ", ego_frame: " << (o.ego_frame ? "true" : "false") << "}\n";
+    << ", ego_frame: " << (o.ego_frame ? "true" : "false")
+    << ", normalize: " << (o.normalize ? "true" : "false") << "}\n";
   s << "  reward_model: " << reward_model_name(c.env.reward_model) << "\n";
   const RewardWeights& w = c.env.reward;
   s << "  reward: {goal: " << w.goal << ", collision: " << w.collision << ", timeout: " << w.timeout
@@ -101,6 +102,8 @@ std::string local_yaml(const ExperimentConfig& c) {
     << "\n  threads: " << t.threads << "\n  seed: " << t.seed
     << "\n  checkpoint_every: " << t.checkpoint_every
     << "\n  reward_warmup_steps: " << t.reward_warmup_steps
+    << "\n  world_warmup_steps: " << t.world_warmup_steps
+    << "\n  world_warmup_start: " << t.world_warmup_start
     << "\n  backend: " << train_backend_name(t.backend) << "\n";
   return s.str();
 }

@@ -155,6 +155,7 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layo
   m.register_attribute("max_humans", c10::IntType::get(), layout.max_humans);
   m.register_attribute("row_size", c10::IntType::get(), layout.row_size);
   m.register_attribute("ego_frame", c10::BoolType::get(), layout.ego_frame);
+  m.register_attribute("normalize", c10::BoolType::get(), layout.normalize);
   m.register_attribute("lstm_hidden", c10::IntType::get(), model->config().lstm_hidden);
   m.register_attribute("kinematics", c10::StringType::get(), layout.kinematics);
   m.register_attribute("reward_model", c10::StringType::get(), layout.reward_model);

@@ -69,6 +69,7 @@ struct PolicyLayout {
   int max_humans = 7;
   int row_size = 88;
   bool ego_frame = false;
+  bool normalize = false;
   std::string kinematics = "unicycle";
   std::string reward_model = "socially_integrated";
   std::string sinav_version = "0.1.0";

@@ -63,6 +63,8 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     info.max_humans = static_cast<int>(m.attr("max_humans").toInt());
     info.row_size = static_cast<int>(m.attr("row_size").toInt());
     info.ego_frame = m.attr("ego_frame").toBool();
+    // Models written before observation.normalize existed saw unscaled observations.
+    info.normalize = m.hasattr("normalize") && m.attr("normalize").toBool();
     info.lstm_hidden = static_cast<int>(m.attr("lstm_hidden").toInt());
     info.kinematics = m.attr("kinematics").toStringRef();
     info.reward_model = m.attr("reward_model").toStringRef();
@@ -89,6 +91,10 @@ void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kin
   if (obs.ego_frame != info_.ego_frame) {
     diff += std::string(" frame: expected ") + (info_.ego_frame ? "ego" : "world") + ", got " +
             (obs.ego_frame ? "ego" : "world") + ";";
+  }
+  if (obs.normalize != info_.normalize) {
+    diff += std::string(" observation.normalize: expected ") + (info_.normalize ? "true" : "false") +
+            ", got " + (obs.normalize ? "true" : "false") + ";";
   }
   const std::string k = kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
   if (k != info_.kinematics)

@@ -110,6 +110,8 @@ void Trainer::Impl::collect_rollout() {
     venv.set_training_reward(reward_warmup_weights(
         config.env.reward, config.env.reward_model, static_cast<double>(steps) / warmup));
   }
+  if (config.train.world_warmup_steps > 0) venv.set_training_human_robot_space(
+      world_warmup_share(config, steps));
   const int n = venv.num_envs();
   const size_t obs_n = static_cast<size_t>(n) * venv.obs_size();
   const size_t mask_n = static_cast<size_t>(n) * venv.max_humans();

@@ -184,3 +184,31 @@ TEST(Env, SaveAndLoadStateContinuesBitForBit) {
 
 }  // namespace
 }  // namespace sinav
+
+namespace sinav {
+namespace {
+
+TEST(Env, TrainingHumanRobotSpaceAppliesToTheEpisodesThatStartAfterIt) {
+  EnvConfig half = circle_config(0);
+  half.scenario.sim.human_robot_space = 0.5;
+  EnvConfig full = circle_config(0);
+  VecEnv a(half, 2, 7), b(full, 2, 7);
+  a.set_training_human_robot_space(1.0);
+  a.reset();
+  b.reset();
+  EXPECT_EQ(a.env(0).scene().config.human_robot_space, 1.0);
+  // Then every step (auto-resets included) is the full-space world's.
+  Rng rng(3);
+  std::vector<float> act(4);
+  for (int t = 0; t < 400; ++t) {
+    random_action(rng, &act[0]);
+    random_action(rng, &act[2]);
+    a.step(act.data());
+    b.step(act.data());
+    ASSERT_EQ(hash_world(a.env(1).world()), hash_world(b.env(1).world())) << "step " << t;
+  }
+  EXPECT_THROW(a.set_training_human_robot_space(1.5), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sinav

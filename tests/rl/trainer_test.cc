@@ -273,3 +273,112 @@ TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
 
 }  // namespace
 }  // namespace sinav::rl
+
+namespace sinav::rl {
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST(Checkpoint, IdenticalRunsWriteIdenticalBytes) {
+  std::ostringstream quiet;
+  std::string bytes[2];
+  for (int r = 0; r < 2; ++r) {
+    TrainOptions o;
+    o.out_dir = fresh_dir("identical" + std::to_string(r));
+    o.log = &quiet;
+    run_training(tiny_config(), o);
+    bytes[r] = read_bytes(latest_checkpoint(o.out_dir + "/checkpoints"));
+  }
+  EXPECT_GT(bytes[0].size(), 1000u);
+  EXPECT_EQ(bytes[0], bytes[1]);
+}
+
+TEST(Checkpoint, DamageIsDetectedAndResumeFallsBackToTheNewestIntactOne) {
+  const ExperimentConfig c = tiny_config();  // checkpoints at 1024 and 2048 steps
+  std::ostringstream log;
+  TrainOptions o;
+  o.out_dir = fresh_dir("damaged");
+  o.log = &log;
+  run_training(c, o);
+  const std::vector<std::string> ckpts = checkpoints_newest_first(o.out_dir + "/checkpoints");
+  ASSERT_EQ(ckpts.size(), 2u);
+  // Flip 64 bytes in the middle of the newest one (its parameters).
+  std::string bytes = read_bytes(ckpts[0]);
+  for (size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) bytes[i] ^= 0x5A;
+  std::ofstream(ckpts[0], std::ios::binary) << bytes;
+  Trainer t(c);
+  try {
+    t.load_checkpoint(ckpts[0]);
+    FAIL() << "a damaged checkpoint loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+  }
+  // --resume says so and continues from the older one: the same end state as an undamaged run.
+  TrainOptions resumed = o;
+  resumed.resume = true;
+  const TrainOutcome b = run_training(c, resumed);
+  EXPECT_NE(log.str().find("trying an older checkpoint"), std::string::npos);
+  EXPECT_EQ(b.updates, 4);  // updates 3 and 4 again, from the checkpoint of update 2
+  TrainOptions full;
+  full.out_dir = fresh_dir("undamaged");
+  full.log = &log;
+  run_training(c, full);
+  Trainer ta(c), tb(c);
+  ta.load_checkpoint(latest_checkpoint(full.out_dir + "/checkpoints"));
+  tb.load_checkpoint(latest_checkpoint(o.out_dir + "/checkpoints"));
+  EXPECT_EQ(ta.flat_parameters(), tb.flat_parameters());
+}
+
+TEST(Checkpoint, OlderFormatIsRefusedWithAClearMessage) {
+  const std::string path = fresh_dir("format1") + ".pt";
+  std::ofstream(path, std::ios::binary) << std::string("PK\x03\x04 an old torch archive", 24);
+  Trainer t(tiny_config());
+  try {
+    t.load_checkpoint(path);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("older sinav"), std::string::npos) << e.what();
+  }
+}
+
+// The two back ends on the same run: the same initial parameters, rollout noise and minibatches,
+// so the curves agree until float rounding (1e-7 per operation) accumulates: after 4 updates of
+// the tiny task the parameters differ by < 1e-3 and the episode counts and rates are the same.
+TEST(Backends, FusedAndTorchTrainTheSameCurve) {
+  ExperimentConfig fused = tiny_config(), torch = tiny_config();
+  fused.train.backend = TrainBackend::kFused;
+  torch.train.backend = TrainBackend::kTorch;
+  Trainer a(fused), b(torch);
+  EXPECT_EQ(a.flat_parameters(), b.flat_parameters());  // the same initialisation
+  for (int u = 0; u < 4; ++u) {
+    const ProgressRow ra = a.iterate(), rb = b.iterate();
+    EXPECT_EQ(ra.episodes, rb.episodes) << "update " << u;
+    EXPECT_NEAR(ra.success_rate, rb.success_rate, 1e-9) << "update " << u;
+    EXPECT_NEAR(ra.ep_return_mean, rb.ep_return_mean, 1e-3) << "update " << u;
+    EXPECT_NEAR(ra.value_loss, rb.value_loss, 1e-3 * std::max(1.0, std::fabs(rb.value_loss)));
+  }
+  const std::vector<float> pa = a.flat_parameters(), pb = b.flat_parameters();
+  double worst = 0;
+  for (size_t i = 0; i < pa.size(); ++i) worst = std::max(worst, double(std::abs(pa[i] - pb[i])));
+  EXPECT_LT(worst, 1e-3);
+}
+
+TEST(Backends, TorchBackendResumesExactly) {
+  ExperimentConfig c = tiny_config();
+  c.train.backend = TrainBackend::kTorch;
+  Trainer a(c);
+  a.iterate();
+  const std::string path = fresh_dir("torch_resume") + ".bin";
+  a.save_checkpoint(path);
+  Trainer r(c);
+  r.load_checkpoint(path);
+  a.iterate();
+  r.iterate();
+  EXPECT_EQ(a.flat_parameters(), r.flat_parameters());
+}
+
+}  // namespace
+}  // namespace sinav::rl
