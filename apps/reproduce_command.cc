@@ -10,7 +10,11 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <atomic>
+#include <exception>
+#include <mutex>
 #include <thread>
+#include <variant>
 
 #include "commands.h"
 #include "sinav/eval_report.h"
@@ -40,6 +44,7 @@ struct ReproduceArgs {
   std::string configs = SINAV_CONFIG_DIR;
   long long steps = -1;  // overrides the budget
   int envs = -1;
+  int jobs = 0;  // trainings at once; 0: one per hardware thread
 };
 
 struct Method {
@@ -112,8 +117,27 @@ nlohmann::json read_json(const std::string& path) {
   }
 }
 
+// A named scenario in the world a run was trained in: the config's simulator settings, human
+// distribution and robot, and for the circle crossings its circle (goals, radius, spacing).
+ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& cfg) {
+  ScenarioSpec spec = scenario_by_name(name);
+  const ScenarioSpec& trained = cfg.env.scenario;
+  spec.sim = trained.sim;
+  spec.humans = trained.humans;
+  spec.robot = trained.robot;
+  auto* circle = std::get_if<CircleCrossing>(&spec.kind);
+  const auto* trained_circle = std::get_if<CircleCrossing>(&trained.kind);
+  if (circle != nullptr && trained_circle != nullptr) {
+    const ProxemicMode mode = circle->proxemics;
+    *circle = *trained_circle;
+    circle->proxemics = mode;
+  }
+  return spec;
+}
+
 #ifdef SINAV_WITH_TORCH
-// Trains one run unless a finished run with the same number of steps is there already.
+// Trains one run unless a finished run with the same number of steps is there already. Its log
+// goes to dir/train.log.
 double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir) {
   const nlohmann::json summary = read_json(dir + "/summary.json");
   if (json_number(summary, "steps", 0.0) >= static_cast<double>(cfg.train.total_steps) &&
@@ -127,8 +151,15 @@ double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir) {
   opt.out_dir = dir;
   opt.resume = !rl::latest_checkpoint(dir + "/checkpoints").empty();
   opt.force = !opt.resume;
-  std::cerr << "reproduce: " << (opt.resume ? "resuming " : "training ") << dir << " ("
-            << cfg.train.total_steps << " steps)\n";
+  {
+    static std::mutex log_mutex;
+    std::lock_guard<std::mutex> lock(log_mutex);
+    std::cerr << "reproduce: " << (opt.resume ? "resuming " : "training ") << dir << " ("
+              << cfg.train.total_steps << " steps, log " << dir << "/train.log)\n";
+  }
+  fs::create_directories(dir);
+  std::ofstream log(dir + "/train.log", std::ios::app);
+  opt.log = &log;
   const double before = json_number(read_json(dir + "/reproduce_timing.json"), "train_seconds", 0.0);
   const rl::TrainOutcome outcome = rl::run_training(cfg, opt);
   const double total = (opt.resume ? before : 0.0) + outcome.wall_seconds;
@@ -157,41 +188,88 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
   report.command = command_line;
   report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 
+  // Every (method, seed) run, trained `jobs` at a time (one BLAS thread each), then evaluated.
+  struct Run {
+    size_t method;
+    int seed;
+    std::string dir;
+    ExperimentConfig cfg;
+    double train_seconds = 0.0;
+  };
+  std::vector<Run> runs;
+  const int hardware = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  const int jobs = args.jobs > 0 ? args.jobs : hardware;
+  for (size_t m = 0; m < std::size(kMethods); ++m) {
+    const Method& method = kMethods[m];
+    // A shorter (or longer) budget keeps the warm-ups' share of the shipped run.
+    const ExperimentConfig as_shipped = load_experiment_config(args.configs + "/" + method.config);
+    auto scaled = [&](int64_t v) {
+      return std::to_string(static_cast<long long>(static_cast<double>(v) * steps /
+                                                   static_cast<double>(as_shipped.train.total_steps)));
+    };
+    for (int seed = 0; seed < args.seeds; ++seed) {
+      std::vector<std::string> overrides = {
+          "train.total_steps=" + std::to_string(steps), "train.seed=" + std::to_string(seed),
+          "train.reward_warmup_steps=" + scaled(as_shipped.train.reward_warmup_steps),
+          "train.world_warmup_start=" + scaled(as_shipped.train.world_warmup_start),
+          "train.world_warmup_steps=" + scaled(as_shipped.train.world_warmup_steps)};
+      if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
+      if (jobs > 1) overrides.push_back("train.threads=1");  // the cores go to parallel runs
+      Run run{m, seed, args.out + "/train/" + method.key + "_seed" + std::to_string(seed),
+              load_experiment_config(args.configs + "/" + method.config, overrides)};
+      runs.push_back(std::move(run));
+    }
+  }
+  {
+    std::atomic<size_t> next{0};
+    std::exception_ptr failure;
+    std::mutex failure_mutex;
+    auto worker = [&] {
+      for (size_t i = next++; i < runs.size(); i = next++) {
+        try {
+          runs[i].train_seconds = train_or_reuse(runs[i].cfg, runs[i].dir);
+        } catch (...) {
+          std::lock_guard<std::mutex> lock(failure_mutex);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> workers;
+    for (int j = 1; j < std::min<int>(jobs, static_cast<int>(runs.size())); ++j) {
+      workers.emplace_back(worker);
+    }
+    worker();
+    for (std::thread& w : workers) w.join();
+    if (failure) std::rethrow_exception(failure);
+  }
+
   std::vector<Curve> curves;
   std::map<std::string, std::vector<EpisodeRecord>> figure_records;  // scenario -> per method
   std::vector<EpisodeRecord> replay_records;
   std::vector<std::string> replay_titles;
-  for (const Method& method : kMethods) {
+  for (size_t m = 0; m < std::size(kMethods); ++m) {
+    const Method& method = kMethods[m];
     MethodResults mr;
     mr.key = method.key;
     mr.label = method.label;
-    // A shorter (or longer) budget keeps the reward warm-up's share of the shipped run.
-    const ExperimentConfig as_shipped = load_experiment_config(args.configs + "/" + method.config);
-    const long long warmup = static_cast<long long>(
-        static_cast<double>(as_shipped.train.reward_warmup_steps) * steps /
-        static_cast<double>(as_shipped.train.total_steps));
-    for (int seed = 0; seed < args.seeds; ++seed) {
-      const std::string dir = args.out + "/train/" + method.key + "_seed" + std::to_string(seed);
-      std::vector<std::string> overrides = {"train.total_steps=" + std::to_string(steps),
-                                            "train.seed=" + std::to_string(seed),
-                                            "train.reward_warmup_steps=" + std::to_string(warmup)};
-      if (args.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(args.envs));
-      const ExperimentConfig cfg =
-          load_experiment_config(args.configs + "/" + method.config, overrides);
-      mr.train_seconds.push_back(train_or_reuse(cfg, dir));
+    for (const Run& run : runs) {
+      if (run.method != m) continue;
+      const int seed = run.seed;
+      const std::string& dir = run.dir;
+      mr.train_seconds.push_back(run.train_seconds);
       mr.run_dirs.push_back(dir);
       const Curve2 c = read_success_curve(dir + "/progress.csv");
       mr.final_success_rate.push_back(c.success.empty() ? 0.0 : c.success.back());
       curves.push_back({std::string(method.label) + " seed " + std::to_string(seed), c.steps,
                         c.success});
 
-      // Evaluate this seed's model on every scenario.
+      // Evaluate this seed's model on every scenario, in the world it was trained in.
       std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(dir + "/model.pt");
       const RobotPolicy policy = model_robot_policy(runner, method.label);
       std::map<std::string, ScenarioMetrics> per_scenario;
       nlohmann::json eval_json = nlohmann::json::array();
       for (const char* scenario : kScenarios) {
-        const EnvConfig ecfg = eval_env_config(scenario_by_name(scenario), policy);
+        const EnvConfig ecfg = eval_env_config(scenario_in_world(scenario, run.cfg), policy);
         runner->check_compatible(ecfg.observation, ecfg.scenario.sim.kinematics);
         EvalOptions eo;
         eo.episodes = args.episodes;
@@ -262,6 +340,8 @@ void add_reproduce(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--steps", args->steps, "env steps per run (overrides --budget)");
   sub->add_option("--envs", args->envs, "parallel envs per run (overrides the configs)");
+  sub->add_option("--jobs", args->jobs,
+                  "trainings at once, one thread each (default: one per hardware thread)");
   register_command(sub, [args] {
     std::string cmd = "sinav reproduce --budget " + args->budget + " --seeds " +
                       std::to_string(args->seeds) + " --out " + args->out + " --episodes " +

@@ -13,6 +13,17 @@
 
 namespace sinav {
 
+// The returns a learner sees first (issue: "the returns a standing, a random and a straight
+// robot get"): one robot behaviour under one reward model, over the plan's episodes.
+struct RewardProbe {
+  std::string behaviour;  // stand, random (the untrained policy: N(0, e^-1) per action), straight
+  std::string reward_model;
+  double ep_return = 0.0;   // mean undiscounted return
+  double discounted = 0.0;  // mean return discounted with gamma 0.99 from the first step
+  double social = 0.0, velocity = 0.0, proxemic = 0.0, navigation = 0.0;  // mean term sums
+  double success = 0.0, collision = 0.0;  // shares of the episodes
+};
+
 struct CalibrationResult {
   CalibrationWorld world;
   int humans = 0;                     // per circle-crossing episode
@@ -20,6 +31,7 @@ struct CalibrationResult {
   ScenarioMetrics straight, orca;     // circle_crossing with each robot
   ScenarioMetrics prox_straight, prox_orca;      // passing_prox
   ScenarioMetrics noprox_straight, noprox_orca;  // passing_noprox
+  std::vector<RewardProbe> probes;               // circle crossing, SI and SA rewards
 };
 
 // Runs every world of the plan; `progress` (optional) is told each world's name before it runs.

@@ -43,7 +43,7 @@ const char* circle_goals_name(CircleGoals goals);  // antipodal, uniform
 struct CircleCrossing {
   int num_humans = 7;
   double radius = 4.0;                // m; grows when the agents do not fit (see docs/scenarios.md)
-  CircleGoals goals = CircleGoals::kAntipodal;
+  CircleGoals goals = CircleGoals::kUniform;  // calibrated (docs/calibration.md)
   double goal_noise = 0.5;            // m, antipodal: goal = antipode + U[-noise, noise] per axis
   double min_goal_distance = 4.0;     // m, uniform: |goal - start| >= this (<= 2 radius)
   double min_separation = 1.0;        // m, between any two starts and any two goals

@@ -55,12 +55,13 @@ struct SimConfig {
   double robot_cooperation = 0.5; // c used by the `orca` robot policy
   int grid_threshold = 64;        // use the uniform grid when there are at least this many agents
   Kinematics kinematics = Kinematics::kUnicycle;
-  // How humans treat the robot (SPEC §2; docs/configs.md gives the paper's sentences).
-  double human_robot_space = 1.0;    // share of r_prox_i a human keeps from the robot, [0, 1]; 0:
-                                     // collision avoidance only
+  // How humans treat the robot and what they do at their goals (SPEC §2): the defaults are the
+  // calibrated world of docs/calibration.md.
+  double human_robot_space = 0.5;    // share of r_prox_i a human keeps from the robot, [0, 1]; 0:
+                                     // collision avoidance only, 1: its whole space
   double human_robot_horizon = 5.0;  // s, ORCA tau a human uses against the robot, > 0
   HumanHumanSpace human_human_space = HumanHumanSpace::kMax;
-  HumanAtGoal human_at_goal = HumanAtGoal::kStop;
+  HumanAtGoal human_at_goal = HumanAtGoal::kReturn;
   // An agent's time limit (SPEC §4): time_limit_ratio |goal - start| / v_pref + time_limit_extra.
   double time_limit_ratio = 2.0;   // >= 0
   double time_limit_extra = 10.0;  // s, >= 0; ratio and extra not both 0

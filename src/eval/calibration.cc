@@ -7,6 +7,9 @@
 #include "sinav/evaluate.h"
 #include "sinav/io/config_yaml.h"
 #include "sinav/rng.h"
+#include "sinav/robot.h"
+
+#include <cmath>
 
 namespace sinav {
 namespace {
@@ -37,6 +40,56 @@ ScenarioMetrics humans_only(const EnvConfig& env, const CalibrationPlan& plan) {
     episodes.push_back(run_humans_only_episode(env, mix_seed(plan.seed, static_cast<uint64_t>(e))));
   }
   return aggregate(env.scenario.name, "none", episodes);
+}
+
+// One behaviour's episodes under one reward model (robot actions straight from the behaviour; the
+// random one is the untrained policy's: the mean 0 plus N(0, e^-1) noise, as log_std_init -1).
+RewardProbe probe(EnvConfig env, const std::string& behaviour, RewardModel model,
+                  const CalibrationPlan& plan) {
+  env.reward_model = model;
+  env.observation.history = 0;
+  RewardProbe p;
+  p.behaviour = behaviour;
+  p.reward_model = reward_model_name(model);
+  Env e(env);
+  std::vector<float> obs(e.obs_size()), mask(e.max_humans());
+  AgentScratch scratch;
+  for (int k = 0; k < plan.episodes; ++k) {
+    const uint64_t seed = mix_seed(plan.seed, static_cast<uint64_t>(k));
+    e.reset(seed, obs.data(), mask.data());
+    Rng noise(mix_seed(seed, 0xB0B));
+    double discount = 1.0;
+    while (!e.done()) {
+      float a[2] = {-1.0f, 0.0f};  // stand
+      if (behaviour == "random") {
+        a[0] = static_cast<float>(std::exp(-1.0) * noise.normal());
+        a[1] = static_cast<float>(std::exp(-1.0) * noise.normal());
+      } else if (behaviour == "straight") {
+        const Vec2 v = action_toward(
+            e.scene(), e.world(),
+            baseline_desired_velocity(BaselinePolicy::kStraight, e.scene(), e.world(), scratch));
+        a[0] = static_cast<float>(v.x);
+        a[1] = static_cast<float>(v.y);
+      }
+      const StepResult r = e.step(a, obs.data(), mask.data());
+      const RewardTerms& t = e.info().reward;
+      p.discounted += discount * r.reward;
+      discount *= 0.99;
+      p.social += t.social;
+      p.velocity += t.velocity;
+      p.proxemic += t.proxemic;
+      p.navigation += t.terminal + t.progress;
+    }
+    p.ep_return += e.info().episode.ep_return;
+    p.success += e.info().end == EpisodeEnd::kSuccess;
+    p.collision += e.info().end == EpisodeEnd::kCollision;
+  }
+  const double n = plan.episodes;
+  for (double* v : {&p.ep_return, &p.discounted, &p.social, &p.velocity, &p.proxemic,
+                    &p.navigation, &p.success, &p.collision}) {
+    *v /= n;
+  }
+  return p;
 }
 
 std::string pm(const MeanStd& m, const char* format = "%.2f ± %.2f") {
@@ -90,6 +143,11 @@ std::vector<CalibrationResult> run_calibration(
     const EnvConfig noprox = world_env(world, "passing_noprox", false);
     r.noprox_straight = with_robot(noprox, BaselinePolicy::kStraight, plan);
     r.noprox_orca = with_robot(noprox, BaselinePolicy::kOrca, plan);
+    for (RewardModel model : {RewardModel::kSociallyIntegrated, RewardModel::kSociallyAware}) {
+      for (const char* behaviour : {"stand", "random", "straight"}) {
+        r.probes.push_back(probe(circle, behaviour, model, plan));
+      }
+    }
     results.push_back(std::move(r));
   }
   return results;
@@ -145,6 +203,28 @@ std::string calibration_markdown(const CalibrationPlan& plan,
     o << "| " << r.world.name << " | " << passing_cells(r.prox_straight) << " | "
       << passing_cells(r.prox_orca) << " | " << pm(r.noprox_straight.closest_approach, "%.2f")
       << " | " << pm(r.noprox_orca.closest_approach, "%.2f") << " |\n";
+  }
+  o << "\n**What a learner sees first**, circle crossing: the return of a robot that stands, "
+       "moves like the untrained policy (random) or drives straight to its goal, under the "
+       "socially integrated (SI) and socially aware (SA) rewards — undiscounted (discounted with "
+       "gamma 0.99 from the first step) | the sum of R_SA (SI) or of the velocity / proxemic terms "
+       "(SA) | success %, collision %.\n\n";
+  o << "| world | reward | stand: return | terms | succ, col | random: return | terms | succ, col "
+       "| straight: return | terms | succ, col |\n|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const CalibrationResult& r : results) {
+    for (const char* model : {"socially_integrated", "socially_aware"}) {
+      const bool si = std::string(model) == "socially_integrated";
+      o << "| " << r.world.name << " | " << (si ? "SI" : "SA");
+      for (const RewardProbe& p : r.probes) {
+        if (p.reward_model != model) continue;
+        o << " | " << num(p.ep_return, "%.2f") << " (" << num(p.discounted, "%.2f") << ") | "
+          << (si ? num(p.social, "%.2f")
+                 : num(p.velocity, "%.2f") + " / " + num(p.proxemic, "%.2f"))
+          << " | "
+          << num(100.0 * p.success, "%.0f") << ", " << num(100.0 * p.collision, "%.0f");
+      }
+      o << " |\n";
+    }
   }
   return o.str();
 }

@@ -140,5 +140,29 @@ for f in "$SRC"/configs/scenes/*.yaml; do
     ok "shipped scene $(basename "$f")"
 done
 
+# World overrides: --set reaches the simulator, a bad key is exit 1 naming it.
+run "simulate --set" 0 simulate --episodes 3 --json --set sim.human_robot_space=0 &&
+  cp "$TMP/out" "$TMP/col.json"
+run "simulate default world" 0 simulate --episodes 3 --json --set sim.human_robot_space=1 &&
+  cp "$TMP/out" "$TMP/full.json"
+if ! cmp -s "$TMP/col.json" "$TMP/full.json"; then ok "--set changes the world"; else
+  bad "--set changes the world" "same output with human_robot_space 0 and 1"; fi
+run "simulate --set bad key" 1 simulate --episodes 1 --set sim.human_robot_spaec=0 &&
+  expect_in "simulate --set bad key" "$TMP/err" "human_robot_spaec"
+run "eval --set" 0 eval --policy straight --scenario passing_prox --episodes 1 \
+  --set sim.human_robot_space=0.5 && expect_in "eval --set" "$TMP/out" passing_prox
+
+# sinav calibrate on the shipped plan, a few episodes: every world and every table.
+if run "calibrate" 0 calibrate "$SRC/configs/calibration.yaml" --episodes 3 --out "$TMP/cal.md"; then
+  expect_in "calibrate tables" "$TMP/cal.md" "crowd alone" "Robots that ignore" "Passing" \
+    "What a learner sees first" "| collision_only |" "| spec_first_defaults |"
+fi
+printf 'worlds:\n  - {name: a, set: [sim.human_robot_space=2]}\n' >"$TMP/badplan.yaml"
+run "calibrate bad world" 1 calibrate "$TMP/badplan.yaml" --episodes 1 &&
+  expect_in "calibrate bad world" "$TMP/err" "calibration world 'a'" "human_robot_space"
+printf 'worlds:\n  - {name: a}\n  - {name: a}\n' >"$TMP/dupplan.yaml"
+run "calibrate duplicate world" 1 calibrate "$TMP/dupplan.yaml" --episodes 1 &&
+  expect_in "calibrate duplicate world" "$TMP/err" "appears twice"
+
 echo "$PASS passed, $FAIL failed"
 [ "$FAIL" -eq 0 ]

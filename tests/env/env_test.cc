@@ -192,6 +192,7 @@ TEST(Env, TrainingHumanRobotSpaceAppliesToTheEpisodesThatStartAfterIt) {
   EnvConfig half = circle_config(0);
   half.scenario.sim.human_robot_space = 0.5;
   EnvConfig full = circle_config(0);
+  full.scenario.sim.human_robot_space = 1.0;
   VecEnv a(half, 2, 7), b(full, 2, 7);
   a.set_training_human_robot_space(1.0);
   a.reset();

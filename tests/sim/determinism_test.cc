@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <variant>
 
 #include "fixtures.h"
 #include "sinav/episode.h"
@@ -26,13 +27,31 @@ uint64_t hash_after_200_steps(const Scene& scene, ThreadPool* pool) {
 }
 
 // Golden hashes, computed once with this implementation (x86-64, g++ 12, -ffp-contract=off).
-// A change here means the simulation's results changed: say why in the commit. (2026-12-16: the
-// hash now covers World::legs; the positions and velocities are those of the earlier constants
-// 0x9e72e940e8bb0cd2 and 0x026d7b792e8c18ac.)
-constexpr uint64_t kGoldenLarge =
-    0x889a695e66e2dd52ull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
-constexpr uint64_t kGoldenSmall =
-    0x0016a878080b6eacull;  // circle_crossing_he, 7 humans (brute force), seed 7
+// A change here means the simulation's results changed: say why in the commit.
+// The calibrated world (docs/calibration.md: uniform goals, humans keep half their space from the
+// robot and walk on from their goals):
+constexpr uint64_t kGoldenLarge = 0xdaf69c37973d5db7ull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
+constexpr uint64_t kGoldenSmall = 0x14dc01754b56a60full;  // circle_crossing_he, 7 humans (brute force), seed 7
+// SPEC's first defaults (antipodal goals, the whole space, standing at the goal): the positions
+// and velocities of the constants before the world options (0x9e72e940e8bb0cd2 and
+// 0x026d7b792e8c18ac, which did not hash World::legs).
+constexpr uint64_t kGoldenLargeFirstDefaults = 0x889a695e66e2dd52ull;
+constexpr uint64_t kGoldenSmallFirstDefaults = 0x0016a878080b6eacull;
+
+ScenarioSpec first_defaults(ScenarioSpec spec) {
+  std::get<CircleCrossing>(spec.kind).goals = CircleGoals::kAntipodal;
+  spec.sim.human_robot_space = 1.0;
+  spec.sim.human_at_goal = HumanAtGoal::kStop;
+  return spec;
+}
+
+TEST(Determinism, FirstDefaultsKeepTheirHashes) {
+  const Scene large = make_scene(first_defaults(scenario_by_name("circle_crossing_he", 99)), 7);
+  const Scene small = make_scene(first_defaults(scenario_by_name("circle_crossing_he", 7)), 7);
+  ThreadPool two(2);
+  EXPECT_EQ(hash_after_200_steps(large, &two), kGoldenLargeFirstDefaults);
+  EXPECT_EQ(hash_after_200_steps(small, nullptr), kGoldenSmallFirstDefaults);
+}
 
 TEST(Determinism, LargeCrowdSameHashForAnyThreadCount) {
   const Scene scene = make_scene(scenario_by_name("circle_crossing_he", 99), 7);
@@ -67,6 +86,9 @@ TEST(Determinism, HashSeesEveryField) {
   EXPECT_NE(hash_world(a), h);
   a = w;
   a.at_goal[3] = 1;
+  EXPECT_NE(hash_world(a), h);
+  a = w;
+  a.legs[2] = 1;
   EXPECT_NE(hash_world(a), h);
   a = w;
   a.robot_heading += 1e-12;

@@ -154,8 +154,10 @@ TEST(HumanAtGoal, ReturningHumanWalksBackAndItsArrivalIsTheFirst) {
   EXPECT_EQ(w.legs[1], 2);                         // back at the start
   EXPECT_LT(norm(w.pos[1] - s.agents[1].start), s.config.goal_tolerance + 1e-9);
   EXPECT_EQ(current_target(s, w, 1), s.agents[1].goal);  // heading out again
-  // Under the default rule it stays at its goal.
-  const Scene stop = test::humans_only({agent({0, 0}, {3.1, 0}, 0.7)});
+  // Under the stop rule it stays at its goal.
+  SimConfig stays;
+  stays.human_at_goal = HumanAtGoal::kStop;
+  const Scene stop = test::humans_only({agent({0, 0}, {3.1, 0}, 0.7)}, stays);
   World v = initial_world(stop);
   for (int k = 0; k < 60; ++k) test::step_humans(stop, v, ws);
   EXPECT_EQ(v.legs[1], 0);

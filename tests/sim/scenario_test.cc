@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
 #include "sinav/io/scenario_yaml.h"
 
@@ -58,10 +59,10 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
     for (int i = 0; i < s.num_agents(); ++i) {
       const AgentParams& a = s.agents[i];
       if (is_circle(name)) {
-        // On the 4 m circle, heading for the antipode + U[-0.5, 0.5] m per axis.
+        // Start and goal on the 4 m circle (uniform goals, the default), at least 4 m apart.
         EXPECT_NEAR(norm(a.start), 4.0, 1e-9);
-        EXPECT_LE(std::fabs(a.goal.x + a.start.x), 0.5 + 1e-12);
-        EXPECT_LE(std::fabs(a.goal.y + a.start.y), 0.5 + 1e-12);
+        EXPECT_NEAR(norm(a.goal), 4.0, 1e-9);
+        EXPECT_GE(norm(a.goal - a.start), 4.0 - 1e-12);
       } else if (name == "square_crossing" && i > 0) {
         // Start and goal on opposite halves (x) of the 10 m square.
         EXPECT_LE(std::fabs(a.start.x), 5.0);
@@ -91,6 +92,38 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
     EXPECT_GT(homogeneous_scenes, 70);
     EXPECT_LT(homogeneous_scenes, 130);
   }
+}
+
+TEST(CircleCrossing, AntipodalGoalsAreTheAntipodePlusNoise) {
+  ScenarioSpec spec = scenario_by_name("circle_crossing");
+  std::get<CircleCrossing>(spec.kind).goals = CircleGoals::kAntipodal;
+  for (uint64_t seed = 0; seed < 100; ++seed) {
+    const Scene s = make_scene(spec, seed);
+    for (const AgentParams& a : s.agents) {
+      EXPECT_NEAR(norm(a.start), 4.0, 1e-9);
+      EXPECT_LE(std::fabs(a.goal.x + a.start.x), 0.5 + 1e-12);
+      EXPECT_LE(std::fabs(a.goal.y + a.start.y), 0.5 + 1e-12);
+    }
+  }
+}
+
+TEST(CircleCrossing, UniformGoalsKeepTheMinimumDistanceAndSpread) {
+  ScenarioSpec spec = scenario_by_name("circle_crossing");
+  auto& cc = std::get<CircleCrossing>(spec.kind);
+  cc.min_goal_distance = 6.5;
+  double shortest = 1e9, longest = 0.0;
+  for (uint64_t seed = 0; seed < 200; ++seed) {
+    for (const AgentParams& a : make_scene(spec, seed).agents) {
+      const double d = norm(a.goal - a.start);
+      EXPECT_NEAR(norm(a.goal), 4.0, 1e-9);
+      shortest = std::min(shortest, d);
+      longest = std::max(longest, d);
+    }
+  }
+  EXPECT_GE(shortest, 6.5 - 1e-12);
+  EXPECT_GT(longest, 7.9);  // up to the diameter
+  cc.min_goal_distance = 8.5;  // longer than the diameter
+  EXPECT_THROW(make_scene(spec, 0), std::invalid_argument);
 }
 
 bool same_scene(const Scene& a, const Scene& b) {

@@ -17,7 +17,9 @@ using test::humans_only;
 using test::step_humans;
 
 TEST(PreferredVelocity, PointsAtGoalAndDoesNotOvershoot) {
-  const Scene s = humans_only({agent({0, 0}, {3, 4}, 0.8)});
+  SimConfig stop;
+  stop.human_at_goal = HumanAtGoal::kStop;  // zero at the goal
+  const Scene s = humans_only({agent({0, 0}, {3, 4}, 0.8)}, stop);
   World w = initial_world(s);
   auto pref_at = [&](Vec2 p, bool at_goal) {
     w.pos[1] = p;
@@ -48,7 +50,9 @@ int steps_to_goal(const Scene& s, World& w, int max_steps = 1000) {
 TEST(StepWorld, LoneAgentArrivesInTheExpectedNumberOfSteps) {
   // 3.1 m at 0.7 m/s, dt 0.2: full steps of 0.14 m until within the goal tolerance 0.2 m,
   // i.e. ceil((3.1 - 0.2) / 0.14) = 21 steps; it then stops there (zero preferred velocity).
-  const Scene s = humans_only({agent({0, 0}, {3.1, 0}, 0.7)});
+  SimConfig stop;
+  stop.human_at_goal = HumanAtGoal::kStop;
+  const Scene s = humans_only({agent({0, 0}, {3.1, 0}, 0.7)}, stop);
   World w = initial_world(s);
   const int expected = static_cast<int>(std::ceil((3.1 - 0.2) / (0.7 * 0.2)));
   ASSERT_EQ(expected, 21);
@@ -170,9 +174,11 @@ TEST(StepWorld, HumanKeepsItsOwnPersonalSpaceFromTheRobot) {
   // The robot drives straight along the x axis at 1 m/s (it does not avoid); a human with c = 1
   // (it takes the whole avoidance) comes the other way 5 cm off the axis. It keeps its own
   // r_prox (+ the margins) from the robot.
+  SimConfig whole;
+  whole.human_robot_space = 1.0;  // its whole space (human_rules_test.cc covers the shares)
   for (double r_prox : {0.0, 0.3, 0.6}) {
-    const Scene s =
-        test::scene_of({agent({-4, 0}, {4, 0}), agent({4, 0.05}, {-4, 0.05}, 1.0, 1.0, r_prox)});
+    const Scene s = test::scene_of(
+        {agent({-4, 0}, {4, 0}), agent({4, 0.05}, {-4, 0.05}, 1.0, 1.0, r_prox)}, whole);
     World w = initial_world(s);
     SimWorkspace ws;
     double min_surface = 1e9;
@@ -195,7 +201,7 @@ TEST(StepWorld, OrcaCombinedRadiusFollowsTheSpec) {
   s.config.safety_margin = 0.01;
   EXPECT_NEAR(orca_combined_radius(s, 1, 2), 0.6 + 0.7 + 0.02, 1e-12);
   EXPECT_NEAR(orca_combined_radius(s, 2, 1), 0.6 + 0.7 + 0.02, 1e-12);
-  EXPECT_NEAR(orca_combined_radius(s, 1, 0), 0.6 + 0.4 + 0.02, 1e-12);
+  EXPECT_NEAR(orca_combined_radius(s, 1, 0), 0.6 + 0.5 * 0.4 + 0.02, 1e-12);  // half its space
   EXPECT_NEAR(orca_combined_radius(s, 0, 1), 0.6 + 0.02, 1e-12);  // the robot has no space
 }
 
