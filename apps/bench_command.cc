@@ -1,7 +1,10 @@
 // `sinav bench ...`: throughput measurements. Each case is a subcommand of `bench`; add new ones
 // (sim, env, ...) next to `train` with add_bench_case.
+#include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <thread>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -24,6 +27,7 @@ struct BenchTrainArgs {
   int envs = 16;
   std::vector<int> threads{1, 2};
   std::vector<std::string> backends{"fused", "torch"};
+  bool busy = false;  // also measure with a competing busy thread on one core
   int history = 15;
   bool json = false;
 };
@@ -41,11 +45,30 @@ int run_bench_train(const BenchTrainArgs& a) {
   if (!a.json) {
     std::printf(
         "bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
-        "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 torch thread\n%s\n",
-        a.history, a.envs, blas.describe().c_str());
-    std::printf("%-8s %-8s %12s %12s %12s %12s %12s\n", "backend", "threads", "steps/s",
-                "rollout ms", "(infer ms)", "(env ms)", "update ms");
+        "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 BLAS thread per thread\n%s, "
+        "OPENBLAS_CORETYPE=%s\n",
+        a.history, a.envs, blas.describe().c_str(),
+        std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : "(auto)");
+    std::printf("%-8s %-8s %-5s %12s %12s %12s %12s %12s\n", "backend", "threads", "busy",
+                "steps/s", "rollout ms", "(infer ms)", "(env ms)", "update ms");
   }
+  // A competing process's load: one thread that spins for as long as it is asked to.
+  std::atomic<bool> spin{false}, quit{false};
+  std::thread spinner;
+  if (a.busy) {
+    spinner = std::thread([&] {
+      volatile double x = 1.0;
+      while (!quit.load(std::memory_order_relaxed)) {
+        if (!spin.load(std::memory_order_relaxed)) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(1));
+          continue;
+        }
+        for (int i = 0; i < 100000; ++i) x = x * 1.0000001 + 1e-9;
+      }
+    });
+  }
+  for (const bool loaded : a.busy ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
+  spin = loaded;
   for (const std::string& backend : a.backends) {
   if (backend != "fused" && backend != "torch") {
     throw UsageError("--backend values must be fused or torch, got '" + backend + "'");
@@ -72,6 +95,7 @@ int run_bench_train(const BenchTrainArgs& a) {
     const double n = a.updates;
     const double steps_per_s = c.ppo.n_steps * n / (sum.rollout_s + sum.update_s);
     results.push_back({{"backend", backend},
+                       {"busy_core", loaded},
                        {"threads", threads},
                        {"steps_per_second", steps_per_s},
                        {"rollout_ms", 1e3 * sum.rollout_s / n},
@@ -80,15 +104,23 @@ int run_bench_train(const BenchTrainArgs& a) {
                        {"update_ms", 1e3 * sum.update_s / n},
                        {"steps_per_update", c.ppo.n_steps}});
     if (!a.json) {
-      std::printf("%-8s %-8d %12.0f %12.1f %12.1f %12.1f %12.1f\n", backend.c_str(), threads,
-                  steps_per_s, 1e3 * sum.rollout_s / n, 1e3 * sum.inference_s / n,
-                  1e3 * sum.env_s / n, 1e3 * sum.update_s / n);
+      std::printf("%-8s %-8d %-5s %12.0f %12.1f %12.1f %12.1f %12.1f\n", backend.c_str(),
+                  threads, loaded ? "yes" : "no", steps_per_s, 1e3 * sum.rollout_s / n,
+                  1e3 * sum.inference_s / n, 1e3 * sum.env_s / n, 1e3 * sum.update_s / n);
     }
   }
   }
+  }
+  quit = true;
+  if (spinner.joinable()) spinner.join();
   if (a.json) {
     std::cout
-        << nlohmann::json{{"case", "train"}, {"blas", blas.library}, {"results", results}}.dump(2)
+        << nlohmann::json{{"case", "train"},
+                          {"blas", blas.library},
+                          {"openblas_coretype",
+                           std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : ""},
+                          {"results", results}}
+               .dump(2)
         << "\n";
   }
   return 0;
@@ -114,6 +146,8 @@ void add_bench(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   train->add_option("--history", a->history, "observation history k")->capture_default_str();
+  train->add_flag("--busy", a->busy,
+                  "measure again with a competing thread spinning on one core (a busy machine)");
   train->add_flag("--json", a->json, "print JSON");
   register_command(train, [a] { return run_bench_train(*a); });
 

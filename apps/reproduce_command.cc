@@ -37,7 +37,7 @@ namespace fs = std::filesystem;
 
 struct ReproduceArgs {
   std::string budget = "quick";
-  int seeds = 1;
+  int seeds = 0;  // 0: the budget's (quick 1, paper 3)
   std::string out = "runs/reproduce";
   int episodes = 100;
   uint64_t eval_seed = 1000;
@@ -60,12 +60,14 @@ const Method kMethods[] = {
 const char* kScenarios[] = {"circle_crossing_ho", "circle_crossing_he", "passing_prox",
                             "passing_noprox"};
 
-// Steps per training run. quick: about 10-15 minutes for all three methods on a 2-core machine.
+// Both budgets train the paper's 2 M steps per run (below that the socially integrated robot
+// does not learn here: 0.13 training success after 1 M steps, docs/results.md); quick trains one
+// seed (about 7 minutes for the three methods on 2 cores), paper three.
 long long budget_steps(const std::string& budget) {
-  if (budget == "quick") return 1'000'000;
-  if (budget == "paper") return 2'000'000;
+  if (budget == "quick" || budget == "paper") return 2'000'000;
   throw UsageError("--budget must be quick or paper (got '" + budget + "')");
 }
+int budget_seeds(const std::string& budget) { return budget == "paper" ? 3 : 1; }
 
 struct Curve2 {
   std::vector<double> steps, success;
@@ -135,6 +137,49 @@ ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& 
   return spec;
 }
 
+// One line on the world of a run (docs/calibration.md).
+std::string describe_world(const ExperimentConfig& cfg) {
+  const SimConfig& s = cfg.env.scenario.sim;
+  char buf[512];
+  std::snprintf(buf, sizeof(buf),
+                "humans keep %.0f%% of their personal space from the robot (ORCA horizon %g s), "
+                "%s, human-human rule %s",
+                100.0 * s.human_robot_space, s.human_robot_horizon,
+                s.human_at_goal == HumanAtGoal::kReturn ? "walk on from their goals"
+                                                        : "stand at their goals",
+                human_human_space_name(s.human_human_space));
+  std::string out = buf;
+  if (const auto* c = std::get_if<CircleCrossing>(&cfg.env.scenario.kind)) {
+    out += std::string("; circle-crossing goals ") + circle_goals_name(c->goals);
+  }
+  return out + " (docs/calibration.md)";
+}
+
+// The departures of a shipped config from Table I, one sentence each.
+std::vector<std::string> describe_deviations(const std::string& label, const ExperimentConfig& c) {
+  std::vector<std::string> out;
+  const double total = static_cast<double>(c.train.total_steps);
+  if (c.train.reward_warmup_steps > 0) {
+    char buf[400];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: the personal-space penalty fades in over the first %.0f%% of training "
+                  "(train.reward_warmup_steps = %lld); from then on the paper's reward.",
+                  label.c_str(), 100.0 * c.train.reward_warmup_steps / total,
+                  static_cast<long long>(c.train.reward_warmup_steps));
+    out.push_back(buf);
+  }
+  if (c.train.world_warmup_steps > 0) {
+    char buf[400];
+    std::snprintf(buf, sizeof(buf),
+                  "%s: humans keep their whole space from the robot until step %lld, then less "
+                  "until step %lld (train.world_warmup_start/steps).",
+                  label.c_str(), static_cast<long long>(c.train.world_warmup_start),
+                  static_cast<long long>(c.train.world_warmup_steps));
+    out.push_back(buf);
+  }
+  return out;
+}
+
 #ifdef SINAV_WITH_TORCH
 // Trains one run unless a finished run with the same number of steps is there already. Its log
 // goes to dir/train.log.
@@ -176,7 +221,8 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
 #else
   long long steps = budget_steps(args.budget);
   if (args.steps > 0) steps = args.steps;
-  if (args.seeds < 1) throw UsageError("--seeds must be >= 1");
+  if (args.seeds < 0) throw UsageError("--seeds must be >= 1");
+  const int seeds = args.seeds > 0 ? args.seeds : budget_seeds(args.budget);
   if (args.episodes < 1) throw UsageError("--episodes must be >= 1");
   fs::create_directories(args.out + "/figures");
   fs::create_directories(args.out + "/eval");
@@ -207,7 +253,7 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
       return std::to_string(static_cast<long long>(static_cast<double>(v) * steps /
                                                    static_cast<double>(as_shipped.train.total_steps)));
     };
-    for (int seed = 0; seed < args.seeds; ++seed) {
+    for (int seed = 0; seed < seeds; ++seed) {
       std::vector<std::string> overrides = {
           "train.total_steps=" + std::to_string(steps), "train.seed=" + std::to_string(seed),
           "train.reward_warmup_steps=" + scaled(as_shipped.train.reward_warmup_steps),
@@ -241,6 +287,20 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
     worker();
     for (std::thread& w : workers) w.join();
     if (failure) std::rethrow_exception(failure);
+  }
+
+  report.world = describe_world(runs.front().cfg);
+  if (runs.front().cfg.policy.log_std_init != 0.0) {
+    report.deviations.push_back(
+        "Every policy starts with log-std " + std::to_string(runs.front().cfg.policy.log_std_init)
+                                                  .substr(0, 4) +
+        " (SB3's default 0: with it no policy learned here, docs/results.md).");
+  }
+  for (const Run& run : runs) {
+    if (run.seed != 0) continue;
+    for (const std::string& d : describe_deviations(kMethods[run.method].label, run.cfg)) {
+      report.deviations.push_back(d);
+    }
   }
 
   std::vector<Curve> curves;
@@ -296,6 +356,27 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
     report.methods.push_back(mr);
   }
 
+  // The robots without learning, in the same world: the floor a learned policy must beat.
+  for (BaselinePolicy baseline : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
+    MethodResults mr;
+    mr.learned = false;
+    mr.key = baseline == BaselinePolicy::kStraight ? "straight" : "orca";
+    mr.label = mr.key + " (no learning)";
+    const RobotPolicy policy = baseline_robot_policy(baseline);
+    std::map<std::string, ScenarioMetrics> per_scenario;
+    for (const char* scenario : kScenarios) {
+      EvalOptions eo;
+      eo.episodes = args.episodes;
+      eo.seed = args.eval_seed;
+      EvalResult r = evaluate(eval_env_config(scenario_in_world(scenario, runs.front().cfg), policy),
+                              policy, eo);
+      r.summary.scenario = scenario;
+      per_scenario[scenario] = r.summary;
+    }
+    mr.seeds.push_back(per_scenario);
+    report.methods.push_back(mr);
+  }
+
   // Figures.
   plot_curves(curves, "Training success rate", "environment steps",
               "success rate (last 100 episodes)", args.out + "/figures/training_success.png");
@@ -328,9 +409,10 @@ void add_reproduce(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "reproduce", "Train SI, SA k=0 and SA k=15, evaluate them and write the paper's Table II");
   sub->add_option("--budget", args->budget,
-                  "quick (about 15 minutes on 2 cores) or paper (2 M steps per run)")
+                  "quick (2 M steps per run, 1 seed: about 7 minutes on 2 cores) or paper (2 M "
+                  "steps, 3 seeds)")
       ->capture_default_str();
-  sub->add_option("--seeds", args->seeds, "training seeds per method")->capture_default_str();
+  sub->add_option("--seeds", args->seeds, "training seeds per method (default: the budget's)");
   sub->add_option("--out", args->out, "output directory")->capture_default_str();
   sub->add_option("--episodes", args->episodes, "evaluation episodes per scenario")
       ->capture_default_str();
@@ -343,9 +425,9 @@ void add_reproduce(CLI::App& app) {
   sub->add_option("--jobs", args->jobs,
                   "trainings at once, one thread each (default: one per hardware thread)");
   register_command(sub, [args] {
-    std::string cmd = "sinav reproduce --budget " + args->budget + " --seeds " +
-                      std::to_string(args->seeds) + " --out " + args->out + " --episodes " +
-                      std::to_string(args->episodes);
+    std::string cmd = "sinav reproduce --budget " + args->budget + " --out " + args->out +
+                      " --episodes " + std::to_string(args->episodes);
+    if (args->seeds > 0) cmd += " --seeds " + std::to_string(args->seeds);
     if (args->steps > 0) cmd += " --steps " + std::to_string(args->steps);
     if (args->envs > 0) cmd += " --envs " + std::to_string(args->envs);
     return run_reproduce(*args, cmd);

@@ -18,7 +18,8 @@ used, with the paper's network and Table I, on sinav.VecEnv through the Python b
 - Episode infos ("episode" {"r", "l", "t"}, "is_success", "terminal_observation") are made by
   the wrapper, so SB3's ep_info_buffer / ep_success_buffer hold the last 100 episodes.
 - No reward warm-up: the Python VecEnv has no hook for train.reward_warmup_steps, so the
-  configured reward applies from the first step (sinav train fades R_prox in over 0.5 M steps).
+  configured reward applies from the first step (sinav train's SI config fades R_prox in over
+  its first 1 M steps).
 
 If stable_baselines3 or gymnasium cannot be imported the script prints one line and exits 0
 (a skip). It downloads and installs nothing.

@@ -19,6 +19,7 @@ struct MethodResults {
   std::vector<std::map<std::string, ScenarioMetrics>> seeds;  // per seed: scenario -> metrics
   std::vector<double> train_seconds;                          // per seed, wall time of training
   std::vector<double> final_success_rate;                     // per seed, last progress row
+  bool learned = true;  // false for the robots without learning (straight, orca): no training
 };
 
 // A figure made for the report (paths relative to the report's directory).
@@ -33,7 +34,9 @@ struct ReproduceReport {
   int episodes = 0;         // evaluation episodes per scenario
   std::string command;      // the command that produced it
   std::string machine;      // e.g. "2 cores, Debian 12"
-  std::vector<MethodResults> methods;
+  std::string world;        // one line: the world the runs were trained and evaluated in
+  std::vector<std::string> deviations;  // from the paper's Table I, one sentence each
+  std::vector<MethodResults> methods;  // the learned methods, then the baselines
   std::vector<ReportFigure> figures;
 };
 

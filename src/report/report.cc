@@ -164,6 +164,7 @@ Table training_table(const ReproduceReport& r) {
   t.header = {"Method", "Seeds", "Steps per run", "Final training success rate",
               "Wall time per run (s)", "Run directories"};
   for (const MethodResults& m : r.methods) {
+    if (!m.learned) continue;
     std::string dirs;
     for (const std::string& d : m.run_dirs) dirs += (dirs.empty() ? "" : ", ") + d;
     t.rows.push_back({m.label, std::to_string(m.seeds.size()), std::to_string(r.steps_per_run),
@@ -225,13 +226,19 @@ std::string base64(const std::string& data) {
   return out;
 }
 
-const char* kIntro =
-    "Reproduction of Flögel et al., \"Socially Integrated Navigation: A Social Acting Robot with "
-    "Deep Reinforcement Learning\" (IROS 2024) with sinav. Cells read *ours | paper*. "
-    "Two deviations from the paper's Table I, both in configs/: every policy starts with "
-    "log-std -1 (SB3's default is 0), and the socially integrated robot's personal-space "
-    "penalty fades in over the first quarter of its training (train.reward_warmup_steps); "
-    "from then on it is trained on the paper's reward. Why: docs/results.md.";
+// The opening paragraph: what was reproduced, in which world, and how it departs from Table I.
+std::string intro(const ReproduceReport& r) {
+  std::string s =
+      "Reproduction of Flögel et al., \"Socially Integrated Navigation: A Social Acting Robot "
+      "with Deep Reinforcement Learning\" (IROS 2024) with sinav. Cells read *ours | paper*; the "
+      "robots without learning (straight, orca) are the floor a learned policy must beat.";
+  if (!r.world.empty()) s += " World: " + r.world + ".";
+  if (!r.deviations.empty()) {
+    s += " Deviations from the paper's Table I:";
+    for (const std::string& d : r.deviations) s += " " + d;
+  }
+  return s;
+}
 
 }  // namespace
 
@@ -272,7 +279,7 @@ const PaperRow* paper_table2(const std::string& scenario, const std::string& met
 
 std::string report_markdown(const ReproduceReport& r) {
   std::ostringstream md;
-  md << "# sinav reproduction report\n\n" << kIntro << "\n\n";
+  md << "# sinav reproduction report\n\n" << intro(r) << "\n\n";
   md << "- Budget: **" << r.budget << "**, " << r.steps_per_run << " env steps per training run\n";
   md << "- Evaluation: " << r.episodes << " fixed-seed episodes per scenario\n";
   md << "- Command: `" << r.command << "`\n";
@@ -305,7 +312,7 @@ std::string report_html(const ReproduceReport& r, const std::string& dir) {
        "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #bbb;"
        "padding:4px 8px;text-align:center}th{background:#eee}img{max-width:100%}"
        "figcaption{font-style:italic;color:#444}</style></head><body>";
-  h << "<h1>sinav reproduction report</h1><p>" << html_escape(kIntro) << "</p><ul>";
+  h << "<h1>sinav reproduction report</h1><p>" << html_escape(intro(r)) << "</p><ul>";
   h << "<li>Budget: <b>" << html_escape(r.budget) << "</b>, " << r.steps_per_run
     << " env steps per training run</li><li>Evaluation: " << r.episodes
     << " fixed-seed episodes per scenario</li><li>Command: <code>" << html_escape(r.command)

@@ -3,6 +3,7 @@
 
 #include <torch/torch.h>
 
+#include <mutex>
 #include <sstream>
 #include <stdexcept>
 
@@ -40,7 +41,12 @@ void from_flat(const std::vector<float>& flat, const nn::ParamLayout& layout, Ac
   }
 }
 
+// libtorch's initialisers draw from its one global generator: two trainers built at once (sinav
+// reproduce trains runs in parallel) would interleave their draws. One at a time, each run's
+// initial parameters depend on its seed alone.
 ActorCritic seeded_model(const ExperimentConfig& config) {
+  static std::mutex global_generator;
+  std::lock_guard<std::mutex> lock(global_generator);
   torch::manual_seed(config.train.seed);
   return ActorCritic(config.policy, config.env.observation.row_size());
 }

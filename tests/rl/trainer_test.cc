@@ -7,6 +7,7 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <thread>
 
 #include "sinav/policy_runner.h"
 
@@ -378,6 +379,31 @@ TEST(Backends, TorchBackendResumesExactly) {
   a.iterate();
   r.iterate();
   EXPECT_EQ(a.flat_parameters(), r.flat_parameters());
+}
+
+}  // namespace
+}  // namespace sinav::rl
+
+namespace sinav::rl {
+namespace {
+
+TEST(Trainer, InitialParametersDependOnTheSeedOnlyWhenBuiltInParallel) {
+  // sinav reproduce builds trainers on several threads at once; libtorch's initialisers share one
+  // global generator, so without the lock in learner_torch.cc the runs would swap draws.
+  ExperimentConfig a = tiny_config(), b = tiny_config();
+  a.train.seed = 11;
+  b.train.seed = 12;
+  const std::vector<float> pa = Trainer(a).flat_parameters(), pb = Trainer(b).flat_parameters();
+  ASSERT_NE(pa, pb);
+  for (int round = 0; round < 4; ++round) {
+    std::vector<std::vector<float>> got(8);
+    std::vector<std::thread> threads;
+    for (int t = 0; t < 8; ++t) {
+      threads.emplace_back([&, t] { got[t] = Trainer(t % 2 ? b : a).flat_parameters(); });
+    }
+    for (std::thread& t : threads) t.join();
+    for (int t = 0; t < 8; ++t) EXPECT_EQ(got[t], t % 2 ? pb : pa) << "round " << round << " thread " << t;
+  }
 }
 
 }  // namespace
