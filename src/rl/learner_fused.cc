@@ -10,16 +10,36 @@ namespace {
 class FusedLearner : public Learner {
  public:
   FusedLearner(const ExperimentConfig& config, ThreadPool* pool)
-      : net_(net_shape(config)), update_(net_, config.ppo, pool) {
+      : net_(net_shape(config)), update_(net_, config.ppo, pool), pool_(pool) {
     params_ = torch_initial_params(config);
     const nn::ParamLayout& l = net_.layout();
     log_std_offset_ = l.tensors[l.log_std].offset;
+    ws_.resize(pool_ != nullptr ? pool_->num_threads() : 1);
   }
 
+  // The batch is split over the pool's threads (each env's outputs come from one slice; the
+  // split depends on the thread count only, so the results do too).
   void act(const float* obs, const float* mask, int batch, float* mean, float* value) override {
-    net_.forward(params_.data(), obs, mask, batch, &ws_);
-    std::copy_n(ws_.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, mean);
-    std::copy_n(ws_.value.data(), batch, value);
+    const int slices = batch >= kMinSliceBatch * static_cast<int>(ws_.size())
+                           ? static_cast<int>(ws_.size())
+                           : 1;
+    const size_t obs_n = static_cast<size_t>(net_.shape().rows) * net_.shape().row_size;
+    auto run = [&](int s) {
+      const int begin = batch * s / slices, end = batch * (s + 1) / slices;
+      nn::Workspace& ws = ws_[s];
+      net_.forward(params_.data(), obs + begin * obs_n,
+                   mask + static_cast<size_t>(begin) * net_.shape().rows, end - begin, &ws);
+      std::copy_n(ws.mean.data(), static_cast<size_t>(end - begin) * nn::kActionSize,
+                  mean + static_cast<size_t>(begin) * nn::kActionSize);
+      std::copy_n(ws.value.data(), end - begin, value + begin);
+    };
+    if (slices == 1) {
+      run(0);
+    } else {
+      pool_->parallel_for(slices, [&](int b, int e, int) {
+        for (int s = b; s < e; ++s) run(s);
+      });
+    }
   }
 
   std::array<float, 2> log_std() const override {
@@ -43,9 +63,12 @@ class FusedLearner : public Learner {
   }
 
  private:
+  static constexpr int kMinSliceBatch = 8;  // smaller slices lose more than they gain
+
   nn::ActorCritic net_;
   nn::PpoUpdate update_;
-  nn::Workspace ws_;
+  ThreadPool* pool_;
+  std::vector<nn::Workspace> ws_;  // one per thread
   std::vector<float> params_;
   nn::AdamState adam_;
   size_t log_std_offset_ = 0;

@@ -258,7 +258,7 @@ TEST_P(ShippedConfig, LoadsWithThePapersSettings) {
 INSTANTIATE_TEST_SUITE_P(
     All, ShippedConfig,
     ::testing::Values(
-        Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15, 500'000},
+        Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15, 1'000'000},
         Shipped{"socially_aware_k0.yaml", RewardModel::kSociallyAware, 0, 0},
         Shipped{"socially_aware_k15.yaml", RewardModel::kSociallyAware, 15, 0},
         Shipped{"collision_avoidance.yaml", RewardModel::kCollisionAvoidance, 15, 0}),
