@@ -10,6 +10,13 @@ target_compile_definitions(sinav_core_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_
 include(GoogleTest)
 gtest_discover_tests(sinav_core_tests DISCOVERY_TIMEOUT 60)
 
+# The fused actor-critic and its PPO update (no libtorch; also under the sanitizers).
+file(GLOB SINAV_NN_TEST_SOURCES CONFIGURE_DEPENDS nn/*_test.cc)
+add_executable(sinav_nn_tests ${SINAV_NN_TEST_SOURCES})
+target_include_directories(sinav_nn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sinav_nn_tests PRIVATE sinav_nn GTest::gtest_main)
+gtest_discover_tests(sinav_nn_tests DISCOVERY_TIMEOUT 60)
+
 # The CLI, run as a user would.
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 
