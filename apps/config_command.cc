@@ -1,11 +1,14 @@
 // `sinav config check|show FILE [--set key.path=value ...]`: read an experiment config strictly
 // and report whether it is valid, or print it fully resolved (docs/configs.md).
+// `sinav config keys [SECTION]`: the key tables of docs/configs.md, from the field tables.
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "commands.h"
+#include "sinav/config_fields.h"
 #include "sinav/io/config_yaml.h"
 
 namespace sinav::cli {
@@ -50,7 +53,28 @@ void add_config(CLI::App& app) {
       config->add_subcommand("show", "Print the config fully resolved, every default filled in");
   add_config_options(show, show_args.get());
 
-  register_command(config, [check, check_args, show_args] {
+  auto keys_section = std::make_shared<std::string>();
+  CLI::App* keys = config->add_subcommand(
+      "keys", "Print the keys of every section (or of SECTION) with default, unit, range, meaning");
+  keys->add_option("section", *keys_section, "e.g. sim, reward, scenario.robot");
+
+  register_command(config, [check, check_args, show_args, keys, keys_section] {
+    if (keys->parsed()) {
+      const std::vector<std::string>& sections = config_sections_with_tables();
+      if (!keys_section->empty()) {
+        if (std::find(sections.begin(), sections.end(), *keys_section) == sections.end()) {
+          std::string known;
+          for (const std::string& s : sections) known += (known.empty() ? "" : ", ") + s;
+          throw UsageError("unknown config section '" + *keys_section + "' (known: " + known + ")");
+        }
+        std::cout << config_keys_markdown(*keys_section);
+        return 0;
+      }
+      for (const std::string& s : sections) {
+        std::cout << "`" << s << "`:\n\n" << config_keys_markdown(s) << "\n";
+      }
+      return 0;
+    }
     const bool checking = check->parsed();
     const ConfigArgs& args = checking ? *check_args : *show_args;
     check_override_syntax(args.overrides);

@@ -17,6 +17,7 @@
 #include <variant>
 
 #include "commands.h"
+#include "sinav/config_fields.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 #include "sinav/io/config_yaml.h"
@@ -150,7 +151,7 @@ std::string describe_world(const ExperimentConfig& cfg) {
                 human_human_space_name(s.human_human_space));
   std::string out = buf;
   if (const auto* c = std::get_if<CircleCrossing>(&cfg.env.scenario.kind)) {
-    out += std::string("; circle-crossing goals ") + circle_goals_name(c->goals);
+    out += std::string("; circle-crossing goals ") + circle_goals_names()[static_cast<int>(c->goals)];
   }
   return out + " (docs/calibration.md)";
 }

@@ -23,10 +23,8 @@ namespace {
 struct TrainArgs {
   std::string config;
   std::string out;
-  int64_t steps = -1;
-  int64_t seed = -1;
-  int envs = -1;
-  int threads = -1;
+  // Kept as text: they become overrides of train.* and pass the field table's checks.
+  std::string steps, seed, envs, threads;
   bool resume = false;
   bool force = false;
   std::vector<std::string> set;
@@ -39,22 +37,27 @@ extern "C" void on_sigint(int) {
 }
 
 ExperimentConfig load_config(const TrainArgs& a) {
-  ExperimentConfig c;
-  if (a.config == "default" || a.config == "paper") {
-    if (!a.set.empty()) c = load_experiment_config("", a.set);
-  } else {
-    c = load_experiment_config(a.config, a.set);  // errors name the file and the key
+  std::vector<FlagOverride> flags;
+  auto flag = [&](const char* name, const std::string& value, const char* key) {
+    if (!value.empty()) flags.push_back({name, std::string(key) + "=" + value});
+  };
+  flag("--steps", a.steps, "train.total_steps");
+  flag("--seed", a.seed, "train.seed");
+  flag("--envs", a.envs, "train.num_envs");
+  flag("--threads", a.threads, "train.threads");
+  const bool defaults = a.config == "default" || a.config == "paper";
+  try {
+    // Errors name the file and the key, or the flag.
+    return load_experiment_config(defaults ? "" : a.config, a.set, flags);
+  } catch (const std::invalid_argument& e) {
+    for (const FlagOverride& f : flags) {
+      if (std::string(e.what()).rfind(f.flag + ":", 0) == 0) throw UsageError(e.what());
+    }
+    throw;
   }
-  if (a.steps >= 0) c.train.total_steps = a.steps;
-  if (a.seed >= 0) c.train.seed = static_cast<uint64_t>(a.seed);
-  if (a.envs > 0) c.train.num_envs = a.envs;
-  if (a.threads > 0) c.train.threads = a.threads;
-  return c;
 }
 
 int run_train(const TrainArgs& a) {
-  if (a.envs == 0 || a.envs < -1) throw UsageError("--envs must be positive");
-  if (a.threads == 0 || a.threads < -1) throw UsageError("--threads must be positive");
   if (a.resume && a.force) throw UsageError("--resume and --force exclude each other");
   ExperimentConfig config = load_config(a);
 #ifndef SINAV_WITH_TORCH

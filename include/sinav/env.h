@@ -10,7 +10,7 @@
 
 #include "sinav/episode.h"
 #include "sinav/events.h"
-#include "sinav/io/binary.h"
+#include "sinav/binary.h"
 #include "sinav/observation.h"
 #include "sinav/reward.h"
 #include "sinav/scenario.h"

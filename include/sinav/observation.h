@@ -14,7 +14,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "sinav/io/binary.h"
+#include "sinav/binary.h"
 #include "sinav/world.h"
 
 namespace sinav {

@@ -61,9 +61,11 @@ const char* reward_model_name(RewardModel model);
 // configured R_vpref. progress >= 1 gives `w` itself.
 RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress);
 
-// The socially integrated R_SA with the humans' true radii (also the human_return metric).
-double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
-                                int* humans_in_range = nullptr);
+// The socially integrated R_SA (also the human_return metric): the humans within r_SI of the
+// robot, their speeds from `world`, their personal-space violations from `events` (the same
+// events termination and the metrics read).
+double socially_adaptive_reward(const RewardWeights& w, const World& world,
+                                const StepEvents& events, int* humans_in_range = nullptr);
 
 // All terms of one step. prev_goal_dist / goal_dist: d_g before and after the step.
 RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scene& scene,

@@ -38,8 +38,6 @@ enum class CircleGoals {
   kUniform,    // a uniform point on the circle, at least min_goal_distance from the start
 };
 
-const char* circle_goals_name(CircleGoals goals);  // antipodal, uniform
-
 struct CircleCrossing {
   int num_humans = 7;
   double radius = 4.0;                // m; grows when the agents do not fit (see docs/scenarios.md)
@@ -63,10 +61,12 @@ struct SquareCrossing {
   double min_separation = 1.0;  // m
 };
 
-// A fixed scene from a YAML file (io/scenario_yaml.h).
+// A fixed scene from a YAML file (io/scenario_yaml.h reads it): its agents and time limit. Its
+// `sim` section became the spec's SimConfig (ScenarioSpec::sim, the one a scene is made with).
 struct FileScenario {
   std::string path;
-  std::shared_ptr<const Scene> scene;
+  std::vector<AgentParams> agents;  // agents[0] is the robot
+  double time_limit = 0.0;          // s, 0: the default (agent_time_limit)
 };
 
 using ScenarioKind = std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario>;
@@ -83,7 +83,7 @@ struct ScenarioSpec {
 // passing_prox, passing_noprox, square_crossing.
 const std::vector<std::string>& scenario_names();
 
-// A built-in scenario by name, or a scene file when `name` ends in .yaml/.yml. num_humans < 0
+// A built-in scenario by name (scene files: io/scenario_yaml.h's resolve_scenario). num_humans < 0
 // keeps the default. Throws std::invalid_argument listing the valid names.
 ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
 

@@ -7,11 +7,16 @@
 #include <string>
 #include <vector>
 
+#include "sinav/fields.h"
 #include "sinav/math.h"
 
 namespace sinav {
 
 enum class Kinematics { kUnicycle, kHolonomic };
+const std::vector<std::string>& kinematics_names();  // unicycle, holonomic (by enum value)
+inline const char* kinematics_name(Kinematics k) {
+  return kinematics_names()[static_cast<int>(k)].c_str();
+}
 
 // How a human (or the robot, for the non-learning robot policies) chooses its velocity.
 enum class HumanPolicy {
@@ -69,6 +74,9 @@ struct SimConfig {
   void validate() const;  // throws std::invalid_argument naming the field and its allowed range
 };
 
+// The fields of the `sim` section (fields.h): key, unit, range and meaning, declared once.
+void for_each_field(SimConfig& c, FieldVisitor& v);
+
 // The constant model of one episode.
 struct Scene {
   std::string name;
@@ -96,8 +104,14 @@ struct World {
   int num_agents() const { return static_cast<int>(pos.size()); }
 };
 
-const char* human_human_space_name(HumanHumanSpace rule);  // max, own, sum
-const char* human_at_goal_name(HumanAtGoal rule);          // stop, return
+const std::vector<std::string>& human_human_space_names();  // max, own, sum (by enum value)
+const std::vector<std::string>& human_at_goal_names();      // stop, return
+inline const char* human_human_space_name(HumanHumanSpace rule) {
+  return human_human_space_names()[static_cast<int>(rule)].c_str();
+}
+inline const char* human_at_goal_name(HumanAtGoal rule) {
+  return human_at_goal_names()[static_cast<int>(rule)].c_str();
+}
 
 // The time limit of agent i (the robot's is the episode's, SPEC §4).
 double agent_time_limit(const SimConfig& config, const AgentParams& agent);

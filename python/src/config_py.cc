@@ -1,59 +1,29 @@
 // Config loading for Python (sinav.make / sinav.VecEnv / sinav.load_config) and the conversions
 // shared by the env bindings.
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 #include <stdexcept>
 
 #include "bindings.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/scenario_yaml.h"
 #include "sinav/rng.h"
 #include "sinav/scenario.h"
 
 namespace sinav::py_bind {
-namespace {
-
-bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-bool is_yaml_path(const std::string& s) { return ends_with(s, ".yaml") || ends_with(s, ".yml"); }
-
-// A scene file has top-level robot/humans and none of the experiment sections.
-bool looks_like_scene_file(const std::string& path) {
-  try {
-    const YAML::Node root = YAML::LoadFile(path);
-    if (!root.IsMap()) return false;
-    return (root["robot"] || root["humans"]) && !root["scenario"];
-  } catch (const std::exception&) {
-    return false;  // let the strict reader report the problem
-  }
-}
-
-std::string yaml_quoted(const std::string& s) {
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') out += '\\';
-    out += c;
-  }
-  return out + "\"";
-}
-
-}  // namespace
 
 ExperimentConfig load_config(const std::string& name_or_path,
                              const std::vector<std::string>& overrides) {
-  if (is_yaml_path(name_or_path)) {
+  if (is_scene_path(name_or_path)) {
     if (!std::filesystem::exists(name_or_path)) {
       throw std::invalid_argument(name_or_path + ": no such file (expected a built-in scenario " +
                                   "name, a scene file or an experiment config)");
     }
-    if (!looks_like_scene_file(name_or_path)) return load_experiment_config(name_or_path, overrides);
+    if (!is_scene_file(name_or_path)) return load_experiment_config(name_or_path, overrides);
   }
   // A built-in name or a scene file: the defaults plus scenario.name, through the strict reader.
   std::string name = name_or_path;
-  if (is_yaml_path(name)) name = std::filesystem::absolute(name).lexically_normal().string();
-  std::vector<std::string> all{"scenario.name=" + yaml_quoted(name)};
+  if (is_scene_path(name)) name = std::filesystem::absolute(name).lexically_normal().string();
+  std::vector<std::string> all{scenario_name_override(name)};
   all.insert(all.end(), overrides.begin(), overrides.end());
   return parse_experiment_config("", "sinav.make", all);
 }

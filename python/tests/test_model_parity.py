@@ -42,7 +42,11 @@ MARKERS = {"train": "--resume", "eval": "--policy"}  # an option only that subco
 
 def sinav_cli(subcommand):
     """A sinav binary that has `subcommand` (its --help shows the subcommand's options), or None."""
-    candidates = [os.environ.get("SINAV_CLI", "")] + sorted(glob.glob(os.path.join(REPO, "build*", "sinav")))
+    # The binary of the build this module comes from first (build/python/sinav -> build/sinav):
+    # another build directory may be configured without libtorch.
+    own_build = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(sinav.__file__))))
+    candidates = [os.environ.get("SINAV_CLI", ""), os.path.join(own_build, "sinav")] + sorted(
+        glob.glob(os.path.join(REPO, "build*", "sinav")))
     for c in candidates:
         if not c or not os.access(c, os.X_OK):
             continue

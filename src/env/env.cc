@@ -88,7 +88,7 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
   ep.human_return += config_.reward_model == RewardModel::kSociallyIntegrated &&
                              !training_reward_overridden_
                          ? info_.reward.social
-                         : socially_adaptive_reward(config_.reward, scene_, world_);
+                         : socially_adaptive_reward(config_.reward, world_, info_.events);
   ep.proxemic_violations += static_cast<int>(info_.events.robot_violations.size());
   ep.human_human_collisions += info_.events.human_collisions;
   ep.human_human_violations += info_.events.human_violations;

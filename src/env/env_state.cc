@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "sinav/env.h"
-#include "sinav/io/binary.h"
+#include "sinav/binary.h"
 #include "sinav/vec_env.h"
 
 namespace sinav {

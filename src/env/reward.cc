@@ -39,8 +39,8 @@ RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, d
   return out;
 }
 
-double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
-                                int* humans_in_range) {
+double socially_adaptive_reward(const RewardWeights& w, const World& world,
+                                const StepEvents& events, int* humans_in_range) {
   const int n = world.num_agents();
   const double robot_speed = norm(world.vel[0]);
   int m = 0;
@@ -60,7 +60,9 @@ double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, cons
     if (d >= w.r_si) continue;
     // Human i's reward for the robot: speed mismatch and intrusion into its personal space.
     const double speed_gap = std::fabs(norm(world.vel[i]) - robot_speed);
-    const bool violated = surface_distance(scene, world, 0, i) < scene.agents[i].r_prox;
+    // The violation is the step's event (events.h), so reward and metrics count the same ones.
+    const bool violated = std::find(events.robot_violations.begin(), events.robot_violations.end(),
+                                    i) != events.robot_violations.end();
     const double r_i = -w.velocity * speed_gap - (violated ? w.proxemic : 0.0);
     const double lambda = w.weighting == SocialWeighting::kUniform
                               ? 1.0
@@ -71,7 +73,7 @@ double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, cons
 }
 
 RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scene& scene,
-                           const World& world, const StepEvents&, EpisodeEnd end,
+                           const World& world, const StepEvents& events, EpisodeEnd end,
                            double prev_goal_dist, double goal_dist) {
   RewardTerms t;
   // Navigation: a terminal reward, otherwise the dense progress toward the goal.
@@ -87,7 +89,7 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
   }
   const double speed_gap = std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
   if (model == RewardModel::kSociallyIntegrated) {
-    t.social = socially_adaptive_reward(w, scene, world, &t.humans_in_range);
+    t.social = socially_adaptive_reward(w, world, events, &t.humans_in_range);
     t.velocity = -w.nav_velocity * speed_gap;  // 0 unless the R_vpref variant is chosen
   } else {
     // The baselines: one preferred speed for the robot...

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "sinav/io/scenario_yaml.h"
 #include "sinav/rng.h"
 
 namespace sinav {
@@ -152,13 +151,14 @@ Scene build(const ScenarioSpec& spec, const SquareCrossing& sq, Rng& rng) {
   return scene;
 }
 
-Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) { return *f.scene; }
+Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) {
+  Scene scene;
+  scene.agents = f.agents;
+  scene.time_limit = f.time_limit;
+  return scene;
+}
 
 }  // namespace
-
-const char* circle_goals_name(CircleGoals goals) {
-  return goals == CircleGoals::kAntipodal ? "antipodal" : "uniform";
-}
 
 const std::vector<std::string>& scenario_names() {
   static const std::vector<std::string> names = {"circle_crossing",    "circle_crossing_ho",
@@ -170,21 +170,6 @@ const std::vector<std::string>& scenario_names() {
 ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
   ScenarioSpec spec;
   spec.name = name;
-  auto ends_with = [&](const std::string& suffix) {
-    return name.size() >= suffix.size() &&
-           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  };
-  if (ends_with(".yaml") || ends_with(".yml")) {
-    auto scene = std::make_shared<Scene>(load_scene_yaml(name));
-    spec.sim = scene->config;
-    if (num_humans >= 0 && num_humans != scene->num_humans()) {
-      throw std::invalid_argument("scenario file " + name + " has " +
-                                  std::to_string(scene->num_humans()) +
-                                  " humans; --humans cannot change that");
-    }
-    spec.kind = FileScenario{name, std::move(scene)};
-    return spec;
-  }
   if (name.rfind("circle_crossing", 0) == 0) {
     CircleCrossing cc;
     if (name == "circle_crossing_ho") {
@@ -224,7 +209,7 @@ int scenario_num_humans(const ScenarioSpec& spec) {
     int operator()(const CircleCrossing& c) const { return c.num_humans; }
     int operator()(const Passing&) const { return 2; }
     int operator()(const SquareCrossing& s) const { return s.num_humans; }
-    int operator()(const FileScenario& f) const { return f.scene->num_humans(); }
+    int operator()(const FileScenario& f) const { return static_cast<int>(f.agents.size()) - 1; }
   };
   return std::visit(Visitor{}, spec.kind);
 }
@@ -234,7 +219,7 @@ Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Rng rng(seed);
   Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);
   scene.name = spec.name;
-  if (!std::holds_alternative<FileScenario>(spec.kind)) scene.config = spec.sim;
+  scene.config = spec.sim;
   if (scene.time_limit <= 0.0) scene.time_limit = agent_time_limit(scene.config, scene.agents[0]);
   return scene;
 }

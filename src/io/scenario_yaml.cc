@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "field_yaml.h"
 #include "sim_config_yaml.h"
 #include "yaml_strict.h"
 
@@ -11,35 +12,8 @@ namespace sinav {
 namespace io {
 
 void read_sim_config(StrictMap& m, SimConfig* cfg) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  cfg->dt = m.number("dt", cfg->dt, 1e-6, 10.0, "(0, 10] s");
-  cfg->time_horizon = m.number("time_horizon", cfg->time_horizon, 1e-6, kInf, "> 0 s");
-  cfg->neighbor_dist = m.number("neighbor_dist", cfg->neighbor_dist, 1e-6, kInf, "> 0 m");
-  cfg->safety_margin = m.number("safety_margin", cfg->safety_margin, 0.0, 0.999, "[0, 1) m");
-  cfg->goal_tolerance = m.number("goal_tolerance", cfg->goal_tolerance, 1e-6, kInf, "> 0 m");
-  cfg->robot_cooperation =
-      m.number("robot_cooperation", cfg->robot_cooperation, 0.0, 1.0, "[0, 1]");
-  cfg->grid_threshold = m.integer("grid_threshold", cfg->grid_threshold, 2, 1 << 30);
-  const std::string kin = m.text("kinematics",
-                                 cfg->kinematics == Kinematics::kUnicycle ? "unicycle" : "holonomic",
-                                 {"unicycle", "holonomic"});
-  cfg->kinematics = kin == "unicycle" ? Kinematics::kUnicycle : Kinematics::kHolonomic;
-  cfg->time_limit_ratio =
-      m.number("time_limit_ratio", cfg->time_limit_ratio, 0.0, 1000.0, "[0, 1000]");
-  cfg->time_limit_extra =
-      m.number("time_limit_extra", cfg->time_limit_extra, 0.0, 1.0e6, "[0, 1e6] s");
-  cfg->human_robot_space =
-      m.number("human_robot_space", cfg->human_robot_space, 0.0, 1.0, "[0, 1]");
-  cfg->human_robot_horizon =
-      m.number("human_robot_horizon", cfg->human_robot_horizon, 1e-6, kInf, "> 0 s");
-  const std::string hh = m.text("human_human_space", human_human_space_name(cfg->human_human_space),
-                                {"max", "own", "sum"});
-  cfg->human_human_space = hh == "max"   ? HumanHumanSpace::kMax
-                           : hh == "own" ? HumanHumanSpace::kOwn
-                                         : HumanHumanSpace::kSum;
-  const std::string at_goal =
-      m.text("human_at_goal", human_at_goal_name(cfg->human_at_goal), {"stop", "return"});
-  cfg->human_at_goal = at_goal == "stop" ? HumanAtGoal::kStop : HumanAtGoal::kReturn;
+  YamlFieldReader reader(m);
+  for_each_field(*cfg, reader);
   m.finish();
 }
 
@@ -100,6 +74,39 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
 
 Scene load_scene_yaml(const std::string& path) {
   return parse_scene_yaml(io::read_text_file(path), path);
+}
+
+bool is_scene_path(const std::string& name) {
+  auto ends_with = [&](const std::string& suffix) {
+    return name.size() >= suffix.size() &&
+           name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return ends_with(".yaml") || ends_with(".yml");
+}
+
+bool is_scene_file(const std::string& path) {
+  try {
+    const YAML::Node root = YAML::LoadFile(path);
+    if (!root.IsMap()) return false;
+    return (root["robot"] || root["humans"]) && !root["scenario"];
+  } catch (const std::exception&) {
+    return false;
+  }
+}
+
+ScenarioSpec resolve_scenario(const std::string& name, int num_humans) {
+  if (!is_scene_path(name)) return scenario_by_name(name, num_humans);
+  const Scene scene = load_scene_yaml(name);
+  if (num_humans >= 0 && num_humans != scene.num_humans()) {
+    throw std::invalid_argument("scenario file " + name + " has " +
+                                std::to_string(scene.num_humans()) +
+                                " humans; --humans cannot change that");
+  }
+  ScenarioSpec spec;
+  spec.name = name;
+  spec.sim = scene.config;
+  spec.kind = FileScenario{name, scene.agents, scene.time_limit};
+  return spec;
 }
 
 }  // namespace sinav

@@ -5,10 +5,11 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "nn/gaussian.h"
+
 namespace sinav::nn {
 namespace {
 
-constexpr double kLogSqrt2Pi = 0.91893853320467274178;  // log(sqrt(2 pi))
 
 }  // namespace
 

@@ -2,13 +2,15 @@
 
 #include <stdexcept>
 
-#include "sinav/io/binary.h"
+#include "sinav/binary.h"
 
 namespace sinav::rl {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'I', 'N', 'A', 'V', 'C', 'K', 'P'};
-constexpr uint32_t kVersion = 2;  // 1 was a libtorch archive ("sinav-checkpoint-1")
+// 1 was a libtorch archive ("sinav-checkpoint-1"); 2 stored the config fingerprint of the
+// hand-written writer that the field tables (include/sinav/fields.h) replaced.
+constexpr uint32_t kVersion = 3;
 
 uint64_t fnv1a(const char* data, size_t n) {
   uint64_t h = 0xCBF29CE484222325ull;
@@ -62,6 +64,10 @@ TrainerCheckpoint decode_checkpoint(const std::string& bytes, const std::string&
   BinaryReader r(body);
   for (size_t i = 0; i < sizeof kMagic; ++i) (void)r.get<char>();
   const uint32_t version = r.get<uint32_t>();
+  if (version < kVersion) {
+    fail("format version " + std::to_string(version) + " of an older sinav (its config record "
+         "differs from this one's); start a new run or resume it with the sinav that wrote it");
+  }
   if (version != kVersion) {
     fail("format version " + std::to_string(version) + ", this sinav reads " +
          std::to_string(kVersion));

@@ -1,6 +1,6 @@
-// A resolved ExperimentConfig as YAML text, for DIR/config.yaml and for checking on --resume that
-// the run continues with the same settings. Uses io/config_yaml.h's experiment_config_to_yaml
-// when that helper is built; otherwise a local writer with the same section layout.
+// A resolved ExperimentConfig as YAML text, for DIR/config.yaml, and its fingerprint, for checking
+// on --resume that the run continues with the same settings. Both are io/config_yaml.h's writers
+// (visitors of the field tables), so they cover every key.
 #pragma once
 
 #include <string>

@@ -6,10 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "nn/gaussian.h"
+
 namespace sinav::rl {
 namespace {
 
-constexpr double kLogSqrt2Pi = 0.91893853320467274178;  // log(sqrt(2 pi))
+using nn::kLogSqrt2Pi;  // the one Gaussian of nn/gaussian.h, as tensors
 
 // Stable-Baselines3's initialisation: orthogonal weights (gain sqrt(2) for hidden layers, 0.01
 // for the action mean, 1 for the value head), zero biases. The LSTM keeps torch's default

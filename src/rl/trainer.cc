@@ -5,6 +5,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "nn/gaussian.h"
 #include "rl/checkpoint.h"
 #include "rl/config_text.h"
 #include "rl/files.h"
@@ -23,7 +24,7 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-constexpr double kLogSqrt2Pi = 0.91893853320467274178;
+using nn::kLogSqrt2Pi;  // nn/gaussian.h
 constexpr uint64_t kActionNoiseStream = 0xAC7105;
 
 // The lines that differ between two config texts: " saved `a`, now `b`; ...".

@@ -7,13 +7,6 @@
 namespace sinav {
 namespace {
 
-void require(bool ok, const char* field, const char* allowed, double value) {
-  if (ok) return;
-  std::ostringstream msg;
-  msg << "sim." << field << " = " << value << " is out of range (allowed: " << allowed << ")";
-  throw std::invalid_argument(msg.str());
-}
-
 class Fnv1a {
  public:
   void add_bytes(const void* data, size_t size) {
@@ -32,37 +25,69 @@ class Fnv1a {
 
 }  // namespace
 
+const std::vector<std::string>& kinematics_names() {
+  static const std::vector<std::string> names = {"unicycle", "holonomic"};
+  return names;
+}
+
+const std::vector<std::string>& human_human_space_names() {
+  static const std::vector<std::string> names = {"max", "own", "sum"};
+  return names;
+}
+
+const std::vector<std::string>& human_at_goal_names() {
+  static const std::vector<std::string> names = {"stop", "return"};
+  return names;
+}
+
+void for_each_field(SimConfig& c, FieldVisitor& v) {
+  v.real({"dt", "s", "time step"}, c.dt, {kPositive, 10.0, "(0, 10] s"});
+  v.real({"time_horizon", "s", "ORCA tau"}, c.time_horizon, {kPositive, kInf, "> 0 s"});
+  v.real({"neighbor_dist", "m", "ORCA neighbour radius (centre distance)"}, c.neighbor_dist,
+         {kPositive, kInf, "> 0 m"});
+  v.real({"safety_margin", "m",
+          "added to the radius ORCA plans with; collisions use the true radius"},
+         c.safety_margin, {0.0, 0.999, "[0, 1) m"});
+  v.real({"goal_tolerance", "m", "an agent is at its goal within this distance"},
+         c.goal_tolerance, {kPositive, kInf, "> 0 m"});
+  v.real({"robot_cooperation", "", "c of the `orca` robot policy"}, c.robot_cooperation,
+         {0.0, 1.0, "[0, 1]"});
+  int_field(v, {"grid_threshold", "agents", "use the uniform neighbour grid from this many agents on"},
+            c.grid_threshold, {2, int64_t{1} << 30});
+  enum_field(v, {"kinematics", "", "robot motion model"}, c.kinematics, kinematics_names());
+  v.real({"time_limit_ratio", "",
+          "an agent's time limit is `time_limit_ratio · abs(goal − start) / v_pref + "
+          "time_limit_extra` (SPEC §4; the robot's ends its episode with a timeout)"},
+         c.time_limit_ratio, {0.0, 1000.0, "[0, 1000]"});
+  v.real({"time_limit_extra", "s", "see `time_limit_ratio`; not both 0"}, c.time_limit_extra,
+         {0.0, 1.0e6, "[0, 1e6] s"});
+  v.real({"human_robot_space", "",
+          "share of its personal space `r_prox_i` a human keeps from the robot: 1 the whole "
+          "space, 0 collision avoidance only (\"humans aim to maintain d_i0 >= 0 when "
+          "interacting with the robot\"); docs/calibration.md"},
+         c.human_robot_space, {0.0, 1.0, "[0, 1]"});
+  v.real({"human_robot_horizon", "s",
+          "ORCA time horizon a human uses against the robot (against humans: `time_horizon`)"},
+         c.human_robot_horizon, {kPositive, kInf, "> 0 s"});
+  enum_field(v,
+             {"human_human_space", "",
+              "the personal space human i keeps from human j: `max(r_prox_i, r_prox_j)`, its own "
+              "`r_prox_i`, or `r_prox_i + r_prox_j` (\"they react according to d_ij >= 0 and thus "
+              "respect each proxemic radius\")"},
+             c.human_human_space, human_human_space_names());
+  enum_field(v,
+             {"human_at_goal", "",
+              "a human at its goal walks back to its start, then to its goal again, and so on "
+              "(its ratios use the first arrival), or stands there (others avoid it)"},
+             c.human_at_goal, human_at_goal_names());
+}
+
 void SimConfig::validate() const {
-  require(dt > 0.0 && dt <= 10.0, "dt", "(0, 10] s", dt);
-  require(time_horizon > 0.0, "time_horizon", "> 0 s", time_horizon);
-  require(neighbor_dist > 0.0, "neighbor_dist", "> 0 m", neighbor_dist);
-  require(safety_margin >= 0.0 && safety_margin < 1.0, "safety_margin", "[0, 1) m", safety_margin);
-  require(goal_tolerance > 0.0, "goal_tolerance", "> 0 m", goal_tolerance);
-  require(robot_cooperation >= 0.0 && robot_cooperation <= 1.0, "robot_cooperation", "[0, 1]",
-          robot_cooperation);
-  require(grid_threshold >= 2, "grid_threshold", ">= 2", grid_threshold);
-  require(human_robot_space >= 0.0 && human_robot_space <= 1.0, "human_robot_space", "[0, 1]",
-          human_robot_space);
-  require(time_limit_ratio >= 0.0 && time_limit_ratio <= 1000.0, "time_limit_ratio", "[0, 1000]",
-          time_limit_ratio);
-  require(time_limit_extra >= 0.0 && time_limit_extra <= 1.0e6, "time_limit_extra", "[0, 1e6] s",
-          time_limit_extra);
-  require(time_limit_ratio > 0.0 || time_limit_extra > 0.0, "time_limit_extra",
-          "> 0 s when time_limit_ratio is 0", time_limit_extra);
-  require(human_robot_horizon > 0.0, "human_robot_horizon", "> 0 s", human_robot_horizon);
-}
-
-const char* human_human_space_name(HumanHumanSpace rule) {
-  switch (rule) {
-    case HumanHumanSpace::kMax: return "max";
-    case HumanHumanSpace::kOwn: return "own";
-    case HumanHumanSpace::kSum: return "sum";
+  check_fields(*this, "sim");
+  if (time_limit_ratio <= 0.0 && time_limit_extra <= 0.0) {
+    throw std::invalid_argument("sim.time_limit_extra = 0 must be > 0 s when "
+                                "sim.time_limit_ratio is 0 (an agent needs a time limit)");
   }
-  return "?";
-}
-
-const char* human_at_goal_name(HumanAtGoal rule) {
-  return rule == HumanAtGoal::kStop ? "stop" : "return";
 }
 
 double agent_time_limit(const SimConfig& config, const AgentParams& agent) {

@@ -164,5 +164,21 @@ printf 'worlds:\n  - {name: a}\n  - {name: a}\n' >"$TMP/dupplan.yaml"
 run "calibrate duplicate world" 1 calibrate "$TMP/dupplan.yaml" --episodes 1 &&
   expect_in "calibrate duplicate world" "$TMP/err" "appears twice"
 
+# config keys: the field tables, one section or all; an unknown section is a usage error.
+run "config keys sim" 0 config keys sim &&
+  expect_in "config keys sim" "$TMP/out" "| \`dt\` | 0.2 | s |" "| \`human_robot_space\` |"
+run "config keys all" 0 config keys && expect_in "config keys all" "$TMP/out" "\`train\`:" "| \`R_prox\` |"
+run "config keys unknown" 2 config keys simm && expect_in "config keys unknown" "$TMP/err" "simm" "known:"
+
+# train flags pass the ranges of the keys they set (exit 2, naming the flag) before any training.
+for bad_flag in "--steps 0" "--steps -5" "--steps 1e17" "--steps 100" "--seed -1" "--envs 2.5" \
+  "--envs 0" "--threads 0"; do
+  # shellcheck disable=SC2086
+  run "train $bad_flag" 2 train default --out "$TMP/flagrun" $bad_flag &&
+    expect_in "train $bad_flag" "$TMP/err" "${bad_flag%% *}:"
+done
+if [ -e "$TMP/flagrun" ]; then bad "train bad flags write nothing" "$TMP/flagrun exists"; else
+  ok "train bad flags write nothing"; fi
+
 echo "$PASS passed, $FAIL failed"
 [ "$FAIL" -eq 0 ]

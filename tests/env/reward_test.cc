@@ -15,6 +15,7 @@ using test::scene_of;
 struct HandWorld {
   Scene scene;
   World world;
+  StepEvents events;  // of the world as built
 };
 
 HandWorld hand_world(Vec2 robot_vel, std::vector<std::pair<Vec2, Vec2>> humans,
@@ -23,10 +24,11 @@ HandWorld hand_world(Vec2 robot_vel, std::vector<std::pair<Vec2, Vec2>> humans,
   for (size_t k = 0; k < humans.size(); ++k) {
     agents.push_back(agent(humans[k].first, humans[k].first, 1.0, 0.5, r_prox[k]));
   }
-  HandWorld hw{scene_of(agents), {}};
+  HandWorld hw{scene_of(agents), {}, {}};
   hw.world = initial_world(hw.scene);
   hw.world.vel[0] = robot_vel;
   for (size_t k = 0; k < humans.size(); ++k) hw.world.vel[k + 1] = humans[k].second;
+  compute_events(hw.scene, hw.world, &hw.events);
   return hw;
 }
 
@@ -37,7 +39,7 @@ TEST(SociallyIntegratedReward, OneHumanInsidePersonalSpace) {
   HandWorld hw = hand_world({1.0, 0.0}, {{{1.1, 0.0}, {0.0, 0.5}}}, {0.8});
   RewardWeights w;
   int m = 0;
-  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, &m);
+  const double r_sa = socially_adaptive_reward(w, hw.world, hw.events, &m);
   EXPECT_EQ(m, 1);
   EXPECT_NEAR(r_sa, -0.052 * 0.5 - 1.1, 1e-12);
 }
@@ -52,11 +54,11 @@ TEST(SociallyIntegratedReward, AveragesOverHumansInRange) {
                             {0.8, 0.3, 0.8});
   RewardWeights w;
   int m = 0;
-  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, &m);
+  const double r_sa = socially_adaptive_reward(w, hw.world, hw.events, &m);
   EXPECT_EQ(m, 2);
   EXPECT_NEAR(r_sa, (-0.052 * 0.5 - 1.1 + 0.0) / 2.0, 1e-12);
   const RewardTerms t = compute_reward(RewardModel::kSociallyIntegrated, w, hw.scene, hw.world,
-                                       kNoEvents, EpisodeEnd::kRunning, 5.0, 5.0);
+                                       hw.events, EpisodeEnd::kRunning, 5.0, 5.0);
   EXPECT_NEAR(t.social, r_sa, 1e-15);
   EXPECT_EQ(t.velocity, 0.0);
   EXPECT_EQ(t.proxemic, 0.0);
@@ -68,7 +70,7 @@ TEST(SociallyIntegratedReward, ZeroWhenNobodyWithinRadius) {
                             {0.8, 0.8});
   RewardWeights w;
   int m = -1;
-  EXPECT_EQ(socially_adaptive_reward(w, hw.scene, hw.world, &m), 0.0);  // d = 3.0 is not < 3.0
+  EXPECT_EQ(socially_adaptive_reward(w, hw.world, hw.events, &m), 0.0);  // d = 3.0 is not < 3.0
   EXPECT_EQ(m, 0);
 }
 
@@ -79,11 +81,11 @@ TEST(SociallyIntegratedReward, InverseDistanceWeighting) {
   RewardWeights w;
   w.weighting = SocialWeighting::kInverseDistance;
   const double r1 = -0.052 * 1.0, r2 = -0.052 * 1.0;
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world),
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events),
               (4.0 / 3.0 * r1 + 2.0 / 3.0 * r2) / 2.0, 1e-12);
   // Make only the close human differ: speed 1.0 like the robot.
   hw.world.vel[1] = {1.0, 0.0};
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world), (2.0 / 3.0 * r2) / 2.0, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events), (2.0 / 3.0 * r2) / 2.0, 1e-12);
 }
 
 TEST(NavigationReward, ProgressSignConvention) {
@@ -142,6 +144,20 @@ TEST(CollisionAvoidanceReward, OnlyNavigationAndSpeed) {
   EXPECT_EQ(t.proxemic, 0.0);
   EXPECT_EQ(t.social, 0.0);
   EXPECT_NEAR(t.total, 0.1 * 0.1 - 0.052 * 0.75, 1e-12);
+}
+
+TEST(SociallyIntegratedReward, ReadsTheViolationsFromTheStepEvents) {
+  // The reward counts the violations the events report (events.h: reward, termination and
+  // metrics share one computation): clearing them removes the penalty, adding one adds it.
+  HandWorld hw = hand_world({1.0, 0.0}, {{{1.1, 0.0}, {0.0, 1.0}}, {{0.0, 2.6}, {1.0, 0.0}}},
+                            {0.8, 0.3});
+  ASSERT_EQ(hw.events.robot_violations, std::vector<int>{1});
+  RewardWeights w;
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events), -1.1 / 2.0, 1e-12);
+  EXPECT_EQ(socially_adaptive_reward(w, hw.world, kNoEvents), 0.0);
+  StepEvents both = hw.events;
+  both.robot_violations.push_back(2);
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, both), -1.1, 1e-12);
 }
 
 TEST(SociallyIntegratedReward, OptionalPreferredSpeedTerm) {

@@ -15,10 +15,9 @@ using test::agent;
 ScenarioSpec fixed_scene(std::vector<AgentParams> agents) {
   ScenarioSpec spec;
   spec.name = "hand";
-  auto scene = std::make_shared<Scene>(test::scene_of(std::move(agents)));
-  scene->time_limit = 0.0;  // the default limit from the robot's distance
-  spec.sim = scene->config;
-  spec.kind = FileScenario{"hand", scene};
+  const Scene scene = test::scene_of(std::move(agents));
+  spec.sim = scene.config;
+  spec.kind = FileScenario{"hand", scene.agents, 0.0};  // time limit 0: from the robot's distance
   return spec;
 }
 

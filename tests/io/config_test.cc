@@ -67,11 +67,11 @@ std::vector<std::string> differences(const ExperimentConfig& a, const Experiment
       const auto& fa = std::get<FileScenario>(sa.kind);
       const auto& fb = std::get<FileScenario>(sb.kind);
       cmp("file.path", fa.path, fb.path);
-      cmp("file.agents", fa.scene->num_agents(), fb.scene->num_agents());
-      cmp("file.dt", fa.scene->config.dt, fb.scene->config.dt);
-      for (int i = 0; i < std::min(fa.scene->num_agents(), fb.scene->num_agents()); ++i) {
-        cmp("file.agent.start", fa.scene->agents[i].start.x, fb.scene->agents[i].start.x);
-        cmp("file.agent.r_prox", fa.scene->agents[i].r_prox, fb.scene->agents[i].r_prox);
+      cmp("file.agents", fa.agents.size(), fb.agents.size());
+      cmp("file.time_limit", fa.time_limit, fb.time_limit);
+      for (size_t i = 0; i < std::min(fa.agents.size(), fb.agents.size()); ++i) {
+        cmp("file.agent.start", fa.agents[i].start.x, fb.agents[i].start.x);
+        cmp("file.agent.r_prox", fa.agents[i].r_prox, fb.agents[i].r_prox);
       }
     }
   }
@@ -526,15 +526,15 @@ TEST_F(SceneFileConfig, RelativeToTheConfigFileAndRoundTrips) {
   const ExperimentConfig a = load_experiment_config(cfg_path);
   const auto& f = std::get<FileScenario>(a.env.scenario.kind);
   EXPECT_EQ(fs::path(f.path), fs::absolute(dir_ / "scenes" / "two.yaml").lexically_normal());
-  EXPECT_EQ(f.scene->num_humans(), 2);
+  EXPECT_EQ(f.agents.size(), 3u);
   EXPECT_EQ(a.env.observation.max_humans, 2);
-  EXPECT_DOUBLE_EQ(f.scene->config.dt, 0.25);  // the file's own sim settings
+  EXPECT_DOUBLE_EQ(a.env.scenario.sim.dt, 0.25);  // the file's own sim settings
   const ExperimentConfig b = parse_experiment_config(experiment_config_to_yaml(a), "<show>");
   EXPECT_TRUE(differences(a, b).empty()) << joined(differences(a, b));
 
   // The sim section overrides the scene's; keys that the file fixes are errors.
   const ExperimentConfig c = load_experiment_config(cfg_path, {"sim.dt=0.1"});
-  EXPECT_DOUBLE_EQ(std::get<FileScenario>(c.env.scenario.kind).scene->config.dt, 0.1);
+  EXPECT_DOUBLE_EQ(c.env.scenario.sim.dt, 0.1);
   EXPECT_NE(error_of([&] {
               load_experiment_config(cfg_path, {"scenario.humans=3"});
             }).find("3 does not match the scene file, which has 2 humans"),

@@ -18,8 +18,6 @@ namespace fs = std::filesystem;
 // The tiny task: no crowd (one static human far away, so the observation has a real row
 // carrying o_0), the goal 3 m ahead-left, the robot starting sideways.
 ExperimentConfig tiny_config() {
-  auto scene = std::make_shared<Scene>();
-  scene->name = "tiny";
   AgentParams robot;
   robot.start = {0.0, 0.0};
   robot.goal = {3.0, 0.0};
@@ -27,10 +25,9 @@ ExperimentConfig tiny_config() {
   AgentParams human;
   human.start = human.goal = {-20.0, -20.0};
   human.policy = HumanPolicy::kStatic;
-  scene->agents = {robot, human};
   ExperimentConfig c;
   c.env.scenario.name = "tiny";
-  c.env.scenario.kind = FileScenario{"tiny", scene};
+  c.env.scenario.kind = FileScenario{"tiny", {robot, human}, 0.0};
   c.env.observation.history = 0;
   c.env.observation.max_humans = 1;
   c.policy.policy_layers = {64, 64};
@@ -342,6 +339,24 @@ TEST(Checkpoint, OlderFormatIsRefusedWithAClearMessage) {
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("older sinav"), std::string::npos) << e.what();
+  }
+  // Format 2 (the config record before the field tables): a checkpoint of today with its
+  // version field (after the 8-byte magic) set to 2.
+  TrainOptions o;
+  o.out_dir = fresh_dir("format2");
+  std::ostringstream quiet;
+  o.log = &quiet;
+  run_training(tiny_config(), o);
+  std::string bytes = read_bytes(latest_checkpoint(o.out_dir + "/checkpoints"));
+  const uint32_t two = 2;
+  bytes.replace(8, sizeof two, reinterpret_cast<const char*>(&two), sizeof two);
+  std::ofstream(path, std::ios::binary) << bytes;
+  try {
+    t.load_checkpoint(path);
+    FAIL() << "a format-2 checkpoint loaded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("format version 2 of an older sinav"), std::string::npos)
+        << e.what();
   }
 }
 

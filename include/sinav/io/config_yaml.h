@@ -1,15 +1,7 @@
-// Experiment configs read strictly from YAML (SPEC §9; every key, default, unit and range in
-// docs/configs.md). Sections, all optional:
-//
-//   scenario:    {name, humans, humans_distribution: {...}, robot: {...}, circle_radius, ...}
-//   sim:         SimConfig (dt, time_horizon, ...)
-//   observation: {history, max_humans, ego_frame}
-//   reward:      {model, weighting, R_g, R_c, R_time, R_gd1, R_gd2, R_v, R_prox, r_si, r_0prox}
-//   env:         {invalid_action}
-//   policy:      {lstm_hidden, policy_layers, value_layers, activation, log_std_init}
-//   ppo:         {learning_rate, n_steps, batch_size, n_epochs, gamma, gae_lambda, clip_range,
-//                 vf_coef, ent_coef, max_grad_norm, normalize_advantage}
-//   train:       {total_steps, num_envs, threads, seed, checkpoint_every, reward_warmup_steps}
+// Experiment configs read strictly from YAML (SPEC §9). Sections, all optional: scenario, sim,
+// observation, reward, env, policy, ppo, train. Their keys are declared once, in the field
+// tables of config_fields.h; docs/configs.md's tables are generated from them
+// (`sinav config keys`).
 //
 // Overrides "key.path=value" (value in YAML syntax, e.g. "reward.r_si=2.0",
 // "policy.policy_layers=[128, 128]") are applied to the YAML tree before the strict reading, so
@@ -26,16 +18,35 @@
 
 namespace sinav {
 
+// A command-line flag that sets one key ("--steps" -> "train.total_steps=VALUE"): applied after
+// the overrides, through the same checks, and errors name the flag.
+struct FlagOverride {
+  std::string flag;        // "--steps"
+  std::string assignment;  // "train.total_steps=2048"
+};
+
+// An empty path reads no file: the defaults, then the overrides.
 ExperimentConfig load_experiment_config(const std::string& path,
-                                        const std::vector<std::string>& overrides = {});
+                                        const std::vector<std::string>& overrides = {},
+                                        const std::vector<FlagOverride>& flags = {});
 
 // `source_name` names the text in errors; a relative scene-file path in scenario.name is resolved
 // against its directory (against the working directory when the name comes from an override).
 ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source_name,
-                                         const std::vector<std::string>& overrides = {});
+                                         const std::vector<std::string>& overrides = {},
+                                         const std::vector<FlagOverride>& flags = {});
 
 // The fully resolved config, every default filled in; parse_experiment_config of it gives back
 // the same config. A scene file is written as an absolute path.
 std::string experiment_config_to_yaml(const ExperimentConfig& config);
+
+// `key.path = value` for every field at full precision (a scene file's agents included), without
+// the keys in `skip`: two configs train the same run if and only if their fingerprints agree
+// (checkpoints store it).
+std::string experiment_config_fingerprint(const ExperimentConfig& config,
+                                          const std::vector<std::string>& skip = {});
+
+// The override "scenario.name=NAME" with NAME quoted for YAML (a path may hold any character).
+std::string scenario_name_override(const std::string& name);
 
 }  // namespace sinav

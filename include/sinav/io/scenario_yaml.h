@@ -11,11 +11,24 @@
 
 #include <string>
 
+#include "sinav/scenario.h"
 #include "sinav/world.h"
 
 namespace sinav {
 
 Scene load_scene_yaml(const std::string& path);
 Scene parse_scene_yaml(const std::string& text, const std::string& source_name);
+
+// Whether a scenario name is a scene file's path (ends in .yaml or .yml): the one test for it.
+bool is_scene_path(const std::string& name);
+
+// Whether a YAML file holds a scene (top-level robot or humans, no experiment sections) rather
+// than an experiment config. False for a file that cannot be read or parsed.
+bool is_scene_file(const std::string& path);
+
+// A built-in scenario (scenario_by_name) or, for a scene path, the file's agents and time limit
+// as a FileScenario with its sim section as the spec's SimConfig. num_humans < 0 keeps the count;
+// a scene file's count cannot change. Throws std::invalid_argument naming the name or the file.
+ScenarioSpec resolve_scenario(const std::string& name, int num_humans = -1);
 
 }  // namespace sinav

@@ -86,8 +86,12 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
       EXPECT_GT(s.agents[2].start.x, s.agents[1].start.x);  // one after the other
     }
   }
-  if (name == "circle_crossing_ho") EXPECT_EQ(homogeneous_scenes, 200);
-  if (name == "circle_crossing_he") EXPECT_EQ(homogeneous_scenes, 0);
+  if (name == "circle_crossing_ho") {
+    EXPECT_EQ(homogeneous_scenes, 200);
+  }
+  if (name == "circle_crossing_he") {
+    EXPECT_EQ(homogeneous_scenes, 0);
+  }
   if (name == "circle_crossing") {  // HO or HE with probability 1/2
     EXPECT_GT(homogeneous_scenes, 70);
     EXPECT_LT(homogeneous_scenes, 130);
@@ -210,7 +214,7 @@ TEST(SceneYaml, GoodFileLoads) {
   EXPECT_EQ(s.config.dt, 0.1);
   EXPECT_EQ(s.config.safety_margin, 0.02);
   // Through the scenario layer: a file scene is a fixed scenario.
-  const ScenarioSpec spec = scenario_by_name(path);
+  const ScenarioSpec spec = resolve_scenario(path);
   EXPECT_EQ(scenario_num_humans(spec), 2);
   EXPECT_TRUE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));
   EXPECT_EQ(make_scene(spec, 1).time_limit, 30.0);

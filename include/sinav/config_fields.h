@@ -1,0 +1,57 @@
+// The field tables of the experiment config's structs (fields.h): one `for_each_field` per
+// struct, the only place a config key is declared with its unit, range and meaning. The YAML
+// reader and writer (io/config_yaml.h), validate(), the checkpoint fingerprint and the tables of
+// docs/configs.md (`sinav config keys`) all visit these.
+//
+// The scenario section is the one special case: `scenario.name` (and `scenario.humans`) choose
+// which scenario kind the spec holds, so they are read before its fields, and each kind has its
+// own fields (for_each_field(ScenarioSpec&) visits those of the kind it holds).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sinav/experiment_config.h"
+#include "sinav/fields.h"
+
+namespace sinav {
+
+// Name tables, by enum value (one per enum; the CLI, the configs and Python use them).
+const std::vector<std::string>& circle_goals_names();       // antipodal, uniform
+const std::vector<std::string>& social_weighting_names();   // uniform, inverse_distance
+const std::vector<std::string>& invalid_action_names();     // reject, zero
+const std::vector<std::string>& activation_names();         // relu, tanh
+const std::vector<std::string>& train_backend_names();      // fused, torch
+
+void for_each_field(HumanDistribution& h, FieldVisitor& v);
+void for_each_field(RobotSpec& r, FieldVisitor& v);
+void for_each_field(CircleCrossing& c, FieldVisitor& v);  // the keys of circle_crossing*
+void for_each_field(SquareCrossing& s, FieldVisitor& v);  // the keys of square_crossing
+// The scenario's fields after name and humans: the human distribution and the robot (random
+// scenarios) and the kind's own keys.
+void for_each_field(ScenarioSpec& s, FieldVisitor& v);
+void for_each_field(ObservationConfig& o, FieldVisitor& v);
+// The reward section: model, weighting and the weights.
+void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v);
+void for_each_field(PolicyConfig& p, FieldVisitor& v);
+void for_each_field(PpoConfig& p, FieldVisitor& v);
+void for_each_field(TrainConfig& t, FieldVisitor& v);
+// Every section of an experiment config after `scenario` (whose name picks the fields
+// for_each_field(ScenarioSpec&) visits), in the order `sinav config show` writes them: sim,
+// observation, reward, env, policy, ppo, train.
+void for_each_field(ExperimentConfig& c, FieldVisitor& v);
+
+// The keys every scenario kind can have, and the kinds each belongs to ("circle_crossing*",
+// "square_crossing"), so that a key of another kind is an error saying which kinds it applies to.
+struct ScenarioKey {
+  std::string key;
+  std::string kinds;
+};
+const std::vector<ScenarioKey>& scenario_kind_keys();
+
+// docs/configs.md's table of one section ("sim", "reward", "scenario.humans_distribution", ...):
+// key, default, unit, allowed, meaning, from the field table and a default-constructed config.
+std::string config_keys_markdown(const std::string& section);
+const std::vector<std::string>& config_sections_with_tables();
+
+}  // namespace sinav
