@@ -44,8 +44,8 @@ void add_calibrate(CLI::App& app) {
                                       "the straight and orca robots (docs/calibration.md)");
   sub->add_option("plan", args->plan, "calibration plan (e.g. configs/calibration.yaml)")
       ->required();
-  sub->add_option("--episodes", args->episodes, "episodes per scenario and robot (default: the "
-                                                "plan's)");
+  add_episodes_option(sub, &args->episodes,
+                      "episodes per scenario and robot (default: the plan's)", 0);
   sub->add_option("--out", args->out, "write the Markdown tables to this file");
   register_command(sub, [args] { return run_calibrate(*args); });
 }

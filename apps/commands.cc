@@ -10,6 +10,28 @@ std::map<const CLI::App*, std::function<int()>>& registry() {
 }
 }  // namespace
 
+CLI::Option* add_seed_option(CLI::App* sub, const std::string& name, uint64_t* seed,
+                             const std::string& help) {
+  auto seed_text = [](std::string& text) -> std::string {
+    const bool digits = !text.empty() && text.size() <= 20 &&
+                        text.find_first_not_of("0123456789") == std::string::npos;
+    // 2^64 - 1 = 18446744073709551615 has 20 digits; equal-length strings compare as numbers.
+    if (!digits || (text.size() == 20 && text > "18446744073709551615")) {
+      return "'" + text + "' is not a seed (allowed: 0 to 2^64 - 1)";
+    }
+    return "";
+  };
+  return sub->add_option(name, *seed, help)
+      ->check(CLI::Validator(seed_text, "SEED"))
+      ->capture_default_str();
+}
+
+CLI::Option* add_episodes_option(CLI::App* sub, int* episodes, const std::string& help,
+                                 int min_episodes) {
+  return sub->add_option("--episodes", *episodes, help)
+      ->check(CLI::Range(min_episodes, kMaxEpisodes));
+}
+
 void register_command(CLI::App* sub, std::function<int()> run) { registry()[sub] = std::move(run); }
 
 int run_selected(const CLI::App& app) {

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <functional>
 #include <stdexcept>
 #include <string>
@@ -13,6 +14,19 @@ class UsageError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
 };
+
+// Episode counts of eval, simulate, render and calibrate: 1 to this (each evaluated episode keeps
+// its metrics in memory, ~100 bytes).
+constexpr int kMaxEpisodes = 1'000'000;
+
+// A `--seed`-like option: a decimal integer 0 to 2^64 - 1; "-1" and 2^64 are usage errors (CLI11
+// alone would wrap or saturate them).
+CLI::Option* add_seed_option(CLI::App* sub, const std::string& name, uint64_t* seed,
+                             const std::string& help);
+// An episode-count option checked against [1, kMaxEpisodes] (min_episodes 0 where 0 means "the
+// default").
+CLI::Option* add_episodes_option(CLI::App* sub, int* episodes, const std::string& help,
+                                 int min_episodes = 1);
 
 // Registers a subcommand and the function that runs it once parsed.
 void register_command(CLI::App* sub, std::function<int()> run);

@@ -75,10 +75,8 @@ void add_eval(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--scenario", args->scenarios, "scenario names, comma separated")
       ->capture_default_str();
-  sub->add_option("--episodes", args->episodes, "episodes per scenario (> 0)")
-      ->capture_default_str();
-  sub->add_option("--seed", args->seed, "seed; episode e uses a stream derived from it")
-      ->capture_default_str();
+  add_episodes_option(sub, &args->episodes, "episodes per scenario")->capture_default_str();
+  add_seed_option(sub, "--seed", &args->seed, "seed; episode e uses a stream derived from it");
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override for every scenario, e.g. sim.human_robot_space=0 "

@@ -62,8 +62,9 @@ void add_render(CLI::App& app) {
   sub->add_option("--policy", args->policy, "orca, straight, or a trained MODEL.pt")
       ->capture_default_str();
   sub->add_option("--scenario", args->scenario, "scenario name or FILE.yaml")->capture_default_str();
-  sub->add_option("--seed", args->seed, "seed (as for sinav eval)")->capture_default_str();
+  add_seed_option(sub, "--seed", &args->seed, "seed (as for sinav eval)");
   sub->add_option("--episode", args->episode, "which episode of that seed's sequence")
+      ->check(CLI::Range(0, kMaxEpisodes - 1))
       ->capture_default_str();
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
   sub->add_option("--set", args->sets,

@@ -415,10 +415,9 @@ void add_reproduce(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--seeds", args->seeds, "training seeds per method (default: the budget's)");
   sub->add_option("--out", args->out, "output directory")->capture_default_str();
-  sub->add_option("--episodes", args->episodes, "evaluation episodes per scenario")
+  add_episodes_option(sub, &args->episodes, "evaluation episodes per scenario")
       ->capture_default_str();
-  sub->add_option("--eval-seed", args->eval_seed, "seed of the evaluation episodes")
-      ->capture_default_str();
+  add_seed_option(sub, "--eval-seed", &args->eval_seed, "seed of the evaluation episodes");
   sub->add_option("--configs", args->configs, "directory holding the experiment configs")
       ->capture_default_str();
   sub->add_option("--steps", args->steps, "env steps per run (overrides --budget)");

@@ -99,9 +99,8 @@ void add_simulate(CLI::App& app) {
                   "FILE.yaml")
       ->capture_default_str();
   sub->add_option("--robot", args->robot, "orca or straight")->capture_default_str();
-  sub->add_option("--episodes", args->episodes, "number of episodes (> 0)")->capture_default_str();
-  sub->add_option("--seed", args->seed, "seed (episode e uses a stream derived from it)")
-      ->capture_default_str();
+  add_episodes_option(sub, &args->episodes, "number of episodes")->capture_default_str();
+  add_seed_option(sub, "--seed", &args->seed, "seed (episode e uses a stream derived from it)");
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");

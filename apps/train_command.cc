@@ -30,10 +30,14 @@ struct TrainArgs {
   std::vector<std::string> set;
 };
 
+// SIGINT (Ctrl-C) and SIGTERM (what `timeout`, Slurm and Kubernetes send) both finish the
+// update, write a checkpoint and exit 128 + the signal; a second signal kills at once.
 std::atomic<bool> g_stop{false};
-extern "C" void on_sigint(int) {
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) {
+  g_signal.store(sig);
   g_stop.store(true);
-  std::signal(SIGINT, SIG_DFL);  // a second Ctrl-C kills at once
+  std::signal(sig, SIG_DFL);
 }
 
 ExperimentConfig load_config(const TrainArgs& a) {
@@ -71,7 +75,8 @@ int run_train(const TrainArgs& a) {
   opt.force = a.force;
   opt.progress_bar = ::isatty(STDERR_FILENO);
   opt.stop = &g_stop;
-  std::signal(SIGINT, on_sigint);
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
   rl::TrainOutcome r;
   try {
     r = rl::run_training(config, opt);
@@ -79,10 +84,12 @@ int run_train(const TrainArgs& a) {
     throw UsageError(e.what());  // an inconsistent config (e.g. n_steps vs num_envs)
   }
   std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
   if (r.interrupted) {
-    std::cerr << "sinav train: interrupted at step " << r.steps << "; checkpoint written, "
-              << "continue with --resume\n";
-    return 130;
+    const int sig = g_signal.load() != 0 ? g_signal.load() : SIGINT;
+    std::cerr << "sinav train: " << (sig == SIGTERM ? "terminated" : "interrupted") << " at step "
+              << r.steps << "; checkpoint written, continue with --resume\n";
+    return 128 + sig;
   }
   std::cerr << "sinav train: " << r.steps << " steps in " << r.wall_seconds << " s; success rate "
             << r.last.success_rate << " (last 100 episodes); model " << r.model_path << "\n";

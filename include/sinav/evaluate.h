@@ -25,6 +25,10 @@ struct RobotPolicy {
   int max_humans = -1;
   bool ego_frame = false;
   bool normalize = false;
+  // Throws std::runtime_error saying what differs when the policy cannot act on this config's
+  // observations (a trained model: history, row size, frame, scaling, kinematics). evaluate()
+  // calls it, so the CLI and Python get the same check. Empty: any config.
+  std::function<void(const EnvConfig&)> check_fits;
 };
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy);

@@ -91,6 +91,13 @@ ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
 int scenario_num_humans(const ScenarioSpec& spec);
 
 // Draws one scene. Every random draw comes from `seed`.
+// The largest crowd of a scenario or a scene file.
+constexpr int kMaxHumans = 4096;
+
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed);
+
+// The robot's time limit in `scene`: its own `time_limit` if set, else agent_time_limit; never
+// more than kMaxEpisodeSteps steps.
+double episode_time_limit(const Scene& scene);
 
 }  // namespace sinav

@@ -113,7 +113,11 @@ inline const char* human_at_goal_name(HumanAtGoal rule) {
   return human_at_goal_names()[static_cast<int>(rule)].c_str();
 }
 
-// The time limit of agent i (the robot's is the episode's, SPEC §4).
+// No episode runs longer than this many steps (at dt = 0.2 s, 5.6 simulated hours): a scene with
+// far-away goals or a tiny v_pref ends with a timeout instead of running for years.
+constexpr int kMaxEpisodeSteps = 100000;
+
+// The time limit of agent i (the robot's is the episode's, SPEC §4), at most kMaxEpisodeSteps.
 double agent_time_limit(const SimConfig& config, const AgentParams& agent);
 
 // Builds the initial World of a scene (positions at the starts, velocities zero).

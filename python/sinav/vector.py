@@ -8,6 +8,17 @@ from . import _sinav, spaces
 from ._config import resolve
 
 
+def _count(name, value, lo, hi):
+    """An integer argument in [lo, hi] (the ranges of train.num_envs / train.threads); 2.5, -1
+    or "4" are errors naming the argument, not silently truncated."""
+    import numbers
+    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
+        raise TypeError(f"{name} must be an integer, got {value!r}")
+    if not lo <= value <= hi:
+        raise ValueError(f"{name} = {value} is out of range (allowed: {lo} to {hi})")
+    return int(value)
+
+
 class VecEnv:
     """num_envs environments stepped together in C++ (GIL released, `threads` workers).
 
@@ -25,8 +36,8 @@ class VecEnv:
 
     def __init__(self, name_or_config, num_envs=16, seed=0, threads=1, *, overrides=(), **kwargs):
         self.config = resolve(name_or_config, overrides, kwargs)
-        self.num_envs = int(num_envs)
-        self.threads = int(threads)
+        self.num_envs = _count("num_envs", num_envs, 1, 4096)
+        self.threads = _count("threads", threads, 1, 1024)
         self.single_observation_space = spaces.observation_space(
             self.config.max_humans, self.config.row_size)
         self.single_action_space = spaces.action_space()

@@ -1,5 +1,7 @@
 // Config loading for Python (sinav.make / sinav.VecEnv / sinav.load_config) and the conversions
 // shared by the env bindings.
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -37,24 +39,35 @@ py::array_t<float> copy_floats(const float* data, const std::vector<py::ssize_t>
 py::array_t<float, py::array::c_style | py::array::forcecast> checked_action(
     const py::handle& action, const std::vector<py::ssize_t>& shape, const char* what) {
   using Arr = py::array_t<float, py::array::c_style | py::array::forcecast>;
-  Arr a;
+  // Read as float64 (whatever the caller passed: float32, float64, ints, lists) and cast after
+  // clipping: finite values are clipped to [-1, 1] by the env anyway (SPEC §3), and a float64 of
+  // 1e300 cast first would become inf and be rejected as "not finite". NaN and +-inf stay what
+  // they are and are rejected (or zeroed) by the env.
+  using Arr64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  Arr64 d;
   try {
-    a = Arr::ensure(action);
+    d = Arr64::ensure(action);
   } catch (const py::error_already_set&) {
-    a = Arr();
+    d = Arr64();
   }
-  if (!a) {
+  if (!d) {
     throw py::value_error(std::string(what) + " must be a float array of shape " +
                           py::repr(py::tuple(py::cast(shape))).cast<std::string>() + ", got " +
                           py::repr(action.get_type()).cast<std::string>());
   }
-  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (size_t k = 0; ok && k < shape.size(); ++k) ok = a.shape(k) == shape[k];
+  bool ok = d.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (size_t k = 0; ok && k < shape.size(); ++k) ok = d.shape(k) == shape[k];
   if (!ok) {
-    std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());
+    std::vector<py::ssize_t> got(d.shape(), d.shape() + d.ndim());
     throw py::value_error(std::string(what) + " has shape " +
                           py::repr(py::tuple(py::cast(got))).cast<std::string>() + ", expected " +
                           py::repr(py::tuple(py::cast(shape))).cast<std::string>());
+  }
+  Arr a(shape);
+  float* out = a.mutable_data();
+  for (py::ssize_t i = 0; i < d.size(); ++i) {
+    const double v = d.data()[i];
+    out[i] = static_cast<float>(std::isfinite(v) ? std::clamp(v, -1.0, 1.0) : v);
   }
   return a;
 }

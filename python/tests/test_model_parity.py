@@ -205,3 +205,49 @@ def test_model_parity(model_path):
         assert cli_summary[key]["count"] == ours[key]["count"], key
         assert cli_summary[key]["mean"] == pytest.approx(ours[key]["mean"], rel=1e-12, abs=1e-12)
         assert cli_summary[key]["std"] == pytest.approx(ours[key]["std"], rel=1e-9, abs=1e-12)
+
+
+def test_model_of_another_layout_is_refused(model_path):
+    """The evaluator checks a model against the config it is given (history, row size, frame,
+    kinematics) before any step, in C++, for Python as for the CLI."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    path, _ = model_path
+    runner = sinav._sinav.PolicyRunner(path)
+    history = runner.info["history"]
+    other = sinav.load_config(SCENARIO, humans=HUMANS, history=history + 1)
+    with pytest.raises(RuntimeError, match=rf"history k: expected {history}, got {history + 1}"):
+        sinav.evaluate(other, runner, episodes=1)
+    holonomic = sinav.load_config(SCENARIO, humans=HUMANS, history=history,
+                                  overrides=["sim.kinematics=holonomic"])
+    with pytest.raises(RuntimeError, match="kinematics: expected unicycle, got holonomic"):
+        sinav.evaluate(holonomic, runner, episodes=1)
+
+
+@pytest.mark.parametrize("mode", [0, 1, 2])
+def test_model_with_wrong_output_shape_is_refused_at_load(tmp_path, mode):
+    """A TorchScript file with sinav's attributes whose forward returns an empty tensor, (1, 7)
+    or (2, 2) for one observation: refused when loaded, naming the shape (it used to crash)."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    good = torch.jit.load(scripted_stand_in(str(tmp_path / "good.pt"), 1, HUMANS))
+
+    class WrongShape(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            for name in ("format", "history", "max_humans", "row_size", "ego_frame",
+                         "lstm_hidden", "kinematics", "reward_model", "sinav_version"):
+                setattr(self, name, getattr(good, name))
+            self.mode = mode
+
+        def forward(self, obs: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+            if self.mode == 0:
+                return torch.empty(0)
+            if self.mode == 1:
+                return torch.zeros(obs.shape[0], 7)
+            return torch.zeros(obs.shape[0] + 1, 2)
+
+    bad_path = str(tmp_path / "bad.pt")
+    torch.jit.script(WrongShape()).save(bad_path)
+    with pytest.raises(RuntimeError, match="forward returned shape"):
+        sinav._sinav.PolicyRunner(bad_path)

@@ -200,6 +200,19 @@ def test_action_errors():
         vec.step(bad)
     np.testing.assert_array_equal(vec.observations, before)  # no env moved
     vec.step(np.zeros((3, 2), np.float64))  # float64 is converted
+    # A huge finite float64 is clipped like any finite value (not turned into inf by the cast).
+    huge = np.zeros((3, 2))
+    huge[0, 0] = 1e300
+    vec.step(huge)
+    ones = np.zeros((3, 2))
+    ones[0, 0] = 1.0
+    twin = sinav.VecEnv("circle_crossing", num_envs=3, seed=0, history=0)
+    twin.reset()
+    twin.step(np.zeros((3, 2)))
+    twin.step(ones)
+    np.testing.assert_array_equal(vec.observations, twin.observations)
+    with pytest.raises(ValueError, match="not finite"):
+        vec.step(np.full((3, 2), np.inf))
 
 
 def test_bad_config():
@@ -207,6 +220,13 @@ def test_bad_config():
         sinav.VecEnv("nowhere", num_envs=2)
     with pytest.raises(ValueError, match="num_envs"):
         sinav.VecEnv("circle_crossing", num_envs=0)
+    with pytest.raises(ValueError, match=r"num_envs = -1 is out of range \(allowed: 1 to 4096\)"):
+        sinav.VecEnv("circle_crossing", num_envs=-1)
+    with pytest.raises(TypeError, match="num_envs must be an integer, got 2.5"):
+        sinav.VecEnv("circle_crossing", num_envs=2.5)
+    with pytest.raises(TypeError, match="threads must be an integer"):
+        sinav.VecEnv("circle_crossing", num_envs=2, threads="2")
+    assert sinav.VecEnv("circle_crossing", num_envs=np.int64(2)).num_envs == 2
 
 
 def test_reset_with_new_seed_rebuilds():

@@ -16,7 +16,7 @@ namespace {
   throw std::invalid_argument(path + " " + what);
 }
 
-constexpr IntRange kHumans{1, 4096};
+constexpr IntRange kHumans{1, kMaxHumans};
 
 void check_humans(int humans) {
   if (!kHumans.contains(humans)) {

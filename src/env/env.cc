@@ -41,7 +41,7 @@ void Env::reset(uint64_t seed, float* obs, float* mask) {
 void Env::reset_scene(const Scene& scene, float* obs, float* mask) {
   if (scene.num_agents() < 1) throw std::invalid_argument("a scene needs at least the robot");
   scene_ = scene;
-  if (scene_.time_limit <= 0.0) scene_.time_limit = agent_time_limit(scene_.config, scene_.agents[0]);
+  scene_.time_limit = episode_time_limit(scene_);
   begin_episode(obs, mask);
 }
 

@@ -220,8 +220,13 @@ Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);
   scene.name = spec.name;
   scene.config = spec.sim;
-  if (scene.time_limit <= 0.0) scene.time_limit = agent_time_limit(scene.config, scene.agents[0]);
+  scene.time_limit = episode_time_limit(scene);
   return scene;
+}
+
+double episode_time_limit(const Scene& scene) {
+  if (scene.time_limit <= 0.0) return agent_time_limit(scene.config, scene.agents[0]);
+  return std::min(scene.time_limit, kMaxEpisodeSteps * scene.config.dt);
 }
 
 }  // namespace sinav

@@ -176,6 +176,7 @@ EpisodeMetrics run_humans_only_episode(const EnvConfig& config, uint64_t seed) {
 
 EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const EvalOptions& options) {
   if (options.episodes <= 0) throw std::invalid_argument("episodes must be positive");
+  if (policy.check_fits) policy.check_fits(config);
   EvalResult result;
   for (int e = 0; e < options.episodes; ++e) {
     EpisodeRecord rec;

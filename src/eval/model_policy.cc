@@ -12,6 +12,9 @@ RobotPolicy model_robot_policy(std::shared_ptr<PolicyRunner> runner, const std::
   p.max_humans = -1;  // the LSTM reads any number of rows
   p.ego_frame = runner->info().ego_frame;
   p.normalize = runner->info().normalize;
+  p.check_fits = [runner](const EnvConfig& config) {
+    runner->check_compatible(config.observation, config.scenario.sim.kinematics);
+  };
   p.act = [runner](const Env& env, const float* obs, const float* mask, float* action) {
     runner->act(obs, mask, 1, env.max_humans(), action);
   };

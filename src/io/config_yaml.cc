@@ -47,7 +47,7 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
   if (humans_given) {
     int64_t h = 7;
     io::YamlFieldReader probe(m);
-    probe.integer({"humans", "", ""}, h, {1, 4096});
+    probe.integer({"humans", "", ""}, h, {1, kMaxHumans});
     humans = static_cast<int>(h);
   }
 

@@ -21,7 +21,6 @@ void read_sim_config(StrictMap& m, SimConfig* cfg) {
 
 Scene parse_scene_yaml(const std::string& text, const std::string& file) {
   using io::StrictMap;
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const YAML::Node root = io::parse_yaml(text, file);
   if (!root.IsMap()) {
     throw std::invalid_argument(io::located(file, root, "a scene file must be a map with keys robot, humans"));
@@ -33,7 +32,8 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
     StrictMap sim = top.child("sim");
     io::read_sim_config(sim, &scene.config);
   }
-  scene.time_limit = top.number("time_limit", 0.0, 0.0, kInf, ">= 0 s (0: the default)");
+  scene.time_limit =
+      top.number("time_limit", 0.0, 0.0, 1e6, "[0, 1e6] s (0: the default; at most 100000 steps)");
   if (top.has("name")) scene.name = top.text("name", file);
 
   if (!top.has("robot")) top.fail(root, "robot", "is required");
@@ -51,6 +51,11 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
   const YAML::Node humans = top.node("humans");
   if (humans.IsDefined() && !humans.IsNull()) {
     if (!humans.IsSequence()) top.fail(humans, "humans", "must be a list of humans");
+    if (humans.size() > static_cast<size_t>(kMaxHumans)) {
+      top.fail(humans, "humans",
+               "has " + std::to_string(humans.size()) + " humans; at most " +
+                   std::to_string(kMaxHumans) + " are allowed");
+    }
     for (size_t k = 0; k < humans.size(); ++k) {
       StrictMap h(humans[k], file, "humans[" + std::to_string(k) + "]");
       AgentParams a;

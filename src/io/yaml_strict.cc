@@ -1,6 +1,7 @@
 #include "yaml_strict.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -40,22 +41,76 @@ std::string located(const std::string& file, const YAML::Node& at, const std::st
   return s.str();
 }
 
+namespace {
+
+// Node visits allowed when checking a document: aliases are visited again at every use, so an
+// "alias bomb" (billion laughs) of a few lines exceeds this instead of running for hours.
+constexpr int64_t kMaxNodeVisits = 2'000'000;
+
+// yaml-cpp keeps both entries of a repeated map key and lookups find the first: a second
+// `reward:` block would be dropped silently. Every map of the document is checked.
+void check_duplicate_keys(const YAML::Node& node, const std::string& file, int64_t* budget) {
+  if (--*budget < 0) {
+    throw std::invalid_argument(file + ": the document is too large (more than " +
+                                std::to_string(kMaxNodeVisits) +
+                                " nodes, aliases counted at every use)");
+  }
+  if (node.IsMap()) {
+    std::vector<std::pair<std::string, int>> seen;  // key, line
+    for (const auto& kv : node) {
+      if (kv.first.IsScalar()) {
+        const std::string& key = kv.first.Scalar();
+        for (const auto& [k, line] : seen) {
+          if (k == key) {
+            throw std::invalid_argument(located(file, kv.first,
+                                                "duplicate key '" + key + "' (first at line " +
+                                                    std::to_string(line + 1) + ")"));
+          }
+        }
+        seen.emplace_back(key, kv.first.Mark().line);
+      }
+      check_duplicate_keys(kv.second, file, budget);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) check_duplicate_keys(item, file, budget);
+  }
+}
+
+}  // namespace
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
+  YAML::Node root;
   try {
-    return YAML::Load(text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     std::ostringstream s;
     s << file << ":" << e.mark.line + 1 << ": malformed YAML: " << e.msg;
     throw std::invalid_argument(s.str());
   }
+  int64_t budget = kMaxNodeVisits;
+  check_duplicate_keys(root, file, &budget);
+  return root;
 }
 
 std::string read_text_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw std::invalid_argument(path + ": is a directory, not a file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::string text;
+  char buf[1 << 16];
+  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
+    text.append(buf, static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxTextFileBytes) {
+      throw std::invalid_argument(path + ": larger than " +
+                                  std::to_string(kMaxTextFileBytes >> 20) +
+                                  " MiB; not a sinav config or scene file");
+    }
+  }
+  if (in.bad()) throw std::invalid_argument(path + ": read error");
+  return text;
 }
 
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path,
@@ -159,6 +214,9 @@ Vec2 StrictMap::vec2(const std::string& key) {
   if (!n.IsSequence() || n.size() != 2 || !YAML::convert<double>::decode(n[0], x) ||
       !YAML::convert<double>::decode(n[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
     fail(n, key, "expected a list [x, y] of two numbers");
+  }
+  if (std::fabs(x) > kMaxCoordinate || std::fabs(y) > kMaxCoordinate) {
+    fail(n, key, "coordinates must lie within ±" + std::to_string(int(kMaxCoordinate)) + " m");
   }
   return {x, y};
 }

@@ -67,7 +67,15 @@ std::string located(const std::string& file, const YAML::Node& at, const std::st
                     const NodeOrigins* origins = nullptr);
 
 // Parses text into a YAML node, turning yaml-cpp's parse errors into messages with file and line.
+// A repeated key in any map is an error (yaml-cpp would keep the first silently), and so is a
+// document of more than 2 M nodes counting every use of an alias.
 YAML::Node parse_yaml(const std::string& text, const std::string& file);
+
+// A scene's positions lie within this many metres of the origin (100 km).
+constexpr double kMaxCoordinate = 1e5;
+
+// Configs, scene files and plans are small: a directory or a file over this size is an error.
+constexpr size_t kMaxTextFileBytes = size_t{64} << 20;
 std::string read_text_file(const std::string& path);
 
 }  // namespace sinav::io

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 
 #include "rl/torch_setup.h"
@@ -31,8 +32,19 @@ class TorchScriptRunner final : public PolicyRunner {
     const torch::Tensor o = torch::from_blob(const_cast<float*>(obs),
                                              {batch, rows, static_cast<int64_t>(info_.row_size)});
     const torch::Tensor m = torch::from_blob(const_cast<float*>(mask), {batch, rows});
-    const torch::Tensor a =
-        module_.forward({o, m}).toTensor().clamp(-1.0, 1.0).contiguous().to(torch::kFloat);
+    const c10::IValue result = module_.forward({o, m});
+    if (!result.isTensor()) {
+      throw std::runtime_error("policy model " + path_ + ": forward returned " +
+                               result.tagKind() + ", expected a tensor of actions (batch, 2)");
+    }
+    const torch::Tensor raw = result.toTensor();
+    if (raw.dim() != 2 || raw.size(0) != batch || raw.size(1) != 2) {
+      std::ostringstream shape;
+      shape << raw.sizes();
+      throw std::runtime_error("policy model " + path_ + ": forward returned shape " +
+                               shape.str() + ", expected (" + std::to_string(batch) + ", 2)");
+    }
+    const torch::Tensor a = raw.to(torch::kFloat).clamp(-1.0, 1.0).contiguous();
     std::copy(a.data_ptr<float>(), a.data_ptr<float>() + 2 * batch, out);
   }
 
@@ -74,8 +86,29 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
         "policy model " + path +
         " is a TorchScript file but not a sinav policy: " + trim_c10(e.what()));
   }
+  if (info.history < 0 || info.history > 1000 || info.max_humans < 1 || info.max_humans > 4096 ||
+      info.row_size != ObservationConfig{info.history, 1}.row_size() ||
+      (info.kinematics != "unicycle" && info.kinematics != "holonomic")) {
+    throw std::runtime_error("policy model " + path + " has inconsistent attributes (history " +
+                             std::to_string(info.history) + ", row size " +
+                             std::to_string(info.row_size) + ", kinematics '" + info.kinematics +
+                             "')");
+  }
   m.eval();
-  return std::make_unique<TorchScriptRunner>(std::move(m), std::move(info), path);
+  auto runner = std::make_unique<TorchScriptRunner>(std::move(m), std::move(info), path);
+  // One action of a zero observation now, so that a model that runs but returns the wrong shape
+  // (or throws) fails at load with its name, not in the middle of an evaluation.
+  const int rows = runner->max_humans();
+  const std::vector<float> obs(static_cast<size_t>(rows) * runner->row_size(), 0.0f);
+  const std::vector<float> mask(static_cast<size_t>(rows), 1.0f);
+  float action[2];
+  try {
+    runner->act(obs.data(), mask.data(), 1, rows, action);
+  } catch (const c10::Error& e) {
+    throw std::runtime_error("policy model " + path + " fails on a zero observation: " +
+                             trim_c10(e.what()));
+  }
+  return runner;
 }
 
 void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kinematics) const {

@@ -70,6 +70,7 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
   const fs::path out(opt.out_dir);
   const fs::path ckdir = out / "checkpoints";
   const fs::path csv = out / "progress.csv";
+  const RunDirLock lock(opt.out_dir);  // held until this function returns
   const bool has_run = fs::exists(csv) || fs::exists(ckdir) || fs::exists(out / "model.pt");
   if (has_run && !opt.resume && !opt.force) {
     throw std::runtime_error(opt.out_dir +

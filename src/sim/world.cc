@@ -41,7 +41,7 @@ const std::vector<std::string>& human_at_goal_names() {
 }
 
 void for_each_field(SimConfig& c, FieldVisitor& v) {
-  v.real({"dt", "s", "time step"}, c.dt, {kPositive, 10.0, "(0, 10] s"});
+  v.real({"dt", "s", "time step"}, c.dt, {1e-3, 10.0, "[0.001, 10] s"});
   v.real({"time_horizon", "s", "ORCA tau"}, c.time_horizon, {kPositive, kInf, "> 0 s"});
   v.real({"neighbor_dist", "m", "ORCA neighbour radius (centre distance)"}, c.neighbor_dist,
          {kPositive, kInf, "> 0 m"});
@@ -91,8 +91,9 @@ void SimConfig::validate() const {
 }
 
 double agent_time_limit(const SimConfig& config, const AgentParams& agent) {
-  return config.time_limit_ratio * norm(agent.goal - agent.start) / agent.v_pref +
-         config.time_limit_extra;
+  return std::min(config.time_limit_ratio * norm(agent.goal - agent.start) / agent.v_pref +
+                      config.time_limit_extra,
+                  kMaxEpisodeSteps * config.dt);
 }
 
 World initial_world(const Scene& scene) {

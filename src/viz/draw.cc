@@ -3,9 +3,12 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <stdexcept>
@@ -52,12 +55,15 @@ Format format_from_path(const std::string& path) {
                               "', allowed: .png, .svg, .pdf");
 }
 
-void write_figure(const std::string& path, double width, double height, double png_scale,
-                  const std::function<void(cairo_t*)>& draw) {
-  const Format format = format_from_path(path);
+namespace {
+
+// Draws into `file` (cairo writes it directly; errors name `path`, the file the user asked for).
+void write_figure_to(const std::string& file, const std::string& path, Format format,
+                     double width, double height, double png_scale,
+                     const std::function<void(cairo_t*)>& draw) {
   {
     // Fail early with the OS's reason (missing directory, permissions) before cairo's generic one.
-    std::ofstream probe(path, std::ios::binary | std::ios::trunc);
+    std::ofstream probe(file, std::ios::binary | std::ios::trunc);
     if (!probe) write_error(path, "the file cannot be opened for writing");
   }
   SurfacePtr surface;
@@ -68,10 +74,10 @@ void write_figure(const std::string& path, double width, double height, double p
           std::max(1, static_cast<int>(std::ceil(height * png_scale)))));
       break;
     case Format::kSvg:
-      surface.reset(cairo_svg_surface_create(path.c_str(), width, height));
+      surface.reset(cairo_svg_surface_create(file.c_str(), width, height));
       break;
     case Format::kPdf:
-      surface.reset(cairo_pdf_surface_create(path.c_str(), width, height));
+      surface.reset(cairo_pdf_surface_create(file.c_str(), width, height));
       break;
   }
   check(cairo_surface_status(surface.get()), path);
@@ -85,10 +91,30 @@ void write_figure(const std::string& path, double width, double height, double p
     check(cairo_status(cr.get()), path);
   }
   if (format == Format::kPng) {
-    check(cairo_surface_write_to_png(surface.get(), path.c_str()), path);
+    check(cairo_surface_write_to_png(surface.get(), file.c_str()), path);
   } else {
     cairo_surface_finish(surface.get());
     check(cairo_surface_status(surface.get()), path);
+  }
+}
+
+}  // namespace
+
+void write_figure(const std::string& path, double width, double height, double png_scale,
+                  const std::function<void(cairo_t*)>& draw) {
+  const Format format = format_from_path(path);
+  // Written beside the target and renamed onto it: a failure (a full disk, a figure too large
+  // for cairo) leaves no truncated file, and an earlier figure of that name stays intact.
+  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+  try {
+    write_figure_to(tmp, path, format, width, height, png_scale, draw);
+  } catch (...) {
+    std::remove(tmp.c_str());
+    throw;
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    write_error(path, "cannot rename the finished figure onto it");
   }
 }
 

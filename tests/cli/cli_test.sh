@@ -180,5 +180,71 @@ done
 if [ -e "$TMP/flagrun" ]; then bad "train bad flags write nothing" "$TMP/flagrun exists"; else
   ok "train bad flags write nothing"; fi
 
+# Seeds are 0 to 2^64 - 1 and episode counts 1 to 10^6 in every command (usage errors, exit 2).
+for cmd in simulate eval render; do
+  for bad_seed in -1 18446744073709551616 1e3; do
+    run "$cmd --seed $bad_seed" 2 "$cmd" --seed "$bad_seed" &&
+      expect_in "$cmd --seed $bad_seed" "$TMP/err" "is not a seed"
+  done
+done
+run "largest seed" 0 simulate --episodes 1 --seed 18446744073709551615 && ok "largest seed"
+run "eval --episodes 1e8" 2 eval --policy straight --episodes 100000000 &&
+  expect_in "eval --episodes 1e8" "$TMP/err" "not in range 1 to 1000000"
+
+# Bad files: a directory, a repeated key, coordinates out of range — exit 1 naming the problem.
+mkdir -p "$TMP/dir.yaml"
+run "directory as config" 1 config check "$TMP/dir.yaml" &&
+  expect_in "directory as config" "$TMP/err" "is a directory"
+run "root as config" 1 config check / && expect_in "root as config" "$TMP/err" "is a directory"
+printf 'reward:\n  r_si: 2\nreward:\n  R_g: 5\n' >"$TMP/dup.yaml"
+run "duplicate key" 1 config show "$TMP/dup.yaml" &&
+  expect_in "duplicate key" "$TMP/err" "dup.yaml:3" "duplicate key 'reward'" "line 1"
+printf 'robot: {start: [1e30, 0], goal: [-1e30, 0]}\n' >"$TMP/far.yaml"
+for cmd in simulate eval render; do
+  extra=""
+  [ "$cmd" = eval ] && extra="--policy straight --episodes 1"
+  [ "$cmd" = render ] && extra="--out $TMP/far.png"
+  # shellcheck disable=SC2086
+  run "$cmd far scene" 1 "$cmd" --scenario "$TMP/far.yaml" $extra &&
+    expect_in "$cmd far scene" "$TMP/err" "robot.start" "within"
+done
+# A goal 180 km away at v_pref 1 mm/s: the episode is capped (100000 steps), not 1e11 s long.
+printf 'robot: {start: [90000, 0], goal: [-90000, 0], v_pref: 0.001}\n' >"$TMP/slow.yaml"
+run "episode cap" 0 simulate --scenario "$TMP/slow.yaml" --episodes 1 --json &&
+  expect_in "episode cap" "$TMP/out" '"timeouts": 1'
+# A figure that cannot be drawn leaves no file behind (written to a temp file, then renamed).
+run "render too large" 1 render --scenario "$TMP/slow.yaml" --out "$TMP/big.png"
+if ls "$TMP"/big.png* >/dev/null 2>&1; then bad "failed render leaves no file" "$(ls "$TMP"/big.png*)"
+else ok "failed render leaves no file"; fi
+
+# Training runs: a lock per run directory, SIGTERM like Ctrl-C (exit 143, resumable), and a lock
+# of a killed run does not block. Only with libtorch.
+if "$SINAV" train default --out "$TMP/probe_torch" --steps 2048 >/dev/null 2>&1; then
+  cfg="$SRC/configs/socially_aware_k0.yaml"
+  "$SINAV" train "$cfg" --out "$TMP/locked" --steps 400000 \
+    --set train.checkpoint_every=2048 >"$TMP/first.log" 2>&1 &
+  first=$!
+  for _ in $(seq 50); do [ -s "$TMP/locked/progress.csv" ] && break; sleep 0.2; done
+  run "second writer refused" 1 train "$cfg" --out "$TMP/locked" --resume &&
+    expect_in "second writer refused" "$TMP/err" "in use by another sinav process (PID $first)"
+  run "second writer --force refused" 1 train "$cfg" --out "$TMP/locked" --force &&
+    ok "second writer --force refused"
+  [ -s "$TMP/locked/progress.csv" ] && ok "the first run's files survive" ||
+    bad "the first run's files survive" "progress.csv gone"
+  kill -TERM "$first"
+  wait "$first"
+  code=$?
+  [ "$code" -eq 143 ] && ok "SIGTERM exits 143" || bad "SIGTERM exits 143" "exit $code"
+  expect_in "SIGTERM checkpoint" "$TMP/first.log" "terminated at step" "continue with --resume"
+  # kill -9 leaves the lock file; its flock died with the process.
+  "$SINAV" train "$cfg" --out "$TMP/locked" --resume --steps 400000 >/dev/null 2>&1 &
+  victim=$!
+  sleep 2
+  kill -KILL "$victim"
+  wait "$victim" 2>/dev/null
+  run "resume after kill -9" 0 train "$cfg" --out "$TMP/locked" --resume --steps 8192 &&
+    ok "resume after kill -9"
+fi
+
 echo "$PASS passed, $FAIL failed"
 [ "$FAIL" -eq 0 ]

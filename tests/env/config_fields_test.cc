@@ -44,7 +44,7 @@ TEST(ConfigFields, EveryTableListsItsKeys) {
     EXPECT_GE(rows, 1u) << section;
   }
   EXPECT_NE(config_keys_markdown("reward").find("| `R_prox` | 1.1 |"), std::string::npos);
-  EXPECT_NE(config_keys_markdown("sim").find("| `dt` | 0.2 | s | (0, 10] |"), std::string::npos);
+  EXPECT_NE(config_keys_markdown("sim").find("| `dt` | 0.2 | s | [0.001, 10] |"), std::string::npos);
 }
 
 TEST(ConfigFields, RangeCheckNamesTheKeyAndTheRange) {

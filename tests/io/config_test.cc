@@ -343,7 +343,7 @@ TEST(ConfigErrors, OutOfRange) {
       {"scenario:\n  humans_distribution:\n    cooperation: [0.2, 1.5]\n",
        "cfg.yaml:3: key 'scenario.humans_distribution.cooperation': [0.2, 1.5] is out of range"},
       {"scenario:\n  humans_distribution:\n    r_prox: [0.8, 0.1]\n", "has min > max"},
-      {"sim:\n  dt: 0\n", "cfg.yaml:2: key 'sim.dt': 0 is out of range (allowed: (0, 10] s)"},
+      {"sim:\n  dt: 0\n", "cfg.yaml:2: key 'sim.dt': 0 is out of range (allowed: [0.001, 10] s)"},
       {"scenario:\n  name: corridor\n",
        "cfg.yaml:2: key 'scenario.name': 'corridor' is not allowed (allowed: circle_crossing, "},
       {"scenario:\n  name: passing_noprox\n  humans: 3\n",
