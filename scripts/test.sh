@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # The test command: installs dependencies, builds, runs every test (CTest), then builds the core
 # without libtorch and Python, with AddressSanitizer + UndefinedBehaviorSanitizer, and runs those
-# tests again (SINAV_SKIP_SANITIZE=1 skips that part).
+# tests again (SINAV_SKIP_SANITIZE=1 skips that part), then fuzzes the config, scene, --set and
+# checkpoint readers for SINAV_FUZZ_SECONDS (default 30) each with clang's libFuzzer
+# (SINAV_FUZZ_SECONDS=0 skips it; docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
@@ -15,4 +17,7 @@ if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
   # fontconfig's process-lifetime cache (under cairo's text) is not a leak of ours.
   (cd build-asan && LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \
     ctest --output-on-failure -j"$(nproc)")
+fi
+if [ "${SINAV_FUZZ_SECONDS:-30}" != "0" ]; then
+  scripts/fuzz.sh "${SINAV_FUZZ_SECONDS:-30}"
 fi

@@ -251,3 +251,30 @@ def test_model_with_wrong_output_shape_is_refused_at_load(tmp_path, mode):
     torch.jit.script(WrongShape()).save(bad_path)
     with pytest.raises(RuntimeError, match="forward returned shape"):
         sinav._sinav.PolicyRunner(bad_path)
+
+
+def test_damaged_model_is_refused(model_path, tmp_path):
+    """Flipped bytes inside a tensor of model.pt: libtorch loads the file (the zip entries are
+    stored, their CRCs unchecked), sinav's content hash refuses it."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    path, source = model_path
+    if source != "sinav train":
+        pytest.skip("the content hash is written by sinav's exporter")
+    import zipfile
+    data = bytearray(open(path, "rb").read())
+    with zipfile.ZipFile(path) as z:
+        entry = max((i for i in z.infolist() if "/data/" in i.filename), key=lambda i: i.file_size)
+    # The local header: 30 bytes, then the name and the extra field, then the stored data.
+    start = entry.header_offset
+    name_len = int.from_bytes(data[start + 26:start + 28], "little")
+    extra_len = int.from_bytes(data[start + 28:start + 30], "little")
+    begin = start + 30 + name_len + extra_len + entry.file_size // 2
+    for i in range(begin, begin + min(64, entry.file_size // 2)):
+        data[i] ^= 0x5A
+    damaged = tmp_path / "damaged.pt"
+    damaged.write_bytes(bytes(data))
+    torch.jit.load(str(damaged))  # libtorch alone does not notice
+    with pytest.raises(RuntimeError, match="is damaged: its content hash"):
+        sinav._sinav.PolicyRunner(str(damaged))
+    sinav._sinav.PolicyRunner(path)  # the intact file loads

@@ -58,7 +58,13 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& file, int64
   if (node.IsMap()) {
     std::vector<std::pair<std::string, int>> seen;  // key, line
     for (const auto& kv : node) {
-      if (kv.first.IsScalar()) {
+      if (!kv.first.IsScalar()) {
+        // `{[0, 0]: 1}` or `? {a: 1}`: YAML allows any node as a key, sinav's files only names.
+        throw std::invalid_argument(located(
+            file, kv.first,
+            std::string("a key must be a name, got ") + (kv.first.IsSequence() ? "a list" : "a map")));
+      }
+      {
         const std::string& key = kv.first.Scalar();
         for (const auto& [k, line] : seen) {
           if (k == key) {

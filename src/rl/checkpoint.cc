@@ -12,13 +12,13 @@ constexpr char kMagic[8] = {'S', 'I', 'N', 'A', 'V', 'C', 'K', 'P'};
 // hand-written writer that the field tables (include/sinav/fields.h) replaced.
 constexpr uint32_t kVersion = 3;
 
-uint64_t fnv1a(const char* data, size_t n) {
-  uint64_t h = 0xCBF29CE484222325ull;
+}  // namespace
+
+uint64_t checkpoint_checksum(const char* data, size_t n) {
+  uint64_t h = 0xCBF29CE484222325ull;  // 64-bit FNV-1a
   for (size_t i = 0; i < n; ++i) h = (h ^ static_cast<unsigned char>(data[i])) * 0x100000001B3ull;
   return h;
 }
-
-}  // namespace
 
 std::string encode_checkpoint(const TrainerCheckpoint& c) {
   BinaryWriter w;
@@ -41,7 +41,7 @@ std::string encode_checkpoint(const TrainerCheckpoint& c) {
   w.put(c.learner.adam.step);
   w.put_string(c.env_state);
   std::string bytes = w.data();
-  const uint64_t sum = fnv1a(bytes.data(), bytes.size());
+  const uint64_t sum = checkpoint_checksum(bytes.data(), bytes.size());
   bytes.append(reinterpret_cast<const char*>(&sum), sizeof sum);
   return bytes;
 }
@@ -72,7 +72,7 @@ TrainerCheckpoint decode_checkpoint(const std::string& bytes, const std::string&
     fail("format version " + std::to_string(version) + ", this sinav reads " +
          std::to_string(kVersion));
   }
-  if (fnv1a(body.data(), body.size()) != stored) fail("checksum mismatch: the file is damaged");
+  if (checkpoint_checksum(body.data(), body.size()) != stored) fail("checksum mismatch: the file is damaged");
   TrainerCheckpoint c;
   try {
     c.config = r.get_string();

@@ -1,4 +1,4 @@
-// The checkpoint of a training run: one binary file (format sinav-checkpoint-2) with everything
+// The checkpoint of a training run: one binary file (format 3) with everything
 // needed to continue bit for bit — the config fingerprint, the counters, the action-noise RNG,
 // the episode window, the learner's parameters and Adam state, and every env's state. Fields are
 // written one by one in a fixed order (no struct padding, no maps), so two identical runs write
@@ -6,6 +6,7 @@
 // Torch-free.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -28,5 +29,9 @@ std::string encode_checkpoint(const TrainerCheckpoint& checkpoint);
 // Throws std::runtime_error naming `source` and what is wrong: not a sinav checkpoint, an older
 // format, truncated, or a checksum mismatch (damaged).
 TrainerCheckpoint decode_checkpoint(const std::string& bytes, const std::string& source);
+
+// The checksum that ends a checkpoint: 64-bit FNV-1a of everything before it (the fuzzer uses it
+// to reach the decoder behind the check).
+uint64_t checkpoint_checksum(const char* data, size_t n);
 
 }  // namespace sinav::rl

@@ -2,7 +2,9 @@
 
 #include <torch/script.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -129,6 +131,38 @@ torch::Tensor gaussian_entropy(const torch::Tensor& log_std, int64_t batch) {
 // ---------------------------------------------------------------------------------------------
 // TorchScript export
 
+std::string policy_content_hash(const torch::jit::Module& m) {
+  uint64_t h = 0xCBF29CE484222325ull;  // 64-bit FNV-1a
+  auto mix = [&h](const void* data, size_t n) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001B3ull;
+  };
+  std::vector<std::pair<std::string, torch::Tensor>> params;
+  for (const auto& p : m.named_parameters(/*recurse=*/false)) params.emplace_back(p.name, p.value);
+  std::sort(params.begin(), params.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [name, t] : params) {
+    const torch::Tensor c = t.contiguous().to(torch::kFloat);
+    mix(name.data(), name.size());
+    mix(c.data_ptr<float>(), sizeof(float) * static_cast<size_t>(c.numel()));
+  }
+  for (const char* key : {"history", "max_humans", "row_size", "lstm_hidden"}) {
+    const int64_t v = m.attr(key).toInt();
+    mix(&v, sizeof v);
+  }
+  for (const char* key : {"ego_frame", "normalize"}) {
+    const bool v = m.hasattr(key) && m.attr(key).toBool();
+    mix(&v, sizeof v);
+  }
+  for (const char* key : {"kinematics", "reward_model", "format"}) {
+    const std::string& v = m.attr(key).toStringRef();
+    mix(v.data(), v.size());
+  }
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
+  return hex;
+}
+
 torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layout) {
   torch::NoGradGuard no_grad;
   torch::jit::Module m("SinavPolicy");
@@ -163,6 +197,7 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layo
   m.register_attribute("reward_model", c10::StringType::get(), layout.reward_model);
   m.register_attribute("sinav_version", c10::StringType::get(), layout.sinav_version);
   m.register_attribute("format", c10::StringType::get(), std::string("sinav-policy-1"));
+  m.register_attribute("content_hash", c10::StringType::get(), policy_content_hash(m));
 
   const int hidden = model->config().lstm_hidden;
   const std::string act = model->config().activation == "tanh" ? "torch.tanh" : "torch.relu";

@@ -79,6 +79,10 @@ struct PolicyLayout {
 // (unclipped), evaluate(obs, mask) -> (mean, log_std, value), and the layout as attributes.
 // Loads with torch::jit::load and Python's torch.jit.load.
 torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layout);
+// A 64-bit FNV-1a hash (hex) of a policy module's parameters and layout attributes: written into
+// model.pt as `content_hash` and checked by PolicyRunner::load, so damaged tensor data is
+// refused instead of acting with changed weights.
+std::string policy_content_hash(const torch::jit::Module& module);
 void export_torchscript(ActorCritic& model, const PolicyLayout& layout, const std::string& path);
 
 }  // namespace sinav::rl

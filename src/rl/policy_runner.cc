@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rl/policy.h"
 #include "rl/torch_setup.h"
 
 namespace sinav {
@@ -85,6 +86,12 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     throw std::runtime_error(
         "policy model " + path +
         " is a TorchScript file but not a sinav policy: " + trim_c10(e.what()));
+  }
+  // Models written before content_hash existed load without the check.
+  if (m.hasattr("content_hash") &&
+      m.attr("content_hash").toStringRef() != rl::policy_content_hash(m)) {
+    throw std::runtime_error("policy model " + path +
+                             " is damaged: its content hash does not match its parameters");
   }
   if (info.history < 0 || info.history > 1000 || info.max_humans < 1 || info.max_humans > 4096 ||
       info.row_size != ObservationConfig{info.history, 1}.row_size() ||

@@ -17,6 +17,7 @@
 
 #include "sinav/experiment_config.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/scenario_yaml.h"
 
 namespace sinav {
 namespace {
@@ -551,6 +552,23 @@ TEST_F(SceneFileConfig, RelativeToTheConfigFileAndRoundTrips) {
 }
 
 // docs/configs.md documents every key the resolved config has.
+// Found by fuzz_scene (docs/reliability.md): a list or map as a key escaped as yaml-cpp's "bad
+// conversion" instead of an error naming the line. Repeated keys were dropped silently.
+TEST(YamlStrict, KeysAreNamesAndUnique) {
+  const std::string list_key =
+      "robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [4, 0.5], [0, 0], radius: 1}\n";
+  EXPECT_EQ(error_of([&] { parse_scene_yaml(list_key, "s.yaml"); }),
+            "s.yaml:3: a key must be a name, got a list");
+  EXPECT_EQ(error_of([&] { parse_experiment_config("reward: {? {a: 1} : 2}\n", "c.yaml"); }),
+            "c.yaml:1: a key must be a name, got a map");
+  EXPECT_EQ(error_of([&] { parse_experiment_config("reward:\n  r_si: 2\nreward:\n  R_g: 5\n", "c.yaml"); }),
+            "c.yaml:3: duplicate key 'reward' (first at line 1)");
+  EXPECT_EQ(error_of([&] {
+              parse_scene_yaml("robot: {start: [0, 0], goal: [1, 0], start: [2, 2]}\n", "s.yaml");
+            }),
+            "s.yaml:1: duplicate key 'start' (first at line 1)");
+}
+
 TEST(ConfigDocs, EveryKeyIsDocumented) {
   std::ifstream in(kSource + "/docs/configs.md");
   ASSERT_TRUE(in) << "docs/configs.md is missing";

@@ -1,0 +1,1 @@
+robot: {start: [0, 0], goal: [5, 0]}
