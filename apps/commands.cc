@@ -1,5 +1,6 @@
 #include "commands.h"
 
+#include <csignal>
 #include <map>
 
 namespace sinav::cli {
@@ -9,6 +10,29 @@ std::map<const CLI::App*, std::function<int()>>& registry() {
   return r;
 }
 }  // namespace
+
+namespace {
+std::atomic<bool> g_stop{false};
+std::atomic<int> g_signal{0};
+extern "C" void on_stop_signal(int sig) {
+  g_signal.store(sig);
+  g_stop.store(true);
+  std::signal(sig, SIG_DFL);
+}
+}  // namespace
+
+std::atomic<bool>* install_stop_signals() {
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
+  return &g_stop;
+}
+
+void restore_stop_signals() {
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
+int stop_exit_code() { return 128 + (g_signal.load() != 0 ? g_signal.load() : SIGINT); }
 
 CLI::Option* add_seed_option(CLI::App* sub, const std::string& name, uint64_t* seed,
                              const std::string& help) {

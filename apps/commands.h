@@ -2,6 +2,7 @@
 #pragma once
 
 #include <CLI/CLI.hpp>
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -28,6 +29,12 @@ CLI::Option* add_seed_option(CLI::App* sub, const std::string& name, uint64_t* s
 CLI::Option* add_episodes_option(CLI::App* sub, int* episodes, const std::string& help,
                                  int min_episodes = 1);
 
+// SIGINT and SIGTERM set the returned flag (a training loop checks it after each update and
+// writes a checkpoint); a second signal kills at once. stop_exit_code() is 128 + the signal.
+std::atomic<bool>* install_stop_signals();
+void restore_stop_signals();
+int stop_exit_code();
+
 // Registers a subcommand and the function that runs it once parsed.
 void register_command(CLI::App* sub, std::function<int()> run);
 int run_selected(const CLI::App& app);
@@ -41,5 +48,6 @@ void add_eval(CLI::App& app);
 void add_render(CLI::App& app);
 void add_reproduce(CLI::App& app);
 void add_calibrate(CLI::App& app);
+void add_sweep(CLI::App& app);
 
 }  // namespace sinav::cli

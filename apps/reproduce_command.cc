@@ -18,6 +18,7 @@
 
 #include "commands.h"
 #include "sinav/config_fields.h"
+#include "sinav/io/progress_csv.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 #include "sinav/io/config_yaml.h"
@@ -75,33 +76,8 @@ struct Curve2 {
 };
 
 Curve2 read_success_curve(const std::string& csv_path) {
-  Curve2 c;
-  std::ifstream in(csv_path);
-  std::string line;
-  if (!std::getline(in, line)) return c;
-  // Find the columns by name.
-  std::vector<std::string> cols;
-  {
-    std::stringstream h(line);
-    std::string col;
-    while (std::getline(h, col, ',')) cols.push_back(col);
-  }
-  int step_col = -1, success_col = -1;
-  for (size_t k = 0; k < cols.size(); ++k) {
-    if (cols[k] == "step") step_col = static_cast<int>(k);
-    if (cols[k] == "success_rate") success_col = static_cast<int>(k);
-  }
-  if (step_col < 0 || success_col < 0) return c;
-  while (std::getline(in, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    if (static_cast<int>(cells.size()) <= std::max(step_col, success_col)) continue;
-    c.steps.push_back(std::stod(cells[step_col]));
-    c.success.push_back(std::stod(cells[success_col]));
-  }
-  return c;
+  const ProgressColumns p = read_progress_csv(csv_path);
+  return {p.step, p.success_rate};
 }
 
 // The number under `key` of a JSON object, or `fallback` (missing file, not an object, no key).

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   sinav::cli::add_render(app);
   sinav::cli::add_reproduce(app);
   sinav::cli::add_calibrate(app);
+  sinav::cli::add_sweep(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

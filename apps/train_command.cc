@@ -30,16 +30,6 @@ struct TrainArgs {
   std::vector<std::string> set;
 };
 
-// SIGINT (Ctrl-C) and SIGTERM (what `timeout`, Slurm and Kubernetes send) both finish the
-// update, write a checkpoint and exit 128 + the signal; a second signal kills at once.
-std::atomic<bool> g_stop{false};
-std::atomic<int> g_signal{0};
-extern "C" void on_stop_signal(int sig) {
-  g_signal.store(sig);
-  g_stop.store(true);
-  std::signal(sig, SIG_DFL);
-}
-
 ExperimentConfig load_config(const TrainArgs& a) {
   std::vector<FlagOverride> flags;
   auto flag = [&](const char* name, const std::string& value, const char* key) {
@@ -74,22 +64,21 @@ int run_train(const TrainArgs& a) {
   opt.resume = a.resume;
   opt.force = a.force;
   opt.progress_bar = ::isatty(STDERR_FILENO);
-  opt.stop = &g_stop;
-  std::signal(SIGINT, on_stop_signal);
-  std::signal(SIGTERM, on_stop_signal);
+  // SIGINT (Ctrl-C) and SIGTERM (what `timeout`, Slurm and Kubernetes send) both finish the
+  // update, write a checkpoint and exit 128 + the signal.
+  opt.stop = install_stop_signals();
   rl::TrainOutcome r;
   try {
     r = rl::run_training(config, opt);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());  // an inconsistent config (e.g. n_steps vs num_envs)
   }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
+  restore_stop_signals();
   if (r.interrupted) {
-    const int sig = g_signal.load() != 0 ? g_signal.load() : SIGINT;
-    std::cerr << "sinav train: " << (sig == SIGTERM ? "terminated" : "interrupted") << " at step "
-              << r.steps << "; checkpoint written, continue with --resume\n";
-    return 128 + sig;
+    const int code = stop_exit_code();
+    std::cerr << "sinav train: " << (code == 128 + SIGTERM ? "terminated" : "interrupted")
+              << " at step " << r.steps << "; checkpoint written, continue with --resume\n";
+    return code;
   }
   std::cerr << "sinav train: " << r.steps << " steps in " << r.wall_seconds << " s; success rate "
             << r.last.success_rate << " (last 100 episodes); model " << r.model_path << "\n";

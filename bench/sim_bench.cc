@@ -116,6 +116,18 @@ void BM_WorldStepGrid(benchmark::State& state) {
 }
 BENCHMARK(BM_WorldStepGrid)->Arg(8)->Arg(128)->Arg(512)->Unit(benchmark::kMicrosecond);
 
+// The same crowd with one more human standing 10 km away (west and south of it, so that it is the
+// grid's lowest corner): the case where a bounding-box grid put the whole crowd into a few cells.
+// World step time beside BM_WorldStep at the same N is the ratio that matters.
+void BM_WorldStepFarAgent(benchmark::State& state) {
+  Scene s = crowd(static_cast<int>(state.range(0)), 1);
+  AgentParams far;
+  far.start = far.goal = {-10000.0, -10000.0};
+  s.agents.push_back(far);
+  run(state, s, nullptr);
+}
+BENCHMARK(BM_WorldStepFarAgent)->Arg(512)->Arg(2048)->Unit(benchmark::kMicrosecond);
+
 }  // namespace
 }  // namespace sinav
 

@@ -7,7 +7,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-pthread libopenblas-pthread-dev libgloo-dev
   libcairo2-dev chromium
-  clang libclang-rt-14-dev
+  clang libclang-rt-14-dev parallel
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch
 )
 missing=()

@@ -55,6 +55,10 @@ struct TrainConfig {
   int64_t world_warmup_steps = 0;
   int64_t world_warmup_start = 0;  // <= world_warmup_steps
   TrainBackend backend = TrainBackend::kFused;
+  // Early stop at convergence: once the success rate over the last 100 training episodes has been
+  // >= converge_success_rate for converge_updates updates in a row. 0: off (run total_steps).
+  double converge_success_rate = 0.0;
+  int converge_updates = 20;
 };
 
 struct ExperimentConfig;

@@ -35,6 +35,7 @@ class NeighborGrid {
   std::vector<Vec2> sorted_pos_;  // m, positions in the order of sorted_ (contiguous scans)
   std::vector<int> agent_cell_;   // (n)
   std::vector<int> cursor_;       // (nx*ny), fill positions while building
+  std::vector<double> median_;    // (n), scratch for the median of an axis
 };
 
 }  // namespace sinav

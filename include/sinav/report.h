@@ -40,6 +40,24 @@ struct ReproduceReport {
   std::vector<ReportFigure> figures;
 };
 
+// A page of the report library's style (Markdown, or one self-contained HTML file with the
+// figures embedded): `sinav reproduce`'s report and `sinav sweep --report` are both such pages.
+struct ReportTable {
+  std::string title;
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+  std::string note;
+};
+struct ReportPage {
+  std::string title;
+  std::string intro;               // one paragraph
+  std::vector<std::string> facts;  // bullet lines (command, machine, ...)
+  std::vector<ReportTable> tables;
+  std::vector<ReportFigure> figures;  // PNG paths relative to the page's directory
+};
+std::string page_markdown(const ReportPage& page);
+std::string page_html(const ReportPage& page, const std::string& dir);
+
 // Mean, sample standard deviation and the 95% confidence half-width (Student t) of values.
 struct SeedStats {
   double mean = 0.0, std = 0.0, ci95 = 0.0;

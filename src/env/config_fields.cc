@@ -203,6 +203,13 @@ void for_each_field(TrainConfig& t, FieldVisitor& v) {
               "backward passes on OpenBLAS (`fused`, src/nn) or libtorch autograd (`torch`, the "
               "reference; the same results up to float rounding, slower). docs/ppo.md"},
              t.backend, train_backend_names());
+  v.real({"converge_success_rate", "",
+          "early stop: the run ends (model written) once the training success rate (last 100 "
+          "episodes) has been >= this for `converge_updates` updates in a row; 0: run to "
+          "`total_steps`. docs/sweeps.md"},
+         t.converge_success_rate, {0.0, 1.0, "[0, 1]"});
+  int_field(v, {"converge_updates", "updates", "see `converge_success_rate`"}, t.converge_updates,
+            {1, 1000000});
 }
 
 void for_each_field(ExperimentConfig& c, FieldVisitor& v) {

@@ -6,23 +6,6 @@
 #include "yaml_strict.h"
 
 namespace sinav {
-namespace {
-
-std::vector<std::string> string_list(io::StrictMap& m, const char* key) {
-  const YAML::Node n = m.node(key);
-  std::vector<std::string> out;
-  if (!n.IsDefined() || n.IsNull()) return out;
-  if (!n.IsSequence()) m.fail(n, key, "expected a list of key.path=value overrides");
-  for (const YAML::Node& item : n) {
-    if (!item.IsScalar() || item.Scalar().find('=') == std::string::npos) {
-      m.fail(item, key, "expected an override key.path=value");
-    }
-    out.push_back(item.Scalar());
-  }
-  return out;
-}
-
-}  // namespace
 
 CalibrationPlan parse_calibration_plan(const std::string& text, const std::string& source_name) {
   const YAML::Node root = io::parse_yaml(text, source_name);
@@ -49,8 +32,8 @@ CalibrationPlan parse_calibration_plan(const std::string& text, const std::strin
       w.fail(w.node("name"), "name", "'" + world.name + "' appears twice");
     }
     world.about = w.text("about", "");
-    world.set = string_list(w, "set");
-    world.circle_set = string_list(w, "circle_set");
+    world.set = io::override_list(w, "set");
+    world.circle_set = io::override_list(w, "circle_set");
     w.finish();
     plan.worlds.push_back(std::move(world));
   }

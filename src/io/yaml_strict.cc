@@ -84,6 +84,20 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& file, int64
 
 }  // namespace
 
+std::vector<std::string> override_list(StrictMap& m, const char* key) {
+  const YAML::Node n = m.node(key);
+  std::vector<std::string> out;
+  if (!n.IsDefined() || n.IsNull()) return out;
+  if (!n.IsSequence()) m.fail(n, key, "expected a list of key.path=value overrides");
+  for (const YAML::Node& item : n) {
+    if (!item.IsScalar() || item.Scalar().find('=') == std::string::npos) {
+      m.fail(item, key, "expected an override key.path=value");
+    }
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
 YAML::Node parse_yaml(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {

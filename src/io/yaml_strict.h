@@ -66,6 +66,10 @@ class StrictMap {
 std::string located(const std::string& file, const YAML::Node& at, const std::string& message,
                     const NodeOrigins* origins = nullptr);
 
+// The list of "key.path=value" overrides under `key` of m (empty when absent); anything else is an
+// error naming the item.
+std::vector<std::string> override_list(StrictMap& m, const char* key);
+
 // Parses text into a YAML node, turning yaml-cpp's parse errors into messages with file and line.
 // A repeated key in any map is an error (yaml-cpp would keep the first silently), and so is a
 // document of more than 2 M nodes counting every use of an alias.

@@ -9,12 +9,7 @@ namespace sinav {
 namespace {
 
 // A table rendered both as Markdown and as HTML, so the two reports cannot disagree.
-struct Table {
-  std::string title;
-  std::vector<std::string> header;
-  std::vector<std::vector<std::string>> rows;
-  std::string note;
-};
+using Table = ReportTable;
 
 std::string fmt(const char* f, double a) {
   char buf[64];
@@ -277,14 +272,13 @@ const PaperRow* paper_table2(const std::string& scenario, const std::string& met
   return nullptr;
 }
 
-std::string report_markdown(const ReproduceReport& r) {
+std::string page_markdown(const ReportPage& page) {
   std::ostringstream md;
-  md << "# sinav reproduction report\n\n" << intro(r) << "\n\n";
-  md << "- Budget: **" << r.budget << "**, " << r.steps_per_run << " env steps per training run\n";
-  md << "- Evaluation: " << r.episodes << " fixed-seed episodes per scenario\n";
-  md << "- Command: `" << r.command << "`\n";
-  md << "- Machine: " << r.machine << "\n\n";
-  for (const Table& t : all_tables(r)) {
+  md << "# " << page.title << "\n\n";
+  if (!page.intro.empty()) md << page.intro << "\n\n";
+  for (const std::string& f : page.facts) md << "- " << f << "\n";
+  if (!page.facts.empty()) md << "\n";
+  for (const Table& t : page.tables) {
     md << "## " << t.title << "\n\n|";
     for (const std::string& h : t.header) md << " " << md_escape(h) << " |";
     md << "\n|";
@@ -298,26 +292,28 @@ std::string report_markdown(const ReproduceReport& r) {
     if (!t.note.empty()) md << "\n" << t.note << "\n";
     md << "\n";
   }
-  if (!r.figures.empty()) md << "## Figures\n\n";
-  for (const ReportFigure& f : r.figures) {
+  if (!page.figures.empty()) md << "## Figures\n\n";
+  for (const ReportFigure& f : page.figures) {
     md << "![" << f.caption << "](" << f.path << ")\n\n*" << f.caption << "*\n\n";
   }
   return md.str();
 }
 
-std::string report_html(const ReproduceReport& r, const std::string& dir) {
+std::string page_html(const ReportPage& page, const std::string& dir) {
   std::ostringstream h;
-  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>sinav reproduction report"
-       "</title><style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em}"
+  h << "<!doctype html><html><head><meta charset=\"utf-8\"><title>" << html_escape(page.title)
+    << "</title><style>body{font-family:sans-serif;max-width:1200px;margin:2em auto;padding:0 1em}"
        "table{border-collapse:collapse;margin:1em 0;font-size:13px}td,th{border:1px solid #bbb;"
        "padding:4px 8px;text-align:center}th{background:#eee}img{max-width:100%}"
        "figcaption{font-style:italic;color:#444}</style></head><body>";
-  h << "<h1>sinav reproduction report</h1><p>" << html_escape(intro(r)) << "</p><ul>";
-  h << "<li>Budget: <b>" << html_escape(r.budget) << "</b>, " << r.steps_per_run
-    << " env steps per training run</li><li>Evaluation: " << r.episodes
-    << " fixed-seed episodes per scenario</li><li>Command: <code>" << html_escape(r.command)
-    << "</code></li><li>Machine: " << html_escape(r.machine) << "</li></ul>";
-  for (const Table& t : all_tables(r)) {
+  h << "<h1>" << html_escape(page.title) << "</h1>";
+  if (!page.intro.empty()) h << "<p>" << html_escape(page.intro) << "</p>";
+  if (!page.facts.empty()) {
+    h << "<ul>";
+    for (const std::string& f : page.facts) h << "<li>" << html_escape(f) << "</li>";
+    h << "</ul>";
+  }
+  for (const Table& t : page.tables) {
     h << "<h2>" << html_escape(t.title) << "</h2><table><tr>";
     for (const std::string& c : t.header) h << "<th>" << html_escape(c) << "</th>";
     h << "</tr>";
@@ -329,8 +325,8 @@ std::string report_html(const ReproduceReport& r, const std::string& dir) {
     h << "</table>";
     if (!t.note.empty()) h << "<p>" << html_escape(t.note) << "</p>";
   }
-  if (!r.figures.empty()) h << "<h2>Figures</h2>";
-  for (const ReportFigure& f : r.figures) {
+  if (!page.figures.empty()) h << "<h2>Figures</h2>";
+  for (const ReportFigure& f : page.figures) {
     std::ifstream in(dir + "/" + f.path, std::ios::binary);
     std::ostringstream data;
     data << in.rdbuf();
@@ -340,6 +336,29 @@ std::string report_html(const ReproduceReport& r, const std::string& dir) {
   }
   h << "</body></html>\n";
   return h.str();
+}
+
+namespace {
+
+ReportPage reproduce_page(const ReproduceReport& r) {
+  ReportPage page;
+  page.title = "sinav reproduction report";
+  page.intro = intro(r);
+  page.facts = {"Budget: " + r.budget + ", " + std::to_string(r.steps_per_run) +
+                    " env steps per training run",
+                "Evaluation: " + std::to_string(r.episodes) + " fixed-seed episodes per scenario",
+                "Command: `" + r.command + "`", "Machine: " + r.machine};
+  page.tables = all_tables(r);
+  page.figures = r.figures;
+  return page;
+}
+
+}  // namespace
+
+std::string report_markdown(const ReproduceReport& r) { return page_markdown(reproduce_page(r)); }
+
+std::string report_html(const ReproduceReport& r, const std::string& dir) {
+  return page_html(reproduce_page(r), dir);
 }
 
 }  // namespace sinav

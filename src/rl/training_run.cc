@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "rl/files.h"
+#include "sinav/io/progress_csv.h"
 #include "rl/config_text.h"
 #include "rl/torch_setup.h"
 #include "rl/trainer.h"
@@ -132,7 +133,14 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
   auto last_log = t0;
   TrainOutcome outcome;
   int local_updates = 0;
-  while (trainer.steps() < total) {
+  // Early stop (train.converge_*): the streak of updates at or above the threshold, rebuilt from
+  // progress.csv on resume so that a resumed run stops where an uninterrupted one would.
+  const double converge = config.train.converge_success_rate;
+  int streak = 0;
+  if (converge > 0.0) {
+    for (double s : read_progress_csv(csv.string()).success_rate) streak = s >= converge ? streak + 1 : 0;
+  }
+  while (trainer.steps() < total && !(converge > 0.0 && streak >= config.train.converge_updates)) {
     ProgressRow row;
     try {
       row = trainer.iterate();
@@ -142,6 +150,7 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
     }
     outcome.last = row;
     ++local_updates;
+    streak = converge > 0.0 && row.success_rate >= converge ? streak + 1 : 0;
     append_line(csv.string(), format_progress_row(row));
     const double elapsed = seconds_since(t0);
     if (opt.progress_bar) {
@@ -163,8 +172,9 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
       break;
     }
     const bool stop = opt.stop && opt.stop->load();
+    const bool converged = converge > 0.0 && streak >= config.train.converge_updates;
     if (stop || trainer.steps() - last_ckpt_step >= config.train.checkpoint_every ||
-        trainer.steps() >= total) {
+        trainer.steps() >= total || converged) {
       last_ckpt = checkpoint_name(ckdir.string(), trainer.steps());
       trainer.save_checkpoint(last_ckpt);
       prune_checkpoints(ckdir.string());
@@ -206,7 +216,8 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
       {"threads", config.train.threads},
       {"blas", blas.library},
       {"model", "model.pt"},
-      {"checkpoint", fs::path(last_ckpt).filename().string()}};
+      {"checkpoint", fs::path(last_ckpt).filename().string()},
+      {"converged", converge > 0.0 && streak >= config.train.converge_updates}};
   write_file_atomic((out / "summary.json").string(), j.dump(2) + "\n");
   return outcome;
 }

@@ -77,7 +77,10 @@ int NeighborGrid::cell_of(Vec2 p, int* cx, int* cy) const {
 
 void NeighborGrid::build(const std::vector<Vec2>& pos, double radius) {
   radius_ = radius;
-  inv_cell_ = 1.0 / radius;
+  // Cells a hair wider than the radius: two agents closer than `radius` then never land two
+  // cells apart through the rounding of (x - origin) / cell, wherever the origin lies.
+  const double cell = radius * (1.0 + 1e-9);
+  inv_cell_ = 1.0 / cell;
   const int n = static_cast<int>(pos.size());
   Vec2 lo{0, 0}, hi{0, 0};
   if (n > 0) lo = hi = pos[0];
@@ -85,19 +88,28 @@ void NeighborGrid::build(const std::vector<Vec2>& pos, double radius) {
     lo = {std::min(lo.x, p.x), std::min(lo.y, p.y)};
     hi = {std::max(hi.x, p.x), std::max(hi.y, p.y)};
   }
-  origin_ = lo;
   // Cap the grid size at about 4 n cells (2 sqrt(n) per axis): a few far-away agents must not
-  // make the grid huge. Agents beyond the cap fall into the last row/column, which stays correct:
-  // a neighbour of an agent in true column c >= cap - 1 is in true column >= c - 1, which is
-  // clamped to cap - 2 or cap - 1, both searched.
+  // make the grid huge. Along an axis whose extent exceeds the cap, the window of `cap` cells is
+  // centred on the agents' median, so the crowd keeps its cells and the outliers fall into the
+  // border rows/columns. That stays exact: a neighbour of an agent in true column c >= cap - 1
+  // is in true column >= c - 1, clamped to cap - 2 or cap - 1, both searched (and symmetrically
+  // at column 0).
   const int cap =
       std::clamp(2 * static_cast<int>(std::ceil(std::sqrt(static_cast<double>(n)))) + 2, 4, 1024);
-  auto cells = [&](double extent) {
-    const double c = extent * inv_cell_;
-    return (c >= 0.0 && c < cap - 1) ? static_cast<int>(c) + 1 : cap;
+  auto axis = [&](double lo_a, double hi_a, double Vec2::*coord, double* origin) {
+    const double c = (hi_a - lo_a) * inv_cell_;
+    if (c >= 0.0 && c < cap - 1) {
+      *origin = lo_a;
+      return static_cast<int>(c) + 1;
+    }
+    median_.resize(n);
+    for (int i = 0; i < n; ++i) median_[i] = pos[i].*coord;
+    std::nth_element(median_.begin(), median_.begin() + n / 2, median_.end());
+    *origin = median_[n / 2] - 0.5 * cap * cell;
+    return cap;
   };
-  nx_ = cells(hi.x - lo.x);
-  ny_ = cells(hi.y - lo.y);
+  nx_ = axis(lo.x, hi.x, &Vec2::x, &origin_.x);
+  ny_ = axis(lo.y, hi.y, &Vec2::y, &origin_.y);
   cell_start_.assign(static_cast<size_t>(nx_) * ny_ + 1, 0);
   agent_cell_.resize(n);
   int cx, cy;

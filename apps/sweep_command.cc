@@ -1,0 +1,294 @@
+// `sinav sweep PLAN.yaml`: many independent training runs (docs/sweeps.md). --list prints the
+// cells, --task I runs cell I alone (for Slurm arrays, GNU parallel, Kubernetes indexed jobs),
+// no --task runs every cell here --jobs J at a time, --report aggregates what has finished.
+// Each cell is an ordinary `sinav train` run directory: a finished one is skipped, an
+// interrupted one resumed.
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "commands.h"
+#include "sinav/io/progress_csv.h"
+#include "sinav/io/sweep_plan.h"
+#include "sinav/report.h"
+#include "sinav/viz/plot.h"
+
+#ifdef SINAV_WITH_TORCH
+#include "rl/trainer.h"
+#endif
+
+namespace sinav::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct SweepArgs {
+  std::string plan;
+  bool list = false;
+  int task = -1;
+  int jobs = 0;  // 0: the machine's cores (one torch thread per run)
+  bool report = false;
+};
+
+enum class CellState { kPending, kPartial, kDone };
+
+CellState cell_state(const SweepCell& c) {
+  if (fs::exists(fs::path(c.run_dir) / "summary.json")) return CellState::kDone;
+  if (fs::exists(fs::path(c.run_dir) / "progress.csv")) return CellState::kPartial;
+  return CellState::kPending;
+}
+
+const char* state_name(CellState s) {
+  return s == CellState::kDone ? "done" : s == CellState::kPartial ? "partial" : "pending";
+}
+
+int list_cells(const SweepPlan& plan) {
+  std::printf("%-5s %-28s %-14s %-8s %-8s %s\n", "cell", "config", "variant", "seed", "state",
+              "run directory");
+  for (const SweepCell& c : plan.cells) {
+    std::printf("%-5d %-28s %-14s %-8llu %-8s %s\n", c.index, c.config_name.c_str(),
+                c.variant.c_str(), static_cast<unsigned long long>(c.seed),
+                state_name(cell_state(c)), c.run_dir.c_str());
+  }
+  return 0;
+}
+
+int run_task(const SweepPlan& plan, int task) {
+  if (task < 0 || task >= static_cast<int>(plan.cells.size())) {
+    throw UsageError("--task " + std::to_string(task) + ": the plan has cells 0 to " +
+                     std::to_string(plan.cells.size() - 1));
+  }
+  const SweepCell& cell = plan.cells[task];
+  const ExperimentConfig config = sweep_cell_config(cell);
+  if (cell_state(cell) == CellState::kDone) {
+    std::cerr << "sinav sweep: cell " << task << " is done (" << cell.run_dir << "), skipped\n";
+    return 0;
+  }
+#ifndef SINAV_WITH_TORCH
+  (void)config;
+  std::cerr << "sinav sweep: this sinav was built without libtorch (SINAV_WITH_TORCH=OFF)\n";
+  return 1;
+#else
+  rl::TrainOptions opt;
+  opt.out_dir = cell.run_dir;
+  // An interrupted cell continues from its newest checkpoint; one killed before its first
+  // checkpoint starts again.
+  const fs::path ckdir = fs::path(cell.run_dir) / "checkpoints";
+  opt.resume = !rl::latest_checkpoint(ckdir.string()).empty();
+  opt.force = !opt.resume;
+  opt.progress_bar = false;
+  opt.stop = install_stop_signals();
+  std::cerr << "sinav sweep: cell " << task << " (" << cell.config_name << ", " << cell.variant
+            << ", seed " << cell.seed << ") -> " << cell.run_dir
+            << (opt.resume ? " (resuming)" : "") << "\n";
+  const rl::TrainOutcome r = rl::run_training(config, opt);
+  restore_stop_signals();
+  if (r.interrupted) {
+    std::cerr << "sinav sweep: cell " << task << " stopped at step " << r.steps
+              << "; checkpoint written, the next run of this cell resumes it\n";
+    return stop_exit_code();
+  }
+  return 0;
+#endif
+}
+
+// Every cell not yet done, `jobs` at a time, each as a child `sinav sweep PLAN --task I` (its
+// output in RUN_DIR/sweep.log). A stop signal is passed on to the children, which checkpoint.
+int run_all(const SweepArgs& args, const SweepPlan& plan) {
+  const int jobs = args.jobs > 0 ? args.jobs
+                                 : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  std::vector<int> todo;
+  for (const SweepCell& c : plan.cells) {
+    if (cell_state(c) != CellState::kDone) todo.push_back(c.index);
+  }
+  std::cerr << "sinav sweep: " << plan.cells.size() << " cells, " << todo.size() << " to run, "
+            << jobs << " at a time\n";
+  std::atomic<bool>* stop = install_stop_signals();
+  std::map<pid_t, int> running;  // pid -> cell
+  size_t next = 0;
+  int failed = 0;
+  bool forwarded = false;
+  while ((next < todo.size() && !stop->load()) || !running.empty()) {
+    while (!stop->load() && next < todo.size() && static_cast<int>(running.size()) < jobs) {
+      const SweepCell& c = plan.cells[todo[next++]];
+      fs::create_directories(c.run_dir);
+      const std::string log = (fs::path(c.run_dir) / "sweep.log").string();
+      const pid_t pid = ::fork();
+      if (pid < 0) throw std::runtime_error("sinav sweep: fork failed");
+      if (pid == 0) {
+        std::signal(SIGINT, SIG_DFL);
+        std::signal(SIGTERM, SIG_DFL);
+        std::FILE* f = std::freopen(log.c_str(), "a", stderr);
+        if (f == nullptr) ::_exit(1);
+        const std::string task = std::to_string(c.index);
+        ::execl("/proc/self/exe", "sinav", "sweep", args.plan.c_str(), "--task", task.c_str(),
+                static_cast<char*>(nullptr));
+        ::_exit(127);
+      }
+      running[pid] = c.index;
+      std::cerr << "sinav sweep: cell " << c.index << " started (pid " << pid << ", log " << log
+                << ")\n";
+    }
+    int status = 0;
+    const pid_t done = ::waitpid(-1, &status, WNOHANG);
+    if (done == 0) {
+      // A stop signal reaches the children once (a terminal's Ctrl-C reaches them anyway; a
+      // scheduler's SIGTERM may be sent to this process only); they checkpoint and exit.
+      if (stop->load() && !forwarded) {
+        for (const auto& [pid, cell] : running) ::kill(pid, SIGTERM);
+        forwarded = true;
+      }
+      ::usleep(100000);
+      continue;
+    }
+    if (done < 0) break;
+    const int cell = running[done];
+    running.erase(done);
+    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (code != 0) ++failed;
+    std::cerr << "sinav sweep: cell " << cell << " " << (code == 0 ? "finished" : "stopped")
+              << (code == 0 ? "" : " (exit " + std::to_string(code) + ")") << "\n";
+  }
+  restore_stop_signals();
+  if (stop->load()) return stop_exit_code();
+  return failed == 0 ? 0 : 1;
+}
+
+std::string fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string mean_ci(const std::vector<double>& values, int digits) {
+  if (values.empty()) return "–";
+  const SeedStats s = seed_stats(values);
+  if (s.n < 2) return fixed(s.mean, digits);
+  return fixed(s.mean, digits) + " ± " + fixed(s.ci95, digits);
+}
+
+// The cells' results grouped by (config, variant), one row each, and every seed's curve.
+int write_report(const SweepPlan& plan) {
+  ReportPage page;
+  page.title = "sinav sweep: " + plan.name;
+  page.intro =
+      "Each row aggregates the seeds of one config and variant that have finished (summary.json "
+      "written). ± is the 95 % confidence half-width across seeds (Student t). Success is the "
+      "training success rate over the last 100 episodes of each run. A run converged when that "
+      "rate held >= the threshold for the given number of updates in a row (the run's "
+      "train.converge_* keys; 0.95 and 20 updates when its config sets none).";
+  page.facts.push_back("Plan: " + plan.name + ", " + std::to_string(plan.cells.size()) +
+                       " cells (" + std::to_string(plan.configs.size()) + " configs x " +
+                       std::to_string(plan.variants.size()) + " variants x " +
+                       std::to_string(plan.seeds.size()) + " seeds)");
+  page.facts.push_back("Run directories: " + plan.out);
+  ReportTable table;
+  table.title = "Results";
+  table.header = {"config", "variant", "finished", "success (last 100)", "converged",
+                  "steps to converge (M)", "env steps (M)", "train minutes"};
+  std::vector<Curve> curves;
+  std::vector<std::string> unfinished;
+  for (const std::string& config : plan.configs) {
+    for (const std::string& variant : plan.variants) {
+      std::vector<double> success, converge_steps, steps, minutes;
+      int finished = 0, converged = 0, total = 0;
+      for (const SweepCell& c : plan.cells) {
+        if (c.config_path != config || c.variant != variant) continue;
+        ++total;
+        const ProgressColumns p = read_progress_csv(c.run_dir + "/progress.csv");
+        if (!p.step.empty()) {
+          curves.push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
+                            p.step, p.success_rate});
+        }
+        if (cell_state(c) != CellState::kDone) {
+          unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " +
+                               c.variant + ", seed " + std::to_string(c.seed) + ", " +
+                               state_name(cell_state(c)) + ")");
+          continue;
+        }
+        ++finished;
+        std::ifstream in(c.run_dir + "/summary.json");
+        const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+        const ExperimentConfig cfg = sweep_cell_config(c);
+        const double threshold = cfg.train.converge_success_rate > 0.0
+                                     ? cfg.train.converge_success_rate
+                                     : 0.95;
+        const int window = cfg.train.converge_success_rate > 0.0 ? cfg.train.converge_updates : 20;
+        success.push_back(p.success_rate.empty() ? 0.0 : p.success_rate.back());
+        steps.push_back((p.step.empty() ? 0.0 : p.step.back()) / 1e6);
+        if (j.is_object() && j.contains("wall_seconds_this_process")) {
+          minutes.push_back(j["wall_seconds_this_process"].get<double>() / 60.0);
+        }
+        const double at = converged_step(p, threshold, window);
+        if (at >= 0.0) {
+          ++converged;
+          converge_steps.push_back(at / 1e6);
+        }
+      }
+      table.rows.push_back({fs::path(config).stem().string(), variant,
+                            std::to_string(finished) + "/" + std::to_string(total),
+                            mean_ci(success, 3),
+                            std::to_string(converged) + "/" + std::to_string(finished),
+                            mean_ci(converge_steps, 2), mean_ci(steps, 2), mean_ci(minutes, 1)});
+    }
+  }
+  if (!unfinished.empty()) {
+    table.note = "Unfinished cells (not in the statistics):";
+    for (const std::string& u : unfinished) table.note += " " + u + ";";
+    table.note.back() = '.';
+  }
+  page.tables.push_back(table);
+  fs::create_directories(plan.out);
+  if (!curves.empty()) {
+    plot_curves(curves, "Training success rate per seed", "env steps",
+                "success rate (last 100 episodes)", plan.out + "/success_curves.png");
+    page.figures.push_back({"success_curves.png", "Training success rate of every run, per seed"});
+  }
+  std::ofstream(plan.out + "/report.md") << page_markdown(page);
+  std::ofstream(plan.out + "/report.html") << page_html(page, plan.out);
+  std::cout << page_markdown(page);
+  std::cerr << "sinav sweep: wrote " << plan.out << "/report.md, report.html\n";
+  return 0;
+}
+
+}  // namespace
+
+void add_sweep(CLI::App& app) {
+  auto a = std::make_shared<SweepArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "sweep", "Run a plan of many training runs (configs x variants x seeds; docs/sweeps.md)");
+  sub->add_option("PLAN", a->plan, "sweep plan (YAML), e.g. configs/sweeps/rv_ablation.yaml")
+      ->required();
+  sub->add_flag("--list", a->list, "print the cells: index, config, variant, seed, state, run dir");
+  sub->add_option("--task", a->task,
+                  "run cell I alone (e.g. --task $SLURM_ARRAY_TASK_ID); done cells are skipped, "
+                  "interrupted ones resumed")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--jobs", a->jobs, "cells at once without --task (default: the cores)")
+      ->check(CLI::Range(1, 1024));
+  sub->add_flag("--report", a->report,
+                "aggregate the finished cells into PLAN's out/report.md and report.html");
+  register_command(sub, [a] {
+    if (static_cast<int>(a->list) + static_cast<int>(a->report) + (a->task >= 0 ? 1 : 0) > 1) {
+      throw UsageError("--list, --task and --report exclude each other");
+    }
+    const SweepPlan plan = load_sweep_plan(a->plan);
+    if (a->list) return list_cells(plan);
+    if (a->report) return write_report(plan);
+    if (a->task >= 0) return run_task(plan, a->task);
+    return run_all(*a, plan);
+  });
+}
+
+}  // namespace sinav::cli

@@ -1,0 +1,51 @@
+// A sweep plan (`sinav sweep PLAN.yaml`, docs/sweeps.md): base configs x variants x seeds, each
+// cell one ordinary `sinav train` run directory.
+//
+//   name: rv_ablation
+//   out: runs/sweeps/rv_ablation        # run directories go under here (relative: to the cwd)
+//   configs: [../socially_integrated.yaml]   # relative to the plan's directory
+//   seeds: 15                           # seeds 0..14, or a list [0, 4, 9]
+//   set: [train.threads=1]              # overrides for every cell
+//   variants:                           # optional; default one variant "base"
+//     - {name: rv}
+//     - {name: no_rv, set: [reward.R_v=0]}
+//
+// Cell i (0-based) is config i / (V·S), variant (i / S) % V, seed index i % S; its run directory
+// is OUT/CONFIG_STEM/VARIANT/seedSEED.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sinav/experiment_config.h"
+
+namespace sinav {
+
+struct SweepCell {
+  int index = 0;
+  std::string config_path;  // as resolved (relative to the plan's directory)
+  std::string config_name;  // its file stem
+  std::string variant;
+  uint64_t seed = 0;
+  std::vector<std::string> overrides;  // plan set + variant set + train.seed
+  std::string run_dir;
+};
+
+struct SweepPlan {
+  std::string name;
+  std::string out;
+  std::vector<std::string> configs;
+  std::vector<std::string> variants;
+  std::vector<uint64_t> seeds;
+  std::vector<SweepCell> cells;
+};
+
+// Strict reading (unknown keys, wrong types, duplicate variant names are errors naming
+// file:line); every cell's config is loaded once, so a bad override fails here, naming the cell.
+SweepPlan load_sweep_plan(const std::string& path);
+
+// The experiment config of one cell.
+ExperimentConfig sweep_cell_config(const SweepCell& cell);
+
+}  // namespace sinav
