@@ -33,8 +33,8 @@ if(SINAV_WITH_TORCH)
   endif()
 endif()
 
-# Evaluation and figures: tests/eval/*_test.cc, tests/viz/*_test.cc (no libtorch).
-file(GLOB SINAV_APP_TEST_SOURCES CONFIGURE_DEPENDS eval/*_test.cc viz/*_test.cc)
+# Evaluation, figures and reports: tests/{eval,viz,report}/*_test.cc (no libtorch).
+file(GLOB SINAV_APP_TEST_SOURCES CONFIGURE_DEPENDS eval/*_test.cc viz/*_test.cc report/*_test.cc)
 if(SINAV_APP_TEST_SOURCES)
   add_executable(sinav_eval_tests ${SINAV_APP_TEST_SOURCES})
   target_include_directories(sinav_eval_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -45,6 +45,7 @@ if(SINAV_APP_TEST_SOURCES)
   if(TARGET sinav_viz)
     target_link_libraries(sinav_eval_tests PRIVATE sinav_viz)
   endif()
+  target_link_libraries(sinav_eval_tests PRIVATE sinav_report)
   target_compile_definitions(sinav_eval_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(sinav_eval_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -58,7 +58,7 @@ PolicyLayout layout_of(const ExperimentConfig& c) {
   l.row_size = c.env.observation.row_size();
   l.ego_frame = c.env.observation.ego_frame;
   l.normalize = c.env.observation.normalize;
-  l.kinematics = c.env.scenario.sim.kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
+  l.kinematics = kinematics_name(c.env.scenario.sim.kinematics);
   l.reward_model = reward_model_name(c.env.reward_model);
   return l;
 }

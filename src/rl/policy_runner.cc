@@ -136,7 +136,7 @@ void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kin
     diff += std::string(" observation.normalize: expected ") + (info_.normalize ? "true" : "false") +
             ", got " + (obs.normalize ? "true" : "false") + ";";
   }
-  const std::string k = kinematics == Kinematics::kHolonomic ? "holonomic" : "unicycle";
+  const std::string k = kinematics_name(kinematics);
   if (k != info_.kinematics)
     diff += " kinematics: expected " + info_.kinematics + ", got " + k + ";";
   if (!diff.empty()) {
