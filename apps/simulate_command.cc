@@ -47,7 +47,7 @@ int run_simulate(const SimulateArgs& args) {
     const Scene scene = make_scene(spec, mix_seed(args.seed, static_cast<uint64_t>(e)));
     StepObserver observer;
     if (traj) observer = [&](const World& w, const StepEvents*) { traj->write(scene, w, e); };
-    const EpisodeStats s = run_baseline_episode(scene, policy, ws, observer);
+    const EpisodeLedger s = run_baseline_episode(scene, policy, ws, observer);
     success += s.end == EpisodeEnd::kSuccess;
     collisions += s.end == EpisodeEnd::kCollision;
     timeouts += s.end == EpisodeEnd::kTimeout;

@@ -34,26 +34,12 @@ struct EnvConfig {
   void validate() const;  // throws std::invalid_argument naming the field
 };
 
-// Running totals of an episode, complete when it ends.
-struct EpisodeSummary {
-  EpisodeEnd end = EpisodeEnd::kRunning;
-  int steps = 0;
-  double ep_return = 0.0;            // undiscounted sum of rewards
-  double human_return = 0.0;         // undiscounted sum of the socially integrated R_SA
-  double robot_time = 0.0;           // s
-  double robot_path_length = 0.0;    // m
-  double straight_distance = 0.0;    // m, |goal - start| of the robot
-  int proxemic_violations = 0;       // (step, human) pairs
-  int human_human_collisions = 0;
-  int human_human_violations = 0;
-};
-
 struct StepInfo {
   RewardTerms reward;
   StepEvents events;
   EpisodeEnd end = EpisodeEnd::kRunning;
   int invalid_action_components = 0;  // replaced by 0 under InvalidActionPolicy::kZero
-  EpisodeSummary episode;             // running totals; final when end != kRunning
+  EpisodeLedger episode;             // running totals; final when end != kRunning
 };
 
 struct StepResult {

@@ -12,14 +12,25 @@ namespace sinav {
 
 enum class EpisodeEnd { kRunning, kSuccess, kCollision, kTimeout };
 
-struct EpisodeStats {
+// The episode ledger: the running totals of one robot episode, complete when it ends. One
+// function, add_step, keeps it for Env::step and the baseline runner alike; the evaluator's
+// EpisodeMetrics extends it (metrics.h), so the counts are never copied field by field.
+struct EpisodeLedger {
   EpisodeEnd end = EpisodeEnd::kRunning;
   int steps = 0;
-  double robot_time = 0.0;           // s, at the end of the episode
-  double robot_path_length = 0.0;    // m
-  int proxemic_violations = 0;       // (step, human) pairs with surface(0, i) < r_prox_i
-  int human_human_collisions = 0;    // (step, pair) counts
-  int human_human_violations = 0;    // (step, ordered pair) counts
+  double ep_return = 0.0;          // undiscounted sum of the robot's rewards (0 without a reward)
+  double human_return = 0.0;       // undiscounted sum of the socially integrated R_SA
+  double robot_time = 0.0;         // s, when the robot's episode ended (or now)
+  double robot_path_length = 0.0;  // m
+  double straight_distance = 0.0;  // m, |goal - start| of the robot
+  int proxemic_violations = 0;     // (step, human) pairs with surface(0, i) < r_prox_i
+  int human_human_collisions = 0;  // (step, pair) counts
+  int human_human_violations = 0;  // (step, ordered pair) counts
+
+  // After one step: the step's events (events.h), the robot's end state after it, and the
+  // step's rewards.
+  void add_step(const World& world, const StepEvents& events, EpisodeEnd end_after,
+                double reward = 0.0, double human_reward = 0.0);
 };
 
 // Called after the initial state (events empty) and after every step.
@@ -30,7 +41,7 @@ using StepObserver = std::function<void(const World&, const StepEvents*)>;
 EpisodeEnd robot_episode_end(const Scene& scene, const World& world, const StepEvents& events);
 
 // Steps the scene with a baseline robot policy until the robot succeeds, collides or times out.
-EpisodeStats run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
+EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
                                   const StepObserver& observer = nullptr);
 
 const char* episode_end_name(EpisodeEnd end);

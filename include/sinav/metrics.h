@@ -17,23 +17,19 @@ double time_ratio(double time_to_goal, Vec2 start, Vec2 goal, double v_pref);
 
 constexpr double kNoHumans = std::numeric_limits<double>::infinity();
 
-struct EpisodeMetrics {
+// One evaluated episode: the robot's ledger (end, steps, robot_time, proxemic_violations,
+// human_return while the robot is active; the human-human counts over the whole run, including
+// the humans' walk after the robot's success) and what the evaluator adds.
+struct EpisodeMetrics : EpisodeLedger {
   uint64_t seed = 0;
-  EpisodeEnd end = EpisodeEnd::kRunning;
-  int steps = 0;                       // robot steps
-  double robot_time = 0.0;             // s, when the robot's episode ended
   double robot_distance_ratio = -1.0;  // -1 unless the robot succeeded
   double robot_time_ratio = -1.0;
   std::vector<double> human_distance_ratios;  // humans that reached their goals
   std::vector<double> human_time_ratios;
   int humans = 0;
   int humans_arrived = 0;
-  int proxemic_violations = 0;     // (step, human) pairs while the robot is active
   double closest_approach = kNoHumans;  // m, smallest robot-human surface distance while the
                                         // robot is active (kNoHumans in a scene without humans)
-  double human_return = 0.0;       // sum of the socially integrated R_SA while the robot is active
-  int human_human_collisions = 0;  // (step, pair), the whole run incl. after the robot's success
-  int human_human_violations = 0;  // (step, ordered pair), likewise
 };
 
 struct MeanStd {

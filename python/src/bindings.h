@@ -24,7 +24,7 @@ ExperimentConfig load_config(const std::string& name_or_path,
 
 // info dict of one step (mirrors StepInfo; StepInfo::episode is info["summary"]).
 py::dict info_to_dict(const StepInfo& info);
-py::dict summary_to_dict(const EpisodeSummary& s);
+py::dict summary_to_dict(const EpisodeLedger& s);
 py::dict world_to_dict(const World& w);
 py::dict scene_to_dict(const Scene& s);
 

@@ -72,7 +72,7 @@ py::array_t<float, py::array::c_style | py::array::forcecast> checked_action(
   return a;
 }
 
-py::dict summary_to_dict(const EpisodeSummary& s) {
+py::dict summary_to_dict(const EpisodeLedger& s) {
   py::dict d;
   d["end"] = episode_end_name(s.end);
   d["steps"] = s.steps;

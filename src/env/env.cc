@@ -82,19 +82,11 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
   info_.reward = compute_reward(config_.reward_model, training_reward_, scene_, world_,
                                 info_.events, info_.end, prev_goal_dist, goal_dist_);
 
-  EpisodeSummary& ep = info_.episode;
-  ep.steps += 1;
-  ep.ep_return += info_.reward.total;
-  ep.human_return += config_.reward_model == RewardModel::kSociallyIntegrated &&
-                             !training_reward_overridden_
-                         ? info_.reward.social
-                         : socially_adaptive_reward(config_.reward, world_, info_.events);
-  ep.proxemic_violations += static_cast<int>(info_.events.robot_violations.size());
-  ep.human_human_collisions += info_.events.human_collisions;
-  ep.human_human_violations += info_.events.human_violations;
-  ep.robot_time = world_.time;
-  ep.robot_path_length = world_.path_length[0];
-  ep.end = info_.end;
+  const double human_reward = config_.reward_model == RewardModel::kSociallyIntegrated &&
+                                      !training_reward_overridden_
+                                  ? info_.reward.social
+                                  : socially_adaptive_reward(config_.reward, world_, info_.events);
+  info_.episode.add_step(world_, info_.events, info_.end, info_.reward.total, human_reward);
 
   observation_.update(scene_, world_);
   observation_.write(scene_, world_, obs, mask);

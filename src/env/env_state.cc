@@ -144,7 +144,7 @@ RewardTerms load_reward_terms(BinaryReader& in) {
   return t;
 }
 
-void save_summary(const EpisodeSummary& e, BinaryWriter& out) {
+void save_summary(const EpisodeLedger& e, BinaryWriter& out) {
   put_enum(out, e.end);
   for (double v : {e.ep_return, e.human_return, e.robot_time, e.robot_path_length,
                    e.straight_distance}) {
@@ -156,8 +156,8 @@ void save_summary(const EpisodeSummary& e, BinaryWriter& out) {
   }
 }
 
-EpisodeSummary load_summary(BinaryReader& in) {
-  EpisodeSummary e;
+EpisodeLedger load_summary(BinaryReader& in) {
+  EpisodeLedger e;
   e.end = get_enum(in, EpisodeEnd::kTimeout, "episode end");
   for (double* v : {&e.ep_return, &e.human_return, &e.robot_time, &e.robot_path_length,
                     &e.straight_distance}) {

@@ -10,28 +10,36 @@ EpisodeEnd robot_episode_end(const Scene& scene, const World& world, const StepE
   return EpisodeEnd::kRunning;
 }
 
-EpisodeStats run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
-                                  const StepObserver& observer) {
+void EpisodeLedger::add_step(const World& world, const StepEvents& events, EpisodeEnd end_after,
+                             double reward, double human_reward) {
+  steps += 1;
+  ep_return += reward;
+  human_return += human_reward;
+  proxemic_violations += static_cast<int>(events.robot_violations.size());
+  human_human_collisions += events.human_collisions;
+  human_human_violations += events.human_violations;
+  robot_time = world.time;
+  robot_path_length = world.path_length[0];
+  end = end_after;
+}
+
+EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
+                                   const StepObserver& observer) {
   World world = initial_world(scene);
   StepEvents events;
   if (ws.per_thread.empty()) ws.per_thread.resize(1);
   if (observer) observer(world, nullptr);
-  EpisodeStats stats;
+  EpisodeLedger stats;
+  stats.straight_distance = norm(scene.agents[0].goal - scene.agents[0].start);
   while (stats.end == EpisodeEnd::kRunning) {
     const Vec2 desired = baseline_desired_velocity(policy, scene, world, ws.per_thread[0]);
     const RobotMotion motion =
         robot_motion_from_action(scene, world, action_toward(scene, world, desired));
     step_world(scene, world, motion, ws);
     compute_events(scene, world, &events);
-    stats.steps += 1;
-    stats.proxemic_violations += static_cast<int>(events.robot_violations.size());
-    stats.human_human_collisions += events.human_collisions;
-    stats.human_human_violations += events.human_violations;
-    stats.end = robot_episode_end(scene, world, events);
+    stats.add_step(world, events, robot_episode_end(scene, world, events));
     if (observer) observer(world, &events);
   }
-  stats.robot_time = world.time;
-  stats.robot_path_length = world.path_length[0];
   return stats;
 }
 

@@ -131,15 +131,9 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
     record_step(record, env.world(), &env.info().events, true);
     m.closest_approach = std::min(m.closest_approach, env.info().events.min_robot_surface);
   }
-  const EpisodeSummary& ep = env.info().episode;
+  const EpisodeLedger& ep = env.info().episode;
+  static_cast<EpisodeLedger&>(m) = ep;
   m.seed = seed;
-  m.end = ep.end;
-  m.steps = ep.steps;
-  m.robot_time = ep.robot_time;
-  m.proxemic_violations = ep.proxemic_violations;
-  m.human_return = ep.human_return;
-  m.human_human_collisions = ep.human_human_collisions;
-  m.human_human_violations = ep.human_human_violations;
   const AgentParams& robot = scene.agents[0];
   if (ep.end == EpisodeEnd::kSuccess) {
     m.robot_distance_ratio = distance_ratio(ep.robot_path_length, robot.start, robot.goal);

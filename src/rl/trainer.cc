@@ -158,7 +158,7 @@ void Trainer::Impl::collect_rollout() {
       buffer.rewards[row + i] = reward;
       buffer.dones[row + i] = term || trunc;
       if (term || trunc) {
-        const EpisodeSummary& ep = venv.info(i).episode;
+        const EpisodeLedger& ep = venv.info(i).episode;
         window.add({ep.end, static_cast<float>(ep.ep_return), ep.steps});
         ++episodes;
       }

@@ -27,7 +27,7 @@ inline EpisodeRecord record_episode(const std::string& scenario, BaselinePolicy 
   }
   rec.policy = policy == BaselinePolicy::kOrca ? "orca" : "straight";
   SimWorkspace ws;
-  const EpisodeStats stats =
+  const EpisodeLedger stats =
       run_baseline_episode(rec.scene, policy, ws, [&rec](const World& w, const StepEvents* ev) {
         RecordedStep s;
         s.world = w;
