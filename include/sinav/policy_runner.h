@@ -11,16 +11,29 @@
 
 namespace sinav {
 
+// What a saved model expects of its observations, and where it came from: written into model.pt
+// as attributes by the exporter (src/rl/policy.cc) and read back by PolicyRunner::load — one
+// struct for both directions.
 struct PolicyModelInfo {
-  int history = 0;     // observation history k the model was trained with
-  int max_humans = 0;  // rows per observation in training (the LSTM accepts any number)
-  int row_size = 0;    // values per row
-  int lstm_hidden = 0;
-  bool ego_frame = false;    // observation vectors in the robot's heading frame
-  bool normalize = false;    // observation.normalize
-  std::string kinematics;    // unicycle | holonomic
-  std::string reward_model;  // what it was trained with (informational)
-  std::string sinav_version;
+  int history = 15;     // observation history k the model was trained with
+  int max_humans = 7;   // rows per observation in training (the LSTM accepts any number)
+  int row_size = 88;    // values per row (ObservationConfig::row_size of `history`)
+  int lstm_hidden = 64;
+  bool ego_frame = false;  // observation vectors in the robot's heading frame
+  bool normalize = false;  // observation.normalize
+  std::string kinematics = "unicycle";              // unicycle | holonomic
+  std::string reward_model = "socially_integrated";  // what it was trained with (informational)
+  std::string sinav_version = "0.1.0";
+
+  // The observation config the model was trained on (max_humans: the training rows).
+  ObservationConfig observation() const {
+    ObservationConfig o;
+    o.history = history;
+    o.max_humans = max_humans;
+    o.ego_frame = ego_frame;
+    o.normalize = normalize;
+    return o;
+  }
 };
 
 class PolicyRunner {

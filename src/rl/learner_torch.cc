@@ -51,8 +51,8 @@ ActorCritic seeded_model(const ExperimentConfig& config) {
   return ActorCritic(config.policy, config.env.observation.row_size());
 }
 
-PolicyLayout layout_of(const ExperimentConfig& c) {
-  PolicyLayout l;
+PolicyModelInfo layout_of(const ExperimentConfig& c) {
+  PolicyModelInfo l;
   l.history = c.env.observation.history;
   l.max_humans = c.env.observation.max_humans;
   l.row_size = c.env.observation.row_size();
@@ -60,6 +60,7 @@ PolicyLayout layout_of(const ExperimentConfig& c) {
   l.normalize = c.env.observation.normalize;
   l.kinematics = kinematics_name(c.env.scenario.sim.kinematics);
   l.reward_model = reward_model_name(c.env.reward_model);
+  l.lstm_hidden = c.policy.lstm_hidden;
   return l;
 }
 

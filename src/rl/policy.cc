@@ -163,7 +163,7 @@ std::string policy_content_hash(const torch::jit::Module& m) {
   return hex;
 }
 
-torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layout) {
+torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& layout) {
   torch::NoGradGuard no_grad;
   torch::jit::Module m("SinavPolicy");
   auto param = [&](const std::string& name, const torch::Tensor& t) {
@@ -241,7 +241,7 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layo
   return m;
 }
 
-void export_torchscript(ActorCritic& model, const PolicyLayout& layout, const std::string& path) {
+void export_torchscript(ActorCritic& model, const PolicyModelInfo& layout, const std::string& path) {
   torch::jit::Module m = make_torchscript(model, layout);
   m.save(path);
 }

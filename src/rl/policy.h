@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sinav/experiment_config.h"
+#include "sinav/policy_runner.h"
 
 namespace sinav::rl {
 
@@ -63,26 +64,14 @@ torch::Tensor gaussian_log_prob(const torch::Tensor& actions, const torch::Tenso
                                 const torch::Tensor& log_std);
 torch::Tensor gaussian_entropy(const torch::Tensor& log_std, int64_t batch);
 
-// What a saved model expects of its observations; stored in the TorchScript file.
-struct PolicyLayout {
-  int history = 15;
-  int max_humans = 7;
-  int row_size = 88;
-  bool ego_frame = false;
-  bool normalize = false;
-  std::string kinematics = "unicycle";
-  std::string reward_model = "socially_integrated";
-  std::string sinav_version = "0.1.0";
-};
-
 // A self-contained TorchScript module: forward(obs, mask) -> deterministic action mean (B, 2)
 // (unclipped), evaluate(obs, mask) -> (mean, log_std, value), and the layout as attributes.
 // Loads with torch::jit::load and Python's torch.jit.load.
-torch::jit::Module make_torchscript(ActorCritic& model, const PolicyLayout& layout);
+torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& layout);
 // A 64-bit FNV-1a hash (hex) of a policy module's parameters and layout attributes: written into
 // model.pt as `content_hash` and checked by PolicyRunner::load, so damaged tensor data is
 // refused instead of acting with changed weights.
 std::string policy_content_hash(const torch::jit::Module& module);
-void export_torchscript(ActorCritic& model, const PolicyLayout& layout, const std::string& path);
+void export_torchscript(ActorCritic& model, const PolicyModelInfo& layout, const std::string& path);
 
 }  // namespace sinav::rl

@@ -94,7 +94,7 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
                              " is damaged: its content hash does not match its parameters");
   }
   if (info.history < 0 || info.history > 1000 || info.max_humans < 1 || info.max_humans > 4096 ||
-      info.row_size != ObservationConfig{info.history, 1}.row_size() ||
+      info.row_size != info.observation().row_size() ||
       (info.kinematics != "unicycle" && info.kinematics != "holonomic")) {
     throw std::runtime_error("policy model " + path + " has inconsistent attributes (history " +
                              std::to_string(info.history) + ", row size " +

@@ -84,7 +84,7 @@ TEST(TorchScript, ExportedModuleGivesTheLiveActions) {
     model->pi_out->weight.normal_(0.0, 0.3);
     model->log_std().fill_(-0.5);
   }
-  PolicyLayout layout;
+  PolicyModelInfo layout;
   const std::string path = temp_path("policy.pt");
   export_torchscript(model, layout, path);
   torch::jit::Module loaded = torch::jit::load(path);
@@ -115,7 +115,7 @@ TEST(TorchScript, ExportedModuleGivesTheLiveActions) {
 TEST(TorchScript, RunnerRejectsOtherLayouts) {
   ActorCritic model = make_model();
   const std::string path = temp_path("policy_layout.pt");
-  export_torchscript(model, PolicyLayout{}, path);
+  export_torchscript(model, PolicyModelInfo{}, path);
   std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(path);
   ObservationConfig ok;
   EXPECT_NO_THROW(runner->check_compatible(ok, Kinematics::kUnicycle));
