@@ -304,10 +304,10 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
       std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(dir + "/model.pt");
       const RobotPolicy policy = model_robot_policy(runner, method.label);
       std::map<std::string, ScenarioMetrics> per_scenario;
-      nlohmann::json eval_json = nlohmann::json::array();
+      std::vector<ScenarioMetrics> evaluated;
       for (const char* scenario : kScenarios) {
+        // evaluate() checks that the model fits the config (RobotPolicy::check_fits).
         const EnvConfig ecfg = eval_env_config(scenario_in_world(scenario, run.cfg), policy);
-        runner->check_compatible(ecfg.observation, ecfg.scenario.sim.kinematics);
         EvalOptions eo;
         eo.episodes = args.episodes;
         eo.seed = args.eval_seed;
@@ -315,7 +315,7 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
         EvalResult r = evaluate(ecfg, policy, eo);
         r.summary.scenario = scenario;
         per_scenario[scenario] = r.summary;
-        eval_json.push_back(nlohmann::json::parse(scenario_metrics_json(r.summary)));
+        evaluated.push_back(r.summary);
         write_episode_csv(args.out + "/eval/" + method.key + "_seed" + std::to_string(seed) + "_" +
                               scenario + ".csv",
                           r.episodes);
@@ -326,7 +326,7 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
         }
       }
       std::ofstream(args.out + "/eval/" + method.key + "_seed" + std::to_string(seed) + ".json")
-          << eval_json.dump(2) << "\n";
+          << scenario_metrics_json_array(evaluated) << "\n";
       mr.seeds.push_back(per_scenario);
       std::cerr << "reproduce: evaluated " << dir << "\n";
     }
