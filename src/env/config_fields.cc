@@ -8,7 +8,6 @@
 namespace sinav {
 namespace {
 
-constexpr int64_t kInt64Max = std::numeric_limits<int64_t>::max();
 constexpr IntRange kSteps{1, int64_t{1} << 50};
 constexpr IntRange kWarmup{0, int64_t{1} << 50};
 constexpr RealRange kWeight{0.0, kInf, ">= 0"};
