@@ -18,10 +18,10 @@
 
 #include "commands.h"
 #include "sinav/config_fields.h"
-#include "sinav/io/progress_csv.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/progress_csv.h"
 #include "sinav/policy_runner.h"
 #include "sinav/report.h"
 #include "sinav/viz/figure.h"

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace sinav::io {
 
@@ -56,7 +57,7 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& file, int64
                                 " nodes, aliases counted at every use)");
   }
   if (node.IsMap()) {
-    std::vector<std::pair<std::string, int>> seen;  // key, line
+    std::unordered_map<std::string, int> seen;  // key -> line (linear in the keys of a map)
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) {
         // `{[0, 0]: 1}` or `? {a: 1}`: YAML allows any node as a key, sinav's files only names.
@@ -64,16 +65,11 @@ void check_duplicate_keys(const YAML::Node& node, const std::string& file, int64
             file, kv.first,
             std::string("a key must be a name, got ") + (kv.first.IsSequence() ? "a list" : "a map")));
       }
-      {
-        const std::string& key = kv.first.Scalar();
-        for (const auto& [k, line] : seen) {
-          if (k == key) {
-            throw std::invalid_argument(located(file, kv.first,
-                                                "duplicate key '" + key + "' (first at line " +
-                                                    std::to_string(line + 1) + ")"));
-          }
-        }
-        seen.emplace_back(key, kv.first.Mark().line);
+      const auto [it, fresh] = seen.emplace(kv.first.Scalar(), kv.first.Mark().line);
+      if (!fresh) {
+        throw std::invalid_argument(located(file, kv.first,
+                                            "duplicate key '" + it->first + "' (first at line " +
+                                                std::to_string(it->second + 1) + ")"));
       }
       check_duplicate_keys(kv.second, file, budget);
     }

@@ -7,11 +7,11 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
-#include "rl/files.h"
-#include "sinav/io/progress_csv.h"
 #include "rl/config_text.h"
+#include "rl/files.h"
 #include "rl/torch_setup.h"
 #include "rl/trainer.h"
+#include "sinav/io/progress_csv.h"
 
 namespace sinav::rl {
 namespace fs = std::filesystem;
@@ -138,7 +138,9 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
   const double converge = config.train.converge_success_rate;
   int streak = 0;
   if (converge > 0.0) {
-    for (double s : read_progress_csv(csv.string()).success_rate) streak = s >= converge ? streak + 1 : 0;
+    for (double s : read_progress_csv(csv.string()).success_rate) {
+      streak = s >= converge ? streak + 1 : 0;
+    }
   }
   while (trainer.steps() < total && !(converge > 0.0 && streak >= config.train.converge_updates)) {
     ProgressRow row;
