@@ -330,6 +330,45 @@ TEST(Checkpoint, DamageIsDetectedAndResumeFallsBackToTheNewestIntactOne) {
   EXPECT_EQ(ta.flat_parameters(), tb.flat_parameters());
 }
 
+// train.converge_*: a resumed run rebuilds its streak from progress.csv, so a run whose last
+// updates already met the criterion stops at once, writes its model and says it converged.
+TEST(Trainer, ConvergedRunStopsAndAResumeKeepsTheStreak) {
+  ExperimentConfig c = tiny_config();
+  c.train.converge_success_rate = 0.5;
+  c.train.converge_updates = 2;
+  std::ostringstream quiet;
+  TrainOptions o;
+  o.out_dir = fresh_dir("converge");
+  o.log = &quiet;
+  const TrainOutcome first = run_training(c, o);
+  const std::string csv = o.out_dir + "/progress.csv";
+  // Rewrite the success column as if the last two updates had succeeded every time.
+  std::istringstream in(read_bytes(csv));
+  std::string header, line, out;
+  std::getline(in, header);
+  out = header + "\n";
+  std::vector<std::string> rows;
+  while (std::getline(in, line)) rows.push_back(line);
+  ASSERT_GE(rows.size(), 2u);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    std::vector<std::string> cells;
+    std::stringstream row(rows[r]);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    if (r + 2 >= rows.size()) cells[2] = "1.0000";  // success_rate
+    else cells[2] = "0.0000";
+    for (size_t k = 0; k < cells.size(); ++k) out += (k ? "," : "") + cells[k];
+    out += "\n";
+  }
+  std::ofstream(csv) << out;
+  TrainOptions resumed = o;
+  resumed.resume = true;
+  c.train.total_steps = 8 * first.steps;  // not part of the fingerprint
+  const TrainOutcome again = run_training(c, resumed);
+  EXPECT_EQ(again.steps, first.steps);  // no update: the streak was already 2
+  const std::string summary = read_bytes(o.out_dir + "/summary.json");
+  EXPECT_NE(summary.find("\"converged\": true"), std::string::npos) << summary;
+}
+
 TEST(Checkpoint, OlderFormatIsRefusedWithAClearMessage) {
   const std::string path = fresh_dir("format1") + ".pt";
   std::ofstream(path, std::ios::binary) << std::string("PK\x03\x04 an old torch archive", 24);
