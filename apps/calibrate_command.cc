@@ -17,7 +17,6 @@ struct CalibrateArgs {
 };
 
 int run_calibrate(const CalibrateArgs& args) {
-  if (args.episodes < 0) throw UsageError("--episodes must be positive");
   CalibrationPlan plan = load_calibration_plan(args.plan);
   if (args.episodes > 0) plan.episodes = args.episodes;
   const auto results = run_calibration(

@@ -35,7 +35,6 @@ std::vector<std::string> split_commas(const std::string& s) {
 }
 
 int run_eval(const EvalArgs& args) {
-  if (args.episodes <= 0) throw UsageError("--episodes must be positive");
   if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
   const std::vector<std::string> names = split_commas(args.scenarios);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
@@ -50,7 +49,6 @@ int run_eval(const EvalArgs& args) {
   std::vector<ScenarioMetrics> all;
   for (const ScenarioSpec& spec : specs) {
     const EnvConfig cfg = eval_env_config(spec, policy);
-    check_policy_fits(args.policy, cfg);
     const EvalResult r = evaluate(cfg, policy, opt);
     all.push_back(r.summary);
     if (!args.out.empty()) {

@@ -40,15 +40,4 @@ RobotPolicy load_robot_policy(const std::string& arg) {
 #endif
 }
 
-void check_policy_fits(const std::string& arg, const EnvConfig& config) {
-  if (is_baseline(arg)) return;
-#ifdef SINAV_WITH_TORCH
-  try {
-    runner_for(arg)->check_compatible(config.observation, config.scenario.sim.kinematics);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(arg + ": " + e.what());
-  }
-#endif
-}
-
 }  // namespace sinav::cli

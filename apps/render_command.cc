@@ -32,11 +32,9 @@ int run_render(const RenderArgs& args) {
         has_extension(args.out, ".pdf") || has_extension(args.out, ".html"))) {
     throw UsageError("--out must end in .png, .svg, .pdf or .html (got '" + args.out + "')");
   }
-  if (args.episode < 0) throw UsageError("--episode must be >= 0");
   const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
   const RobotPolicy policy = load_robot_policy(args.policy);
   const EnvConfig cfg = eval_env_config(spec, policy);
-  check_policy_fits(args.policy, cfg);
   // The same episode `sinav eval --seed S` evaluates as its episode number `--episode`.
   EpisodeRecord rec;
   const EpisodeMetrics m = run_eval_episode(

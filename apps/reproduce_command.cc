@@ -71,15 +71,6 @@ long long budget_steps(const std::string& budget) {
 }
 int budget_seeds(const std::string& budget) { return budget == "paper" ? 3 : 1; }
 
-struct Curve2 {
-  std::vector<double> steps, success;
-};
-
-Curve2 read_success_curve(const std::string& csv_path) {
-  const ProgressColumns p = read_progress_csv(csv_path);
-  return {p.step, p.success_rate};
-}
-
 // The number under `key` of a JSON object, or `fallback` (missing file, not an object, no key).
 double json_number(const nlohmann::json& j, const char* key, double fallback) {
   if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
@@ -200,7 +191,6 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
   if (args.steps > 0) steps = args.steps;
   if (args.seeds < 0) throw UsageError("--seeds must be >= 1");
   const int seeds = args.seeds > 0 ? args.seeds : budget_seeds(args.budget);
-  if (args.episodes < 1) throw UsageError("--episodes must be >= 1");
   fs::create_directories(args.out + "/figures");
   fs::create_directories(args.out + "/eval");
 
@@ -295,10 +285,10 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
       const std::string& dir = run.dir;
       mr.train_seconds.push_back(run.train_seconds);
       mr.run_dirs.push_back(dir);
-      const Curve2 c = read_success_curve(dir + "/progress.csv");
-      mr.final_success_rate.push_back(c.success.empty() ? 0.0 : c.success.back());
-      curves.push_back({std::string(method.label) + " seed " + std::to_string(seed), c.steps,
-                        c.success});
+      const ProgressColumns c = read_progress_csv(dir + "/progress.csv");
+      mr.final_success_rate.push_back(c.success_rate.empty() ? 0.0 : c.success_rate.back());
+      curves.push_back({std::string(method.label) + " seed " + std::to_string(seed), c.step,
+                        c.success_rate});
 
       // Evaluate this seed's model on every scenario, in the world it was trained in.
       std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(dir + "/model.pt");

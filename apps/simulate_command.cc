@@ -26,7 +26,6 @@ struct SimulateArgs {
 };
 
 int run_simulate(const SimulateArgs& args) {
-  if (args.episodes <= 0) throw UsageError("--episodes must be positive");
   if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
   BaselinePolicy policy;
   try {

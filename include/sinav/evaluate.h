@@ -26,8 +26,9 @@ struct RobotPolicy {
   bool ego_frame = false;
   bool normalize = false;
   // Throws std::runtime_error saying what differs when the policy cannot act on this config's
-  // observations (a trained model: history, row size, frame, scaling, kinematics). evaluate()
-  // calls it, so the CLI and Python get the same check. Empty: any config.
+  // observations (a trained model: history, row size, frame, scaling, kinematics).
+  // run_eval_episode (and so evaluate) calls it, so the CLI and Python get the same check.
+  // Empty: any config.
   std::function<void(const EnvConfig&)> check_fits;
 };
 

@@ -36,33 +36,55 @@ py::array_t<float> copy_floats(const float* data, const std::vector<py::ssize_t>
   return out;
 }
 
-py::array_t<float, py::array::c_style | py::array::forcecast> checked_action(
-    const py::handle& action, const std::vector<py::ssize_t>& shape, const char* what) {
-  using Arr = py::array_t<float, py::array::c_style | py::array::forcecast>;
-  // Read as float64 (whatever the caller passed: float32, float64, ints, lists) and cast after
-  // clipping: finite values are clipped to [-1, 1] by the env anyway (SPEC §3), and a float64 of
-  // 1e300 cast first would become inf and be rejected as "not finite". NaN and +-inf stay what
-  // they are and are rejected (or zeroed) by the env.
-  using Arr64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
-  Arr64 d;
-  try {
-    d = Arr64::ensure(action);
-  } catch (const py::error_already_set&) {
-    d = Arr64();
-  }
-  if (!d) {
+namespace {
+
+// `a` as the array of `shape` (ValueError naming `what` otherwise); null `a` means not an array.
+template <typename Array>
+void check_action_shape(const Array& a, const py::handle& action,
+                        const std::vector<py::ssize_t>& shape, const char* what) {
+  if (!a) {
     throw py::value_error(std::string(what) + " must be a float array of shape " +
                           py::repr(py::tuple(py::cast(shape))).cast<std::string>() + ", got " +
                           py::repr(action.get_type()).cast<std::string>());
   }
-  bool ok = d.ndim() == static_cast<py::ssize_t>(shape.size());
-  for (size_t k = 0; ok && k < shape.size(); ++k) ok = d.shape(k) == shape[k];
+  bool ok = a.ndim() == static_cast<py::ssize_t>(shape.size());
+  for (size_t k = 0; ok && k < shape.size(); ++k) ok = a.shape(k) == shape[k];
   if (!ok) {
-    std::vector<py::ssize_t> got(d.shape(), d.shape() + d.ndim());
+    std::vector<py::ssize_t> got(a.shape(), a.shape() + a.ndim());
     throw py::value_error(std::string(what) + " has shape " +
                           py::repr(py::tuple(py::cast(got))).cast<std::string>() + ", expected " +
                           py::repr(py::tuple(py::cast(shape))).cast<std::string>());
   }
+}
+
+template <typename Array>
+Array ensure_array(const py::handle& action) {
+  try {
+    return Array::ensure(action);
+  } catch (const py::error_already_set&) {
+    return Array();
+  }
+}
+
+}  // namespace
+
+py::array_t<float, py::array::c_style | py::array::forcecast> checked_action(
+    const py::handle& action, const std::vector<py::ssize_t>& shape, const char* what) {
+  using Arr = py::array_t<float, py::array::c_style | py::array::forcecast>;
+  if (py::isinstance<py::array_t<float>>(action)) {
+    // float32 already: used as it is (no copy when C-contiguous); it cannot hold a value that
+    // the cast below would turn into inf.
+    Arr a = ensure_array<Arr>(action);
+    check_action_shape(a, action, shape, what);
+    return a;
+  }
+  // Anything else (float64, ints, lists) is read as float64 and cast after clipping: finite
+  // values are clipped to [-1, 1] by the env anyway (SPEC §3), and a float64 of 1e300 cast first
+  // would become inf and be rejected as "not finite". NaN and +-inf stay what they are and are
+  // rejected (or zeroed) by the env.
+  using Arr64 = py::array_t<double, py::array::c_style | py::array::forcecast>;
+  const Arr64 d = ensure_array<Arr64>(action);
+  check_action_shape(d, action, shape, what);
   Arr a(shape);
   float* out = a.mutable_data();
   for (py::ssize_t i = 0; i < d.size(); ++i) {

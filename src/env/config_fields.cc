@@ -361,9 +361,10 @@ std::string config_keys_markdown(const std::string& section) {
     t.rows += "| `name` | `circle_crossing` | | " + kinds +
               "or a scene file path ending in `.yaml`/`.yml` | the scenario (docs/scenarios.md). "
               "`circle_crossing` draws HO or HE with probability 1/2 each |\n"
-              "| `humans` | 7 (passing: 2; scene file: its count) | | 1 to 4096 | number of "
-              "humans. Passing has exactly 2; a scene file fixes its own count (a different value "
-              "is an error) |\n"
+              "| `humans` | 7 (passing: 2; scene file: its count) | | " +
+              IntRange{1, kMaxHumans}.allowed() +
+              " | number of humans. Passing has exactly 2; a scene file fixes its own count (a "
+              "different value is an error) |\n"
               "| `humans_distribution` | | | map, below | the random humans' parameters, each "
               "drawn uniformly from `[min, max]` per human |\n"
               "| `robot` | | | map, below | the robot |\n";

@@ -109,6 +109,7 @@ double human_time_limit(const Scene& scene) {
 
 EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
                                 EpisodeRecord* record) {
+  if (policy.check_fits) policy.check_fits(config);
   Env env(config);
   std::vector<float> obs(env.obs_size()), mask(env.max_humans());
   env.reset(seed, obs.data(), mask.data());
@@ -170,7 +171,6 @@ EpisodeMetrics run_humans_only_episode(const EnvConfig& config, uint64_t seed) {
 
 EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const EvalOptions& options) {
   if (options.episodes <= 0) throw std::invalid_argument("episodes must be positive");
-  if (policy.check_fits) policy.check_fits(config);
   EvalResult result;
   for (int e = 0; e < options.episodes; ++e) {
     EpisodeRecord rec;

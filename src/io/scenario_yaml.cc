@@ -91,7 +91,9 @@ bool is_scene_path(const std::string& name) {
 
 bool is_scene_file(const std::string& path) {
   try {
-    const YAML::Node root = YAML::LoadFile(path);
+    // The same reader as every other file (size limit, directories, repeated keys); a file it
+    // rejects is not taken for a scene here and gets its error from the config reader.
+    const YAML::Node root = io::parse_yaml(io::read_text_file(path), path);
     if (!root.IsMap()) return false;
     return (root["robot"] || root["humans"]) && !root["scenario"];
   } catch (const std::exception&) {

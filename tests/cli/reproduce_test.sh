@@ -54,6 +54,16 @@ model="$out/train/si_seed0/model.pt"
 "$sinav" eval --policy "$model" --scenario passing_prox --episodes 2 --json >"$work/eval.json"
 check "eval with the model" python3 -c "import json; d=json.load(open('$work/eval.json')); assert d[0]['episodes']==2"
 check "render with the model" "$sinav" render --policy "$model" --scenario passing_prox --out "$work/f.svg"
+for cmd in eval render; do
+  extra="--episodes 1"
+  [ "$cmd" = render ] && extra="--out $work/k.svg"
+  # shellcheck disable=SC2086
+  "$sinav" "$cmd" --policy "$model" --scenario passing_prox --set sim.kinematics=holonomic $extra \
+    >/dev/null 2>"$work/kin.err"
+  rc=$?
+  check "$cmd: a unicycle model in a holonomic world exits 1" test $rc -eq 1
+  check "$cmd: says what differs" grep -q "kinematics: expected unicycle, got holonomic" "$work/kin.err"
+done
 echo "garbage" >"$work/bad.pt"
 "$sinav" eval --policy "$work/bad.pt" --scenario passing_prox --episodes 1 >/dev/null 2>"$work/err"
 rc=$?
