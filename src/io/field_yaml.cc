@@ -166,10 +166,34 @@ void YamlFieldReader::widths(const Field& f, std::vector<int>& v, const IntRange
 
 // ---------------------------------------------------------------------------------------------
 
-void YamlFieldWriter::line(const Field& f, const std::string& value, const std::string& comment) {
+void FieldTextWriter::real(const Field& f, double& v, const RealRange&) {
+  emit(f, shortest(v), f.unit);
+}
+void FieldTextWriter::integer(const Field& f, int64_t& v, const IntRange&) {
+  emit(f, std::to_string(v), f.unit);
+}
+void FieldTextWriter::seed(const Field& f, uint64_t& v) { emit(f, std::to_string(v), f.unit); }
+void FieldTextWriter::boolean(const Field& f, bool& v) { emit(f, v ? "true" : "false", f.unit); }
+void FieldTextWriter::choice(const Field& f, int& v, const std::vector<std::string>& names) {
+  emit(f, names[v], f.unit);
+}
+void FieldTextWriter::interval(const Field& f, double& lo, double& hi, const RealRange&) {
+  const std::string unit = f.unit;
+  emit(f, "[" + shortest(lo) + ", " + shortest(hi) + "]",
+       (unit.empty() ? "" : unit + ", ") + "U[min, max]");
+}
+void FieldTextWriter::widths(const Field& f, std::vector<int>& v, const IntRange&,
+                             const IntRange&) {
+  std::string s = "[";
+  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
+  emit(f, s + "]", f.unit);
+}
+
+// ---------------------------------------------------------------------------------------------
+
+void YamlFieldWriter::emit(const Field& f, const std::string& value, const std::string& comment) {
   out_ << std::string(2 * indent_, ' ') << f.key << ": " << value;
-  const std::string c = comment.empty() ? f.unit : comment;
-  if (!c.empty()) out_ << "  # " << c;
+  if (!comment.empty()) out_ << "  # " << comment;
   out_ << "\n";
 }
 
@@ -178,56 +202,15 @@ void YamlFieldWriter::begin_section(const char* name) {
   ++indent_;
 }
 void YamlFieldWriter::end_section() { --indent_; }
-void YamlFieldWriter::real(const Field& f, double& v, const RealRange&) { line(f, shortest(v)); }
-void YamlFieldWriter::integer(const Field& f, int64_t& v, const IntRange&) {
-  line(f, std::to_string(v));
-}
-void YamlFieldWriter::seed(const Field& f, uint64_t& v) { line(f, std::to_string(v)); }
-void YamlFieldWriter::boolean(const Field& f, bool& v) { line(f, v ? "true" : "false"); }
-void YamlFieldWriter::choice(const Field& f, int& v, const std::vector<std::string>& names) {
-  line(f, names[v]);
-}
-void YamlFieldWriter::interval(const Field& f, double& lo, double& hi, const RealRange&) {
-  const std::string unit = f.unit;
-  line(f, "[" + shortest(lo) + ", " + shortest(hi) + "]",
-       (unit.empty() ? "" : unit + ", ") + "U[min, max]");
-}
-void YamlFieldWriter::widths(const Field& f, std::vector<int>& v, const IntRange&,
-                             const IntRange&) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-  line(f, s + "]");
-}
 
 // ---------------------------------------------------------------------------------------------
 
-void FingerprintWriter::line(const Field& f, const std::string& value) {
+void FingerprintWriter::emit(const Field& f, const std::string& value, const std::string&) {
   std::string path;
   for (const std::string& p : path_) path += p + ".";
   path += f.key;
   if (std::find(skip_.begin(), skip_.end(), path) != skip_.end()) return;
   out_ << path << " = " << value << "\n";
-}
-
-void FingerprintWriter::real(const Field& f, double& v, const RealRange&) {
-  line(f, shortest(v));
-}
-void FingerprintWriter::integer(const Field& f, int64_t& v, const IntRange&) {
-  line(f, std::to_string(v));
-}
-void FingerprintWriter::seed(const Field& f, uint64_t& v) { line(f, std::to_string(v)); }
-void FingerprintWriter::boolean(const Field& f, bool& v) { line(f, v ? "true" : "false"); }
-void FingerprintWriter::choice(const Field& f, int& v, const std::vector<std::string>& names) {
-  line(f, names[v]);
-}
-void FingerprintWriter::interval(const Field& f, double& lo, double& hi, const RealRange&) {
-  line(f, "[" + shortest(lo) + ", " + shortest(hi) + "]");
-}
-void FingerprintWriter::widths(const Field& f, std::vector<int>& v, const IntRange&,
-                               const IntRange&) {
-  std::string s = "[";
-  for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
-  line(f, s + "]");
 }
 
 }  // namespace sinav::io

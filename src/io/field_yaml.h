@@ -37,12 +37,10 @@ class YamlFieldReader : public FieldVisitor {
   std::vector<std::unique_ptr<StrictMap>> owned_;
 };
 
-// `key: value  # unit` lines, sections as nested maps, indented by two spaces per level.
-class YamlFieldWriter : public FieldVisitor {
+// Writes every field as text (doubles at full precision, shortest form); the two writers below
+// differ only in how a line looks (`emit`) and how sections nest.
+class FieldTextWriter : public FieldVisitor {
  public:
-  YamlFieldWriter(std::ostream& out, int indent) : out_(out), indent_(indent) {}
-  void begin_section(const char* name) override;
-  void end_section() override;
   void real(const Field& f, double& v, const RealRange&) override;
   void integer(const Field& f, int64_t& v, const IntRange&) override;
   void seed(const Field& f, uint64_t& v) override;
@@ -51,30 +49,35 @@ class YamlFieldWriter : public FieldVisitor {
   void interval(const Field& f, double& lo, double& hi, const RealRange&) override;
   void widths(const Field& f, std::vector<int>& v, const IntRange&, const IntRange&) override;
 
+ protected:
+  // `comment`: the unit, or for an interval "unit, U[min, max]".
+  virtual void emit(const Field& f, const std::string& value, const std::string& comment) = 0;
+};
+
+// `key: value  # unit` lines, sections as nested maps, indented by two spaces per level.
+class YamlFieldWriter : public FieldTextWriter {
+ public:
+  YamlFieldWriter(std::ostream& out, int indent) : out_(out), indent_(indent) {}
+  void begin_section(const char* name) override;
+  void end_section() override;
+
  private:
-  void line(const Field& f, const std::string& value, const std::string& comment = "");
+  void emit(const Field& f, const std::string& value, const std::string& comment) override;
   std::ostream& out_;
   int indent_;
 };
 
 // `path = value` lines with every value at full precision: two configs train the same run if and
 // only if their fingerprints agree (`skip`: keys left out, e.g. train.total_steps).
-class FingerprintWriter : public FieldVisitor {
+class FingerprintWriter : public FieldTextWriter {
  public:
   FingerprintWriter(std::ostream& out, std::vector<std::string> skip)
       : out_(out), skip_(std::move(skip)) {}
   void begin_section(const char* name) override { path_.push_back(name); }
   void end_section() override { path_.pop_back(); }
-  void real(const Field& f, double& v, const RealRange&) override;
-  void integer(const Field& f, int64_t& v, const IntRange&) override;
-  void seed(const Field& f, uint64_t& v) override;
-  void boolean(const Field& f, bool& v) override;
-  void choice(const Field& f, int& v, const std::vector<std::string>& names) override;
-  void interval(const Field& f, double& lo, double& hi, const RealRange&) override;
-  void widths(const Field& f, std::vector<int>& v, const IntRange&, const IntRange&) override;
 
  private:
-  void line(const Field& f, const std::string& value);
+  void emit(const Field& f, const std::string& value, const std::string& comment) override;
   std::ostream& out_;
   std::vector<std::string> skip_;
   std::vector<std::string> path_;
