@@ -80,6 +80,22 @@ endif()
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 file(GLOB SINAV_VIZ_SOURCES CONFIGURE_DEPENDS src/viz/*.cc)
 if(SINAV_VIZ_SOURCES)
+  # The HTML replay's page and script are files in src/viz/assets/, compiled in as strings.
+  set(SINAV_VIZ_ASSETS replay.html:replay_page replay.js:replay_script)
+  foreach(asset ${SINAV_VIZ_ASSETS})
+    string(REPLACE ":" ";" asset ${asset})
+    list(GET asset 0 file)
+    list(GET asset 1 name)
+    set(input ${PROJECT_SOURCE_DIR}/src/viz/assets/${file})
+    set(output ${CMAKE_CURRENT_BINARY_DIR}/assets/${name}.cc)
+    add_custom_command(
+      OUTPUT ${output}
+      COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DNAME=${name}
+              -P ${PROJECT_SOURCE_DIR}/cmake/embed_asset.cmake
+      DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/embed_asset.cmake
+      COMMENT "Embedding src/viz/assets/${file}")
+    list(APPEND SINAV_VIZ_SOURCES ${output})
+  endforeach()
   add_library(sinav_viz ${SINAV_VIZ_SOURCES})
   target_include_directories(sinav_viz PUBLIC include)
   target_link_libraries(sinav_viz PUBLIC sinav_core PRIVATE PkgConfig::CAIRO nlohmann_json::nlohmann_json)
@@ -95,11 +111,22 @@ if(SINAV_EVAL_SOURCES)
   target_link_libraries(sinav PRIVATE sinav_eval)
 endif()
 
-# The report of `sinav reproduce` (tables as Markdown and HTML).
-add_library(sinav_report src/report/report.cc)
+# The reports of `sinav reproduce` and `sinav sweep` (tables as Markdown and HTML, with figures).
+file(GLOB SINAV_REPORT_SOURCES CONFIGURE_DEPENDS src/report/*.cc)
+add_library(sinav_report ${SINAV_REPORT_SOURCES})
 target_include_directories(sinav_report PUBLIC include)
-target_link_libraries(sinav_report PUBLIC sinav_core)
+target_link_libraries(sinav_report PUBLIC sinav_core PRIVATE sinav_viz nlohmann_json::nlohmann_json)
 target_link_libraries(sinav PRIVATE sinav_report)
+
+# The main job, `sinav reproduce` (training, evaluation, figures and the report): src/reproduce/.
+if(SINAV_WITH_TORCH)
+  file(GLOB SINAV_REPRODUCE_SOURCES CONFIGURE_DEPENDS src/reproduce/*.cc)
+  add_library(sinav_reproduce ${SINAV_REPRODUCE_SOURCES})
+  target_include_directories(sinav_reproduce PUBLIC include PRIVATE src)
+  target_link_libraries(sinav_reproduce PUBLIC sinav_core sinav_rl sinav_eval sinav_viz sinav_report
+                        PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(sinav PRIVATE sinav_reproduce)
+endif()
 
 # The Python module (pybind11), python/.
 if(SINAV_WITH_PYTHON AND EXISTS ${PROJECT_SOURCE_DIR}/python/CMakeLists.txt)

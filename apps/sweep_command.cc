@@ -13,16 +13,13 @@
 #include <iostream>
 #include <map>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "commands.h"
-#include "sinav/io/progress_csv.h"
 #include "sinav/io/sweep_plan.h"
-#include "sinav/report.h"
-#include "sinav/viz/plot.h"
+#include "sinav/sweep_report.h"
 
 #ifdef SINAV_WITH_TORCH
 #include "rl/trainer.h"
@@ -41,25 +38,13 @@ struct SweepArgs {
   bool report = false;
 };
 
-enum class CellState { kPending, kPartial, kDone };
-
-CellState cell_state(const SweepCell& c) {
-  if (fs::exists(fs::path(c.run_dir) / "summary.json")) return CellState::kDone;
-  if (fs::exists(fs::path(c.run_dir) / "progress.csv")) return CellState::kPartial;
-  return CellState::kPending;
-}
-
-const char* state_name(CellState s) {
-  return s == CellState::kDone ? "done" : s == CellState::kPartial ? "partial" : "pending";
-}
-
 int list_cells(const SweepPlan& plan) {
   std::printf("%-5s %-28s %-14s %-8s %-8s %s\n", "cell", "config", "variant", "seed", "state",
               "run directory");
   for (const SweepCell& c : plan.cells) {
     std::printf("%-5d %-28s %-14s %-8llu %-8s %s\n", c.index, c.config_name.c_str(),
                 c.variant.c_str(), static_cast<unsigned long long>(c.seed),
-                state_name(cell_state(c)), c.run_dir.c_str());
+                sweep_cell_state_name(sweep_cell_state(c)), c.run_dir.c_str());
   }
   return 0;
 }
@@ -71,7 +56,7 @@ int run_task(const SweepPlan& plan, int task) {
   }
   const SweepCell& cell = plan.cells[task];
   const ExperimentConfig config = sweep_cell_config(cell);
-  if (cell_state(cell) == CellState::kDone) {
+  if (sweep_cell_state(cell) == SweepCellState::kDone) {
     std::cerr << "sinav sweep: cell " << task << " is done (" << cell.run_dir << "), skipped\n";
     return 0;
   }
@@ -110,7 +95,7 @@ int run_all(const SweepArgs& args, const SweepPlan& plan) {
                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<int> todo;
   for (const SweepCell& c : plan.cells) {
-    if (cell_state(c) != CellState::kDone) todo.push_back(c.index);
+    if (sweep_cell_state(c) != SweepCellState::kDone) todo.push_back(c.index);
   }
   std::cerr << "sinav sweep: " << plan.cells.size() << " cells, " << todo.size() << " to run, "
             << jobs << " at a time\n";
@@ -165,98 +150,9 @@ int run_all(const SweepArgs& args, const SweepPlan& plan) {
   return failed == 0 ? 0 : 1;
 }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string mean_ci(const std::vector<double>& values, int digits) {
-  if (values.empty()) return "–";
-  const SeedStats s = seed_stats(values);
-  if (s.n < 2) return fixed(s.mean, digits);
-  return fixed(s.mean, digits) + " ± " + fixed(s.ci95, digits);
-}
-
-// The cells' results grouped by (config, variant), one row each, and every seed's curve.
+// The report of the finished cells (src/report/sweep_report.cc), also printed.
 int write_report(const SweepPlan& plan) {
-  ReportPage page;
-  page.title = "sinav sweep: " + plan.name;
-  page.intro =
-      "Each row aggregates the seeds of one config and variant that have finished (summary.json "
-      "written). ± is the 95 % confidence half-width across seeds (Student t). Success is the "
-      "training success rate over the last 100 episodes of each run. A run converged when that "
-      "rate held >= the threshold for the given number of updates in a row (the run's "
-      "train.converge_* keys; 0.95 and 20 updates when its config sets none).";
-  page.facts.push_back("Plan: " + plan.name + ", " + std::to_string(plan.cells.size()) +
-                       " cells (" + std::to_string(plan.configs.size()) + " configs x " +
-                       std::to_string(plan.variants.size()) + " variants x " +
-                       std::to_string(plan.seeds.size()) + " seeds)");
-  page.facts.push_back("Run directories: " + plan.out);
-  ReportTable table;
-  table.title = "Results";
-  table.header = {"config", "variant", "finished", "success (last 100)", "converged",
-                  "steps to converge (M)", "env steps (M)", "train minutes"};
-  std::vector<Curve> curves;
-  std::vector<std::string> unfinished;
-  for (const std::string& config : plan.configs) {
-    for (const std::string& variant : plan.variants) {
-      std::vector<double> success, converge_steps, steps, minutes;
-      int finished = 0, converged = 0, total = 0;
-      for (const SweepCell& c : plan.cells) {
-        if (c.config_path != config || c.variant != variant) continue;
-        ++total;
-        const ProgressColumns p = read_progress_csv(c.run_dir + "/progress.csv");
-        if (!p.step.empty()) {
-          curves.push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
-                            p.step, p.success_rate});
-        }
-        if (cell_state(c) != CellState::kDone) {
-          unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " +
-                               c.variant + ", seed " + std::to_string(c.seed) + ", " +
-                               state_name(cell_state(c)) + ")");
-          continue;
-        }
-        ++finished;
-        std::ifstream in(c.run_dir + "/summary.json");
-        const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-        const ExperimentConfig cfg = sweep_cell_config(c);
-        const double threshold = cfg.train.converge_success_rate > 0.0
-                                     ? cfg.train.converge_success_rate
-                                     : 0.95;
-        const int window = cfg.train.converge_success_rate > 0.0 ? cfg.train.converge_updates : 20;
-        success.push_back(p.success_rate.empty() ? 0.0 : p.success_rate.back());
-        steps.push_back((p.step.empty() ? 0.0 : p.step.back()) / 1e6);
-        if (j.is_object() && j.contains("wall_seconds_this_process")) {
-          minutes.push_back(j["wall_seconds_this_process"].get<double>() / 60.0);
-        }
-        const double at = converged_step(p, threshold, window);
-        if (at >= 0.0) {
-          ++converged;
-          converge_steps.push_back(at / 1e6);
-        }
-      }
-      table.rows.push_back({fs::path(config).stem().string(), variant,
-                            std::to_string(finished) + "/" + std::to_string(total),
-                            mean_ci(success, 3),
-                            std::to_string(converged) + "/" + std::to_string(finished),
-                            mean_ci(converge_steps, 2), mean_ci(steps, 2), mean_ci(minutes, 1)});
-    }
-  }
-  if (!unfinished.empty()) {
-    table.note = "Unfinished cells (not in the statistics):";
-    for (const std::string& u : unfinished) table.note += " " + u + ";";
-    table.note.back() = '.';
-  }
-  page.tables.push_back(table);
-  fs::create_directories(plan.out);
-  if (!curves.empty()) {
-    plot_curves(curves, "Training success rate per seed", "env steps",
-                "success rate (last 100 episodes)", plan.out + "/success_curves.png");
-    page.figures.push_back({"success_curves.png", "Training success rate of every run, per seed"});
-  }
-  std::ofstream(plan.out + "/report.md") << page_markdown(page);
-  std::ofstream(plan.out + "/report.html") << page_html(page, plan.out);
+  const ReportPage page = write_sweep_report(plan);
   std::cout << page_markdown(page);
   std::cerr << "sinav sweep: wrote " << plan.out << "/report.md, report.html\n";
   return 0;

@@ -124,4 +124,17 @@ inline void random_world(Rng& rng, int n, double side, Scene* scene, World* worl
   }
 }
 
+// Two scenes with the same agents (starts, goals, speeds, cooperation, personal spaces, radii).
+inline bool same_scene(const Scene& a, const Scene& b) {
+  if (a.num_agents() != b.num_agents()) return false;
+  for (int i = 0; i < a.num_agents(); ++i) {
+    const AgentParams &p = a.agents[i], &q = b.agents[i];
+    if (p.start != q.start || p.goal != q.goal || p.v_pref != q.v_pref ||
+        p.cooperation != q.cooperation || p.r_prox != q.r_prox || p.radius != q.radius) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace sinav::test

@@ -20,11 +20,10 @@ namespace sinav {
 struct RobotPolicy {
   std::string name;
   std::function<void(const Env& env, const float* obs, const float* mask, float* action)> act;
-  // Observation layout the policy needs (-1: any). The evaluator uses it for the env config.
-  int history = -1;
-  int max_humans = -1;
-  bool ego_frame = false;
-  bool normalize = false;
+  // The observation layout the policy reads; eval_env_config gives the env this layout, with
+  // max_humans 0 meaning one row per human of the scenario (an LSTM or a baseline reads any
+  // number of rows).
+  ObservationConfig observation{/*history=*/0, /*max_humans=*/0};
   // Throws std::runtime_error saying what differs when the policy cannot act on this config's
   // observations (a trained model: history, row size, frame, scaling, kinematics).
   // run_eval_episode (and so evaluate) calls it, so the CLI and Python get the same check.

@@ -86,10 +86,8 @@ EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& polic
   EnvConfig cfg;
   cfg.scenario = scenario;
   const int humans = scenario_num_humans(scenario);
-  cfg.observation.history = policy.history >= 0 ? policy.history : 0;
-  cfg.observation.ego_frame = policy.ego_frame;
-  cfg.observation.normalize = policy.normalize;
-  cfg.observation.max_humans = policy.max_humans > 0 ? policy.max_humans : std::max(humans, 1);
+  cfg.observation = policy.observation;
+  if (cfg.observation.max_humans <= 0) cfg.observation.max_humans = std::max(humans, 1);
   if (humans > cfg.observation.max_humans) {
     throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +
                                 " humans but policy " + policy.name + " observes at most " +

@@ -8,10 +8,8 @@ namespace sinav {
 RobotPolicy model_robot_policy(std::shared_ptr<PolicyRunner> runner, const std::string& name) {
   RobotPolicy p;
   p.name = name;
-  p.history = runner->history();
-  p.max_humans = -1;  // the LSTM reads any number of rows
-  p.ego_frame = runner->info().ego_frame;
-  p.normalize = runner->info().normalize;
+  p.observation = runner->info().observation();
+  p.observation.max_humans = 0;  // the LSTM reads any number of rows
   p.check_fits = [runner](const EnvConfig& config) {
     runner->check_compatible(config.observation, config.scenario.sim.kinematics);
   };

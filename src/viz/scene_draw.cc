@@ -10,9 +10,6 @@
 
 namespace sinav::viz {
 
-namespace {
-
-// Index of the last step drawn for the robot: the last step in which it was active.
 int robot_last_step(const EpisodeRecord& rec, int last) {
   int k = 0;
   for (int s = 0; s <= last; ++s) {
@@ -21,14 +18,6 @@ int robot_last_step(const EpisodeRecord& rec, int last) {
   return k;
 }
 
-int last_drawn_step(const EpisodeRecord& rec, const SceneStyle& style) {
-  const int n = static_cast<int>(rec.steps.size());
-  int last = style.last_step < 0 ? n - 1 : std::min(style.last_step, n - 1);
-  if (!style.after_robot_end) last = robot_last_step(rec, last);
-  return last;
-}
-
-// Steps at which an agent gets a disc: the first, every disc_interval seconds, and `last`.
 std::vector<int> disc_steps(const EpisodeRecord& rec, double interval, int last) {
   std::vector<int> out;
   if (last < 0) return out;
@@ -52,6 +41,25 @@ double robot_heading(const EpisodeRecord& rec, const World& w) {
 }
 
 Rgb agent_color(int agent) { return agent == 0 ? kRobotColor : human_color(agent - 1); }
+
+Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i) {
+  const Vec2 p0 = w.pos[0], pi = w.pos[i];
+  const double d = norm(pi - p0);
+  if (d < 1e-9) return p0;
+  const Vec2 u = (pi - p0) / d;
+  const double r0 = rec.scene.agents[0].radius, ri = rec.scene.agents[i].radius;
+  const double gap = std::max(0.0, d - r0 - ri);
+  return p0 + u * std::min(d, r0 + gap / 2.0);
+}
+
+namespace {
+
+int last_drawn_step(const EpisodeRecord& rec, const SceneStyle& style) {
+  const int n = static_cast<int>(rec.steps.size());
+  int last = style.last_step < 0 ? n - 1 : std::min(style.last_step, n - 1);
+  if (!style.after_robot_end) last = robot_last_step(rec, last);
+  return last;
+}
 
 void circle(cairo_t* cr, double x, double y, double r) {
   cairo_new_sub_path(cr);
@@ -103,17 +111,6 @@ void personal_space(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a,
   }
 }
 
-// Where the robot touches human i's personal space: midway between the two surfaces.
-Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i) {
-  const Vec2 p0 = w.pos[0], pi = w.pos[i];
-  const double d = norm(pi - p0);
-  if (d < 1e-9) return p0;
-  const Vec2 u = (pi - p0) / d;
-  const double r0 = rec.scene.agents[0].radius, ri = rec.scene.agents[i].radius;
-  const double gap = std::max(0.0, d - r0 - ri);
-  return p0 + u * std::min(d, r0 + gap / 2.0);
-}
-
 void violation_spark(cairo_t* cr, double x, double y, double r) {
   spark_path(cr, x, y, r);
   set_color(cr, kViolationColor);
@@ -157,7 +154,7 @@ void robot_goal(cairo_t* cr, double x, double y, double r) {
 void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
   const double plot_w = b.width() * v.scale;
   double len = 1.0;
-  for (double cand : {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0}) {
+  for (double cand : kScaleBarLengths) {
     if (cand * v.scale <= 0.3 * plot_w) len = cand;
   }
   const double px = len * v.scale;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "draw.h"
 #include "sinav/record.h"
 
 namespace sinav::viz {
@@ -43,6 +44,21 @@ struct SceneStyle {
   bool grid = true;  // 1 m grid lines
   bool scale_bar = true;
 };
+
+// What the figures and the HTML replay (replay_html.cc) both draw, computed once here.
+// The last step up to `last` in which the robot was active (its position is frozen after it).
+int robot_last_step(const EpisodeRecord& rec, int last);
+// Steps at which an agent gets a disc: the first, every `interval` seconds, and `last`.
+std::vector<int> disc_steps(const EpisodeRecord& rec, double interval, int last);
+// The robot's drawn heading: its state for a unicycle; for a holonomic robot (no heading state)
+// the direction of its velocity, else of its goal.
+double robot_heading(const EpisodeRecord& rec, const World& w);
+// Agent 0 (the robot) black, humans from the palette (draw.h).
+Rgb agent_color(int agent);
+// Where the robot touches human i's personal space: midway between the two surfaces.
+Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i);
+// The scale bar shows the longest of these that fits.
+constexpr double kScaleBarLengths[] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0};  // m
 
 // Draws the scene clipped to the rectangle of `bounds` under `view`.
 void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& bounds, const View& view,

@@ -99,7 +99,7 @@ TEST(Evaluate, SameSeedsSameNumbers) {
 
 TEST(Evaluate, RejectsAScenarioWithMoreHumansThanThePolicyObserves) {
   RobotPolicy p = baseline_robot_policy(BaselinePolicy::kOrca);
-  p.max_humans = 3;
+  p.observation.max_humans = 3;
   EXPECT_THROW(eval_env_config(scenario_by_name("circle_crossing_ho", 7), p),
                std::invalid_argument);
 }

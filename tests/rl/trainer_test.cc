@@ -9,43 +9,15 @@
 #include <sstream>
 #include <thread>
 
+#include "rl/rl_fixtures.h"
 #include "sinav/policy_runner.h"
 
 namespace sinav::rl {
 namespace {
 namespace fs = std::filesystem;
-
-// The tiny task: no crowd (one static human far away, so the observation has a real row
-// carrying o_0), the goal 3 m ahead-left, the robot starting sideways.
-ExperimentConfig tiny_config() {
-  AgentParams robot;
-  robot.start = {0.0, 0.0};
-  robot.goal = {3.0, 0.0};
-  robot.start_heading = 1.2;
-  AgentParams human;
-  human.start = human.goal = {-20.0, -20.0};
-  human.policy = HumanPolicy::kStatic;
-  ExperimentConfig c;
-  c.env.scenario.name = "tiny";
-  c.env.scenario.kind = FileScenario{"tiny", {robot, human}, 0.0};
-  c.env.observation.history = 0;
-  c.env.observation.max_humans = 1;
-  c.policy.policy_layers = {64, 64};
-  c.policy.value_layers = {64, 64};
-  c.ppo.n_steps = 512;
-  c.train.num_envs = 8;
-  c.train.threads = 1;
-  c.train.seed = 1;
-  c.train.checkpoint_every = 1024;
-  c.train.total_steps = 2048;
-  return c;
-}
-
-std::string fresh_dir(const std::string& name) {
-  const fs::path p = fs::path(::testing::TempDir()) / ("sinav_rl_" + name);
-  fs::remove_all(p);
-  return p.string();
-}
+using test::fresh_dir;
+using test::read_bytes;
+using test::tiny_config;
 
 std::vector<std::string> csv_rows_without_fps(const std::string& path) {
   std::ifstream in(path);
@@ -228,32 +200,6 @@ TEST(Trainer, RefusesADirectoryHoldingAnotherRun) {
   }
 }
 
-TEST(Trainer, MissingOrCorruptCheckpointIsAClearError) {
-  Trainer t(tiny_config());
-  const std::string missing = fresh_dir("missing") + ".pt";
-  try {
-    t.load_checkpoint(missing);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
-  }
-  const std::string corrupt = fresh_dir("corrupt") + ".pt";
-  std::ofstream(corrupt) << "garbage";
-  try {
-    t.load_checkpoint(corrupt);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("cannot load checkpoint " + corrupt), std::string::npos)
-        << e.what();
-  }
-  // A truncated real checkpoint.
-  const std::string good = fresh_dir("good") + ".pt";
-  t.save_checkpoint(good);
-  const auto size = fs::file_size(good);
-  fs::resize_file(good, size / 2);
-  EXPECT_THROW(t.load_checkpoint(good), std::runtime_error);
-}
-
 TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
   ExperimentConfig c = tiny_config();
   c.env.reward.progress_gain = c.env.reward.progress_loss = 1e38;  // float rewards overflow: NaN
@@ -274,61 +220,6 @@ TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
 
 namespace sinav::rl {
 namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-
-TEST(Checkpoint, IdenticalRunsWriteIdenticalBytes) {
-  std::ostringstream quiet;
-  std::string bytes[2];
-  for (int r = 0; r < 2; ++r) {
-    TrainOptions o;
-    o.out_dir = fresh_dir("identical" + std::to_string(r));
-    o.log = &quiet;
-    run_training(tiny_config(), o);
-    bytes[r] = read_bytes(latest_checkpoint(o.out_dir + "/checkpoints"));
-  }
-  EXPECT_GT(bytes[0].size(), 1000u);
-  EXPECT_EQ(bytes[0], bytes[1]);
-}
-
-TEST(Checkpoint, DamageIsDetectedAndResumeFallsBackToTheNewestIntactOne) {
-  const ExperimentConfig c = tiny_config();  // checkpoints at 1024 and 2048 steps
-  std::ostringstream log;
-  TrainOptions o;
-  o.out_dir = fresh_dir("damaged");
-  o.log = &log;
-  run_training(c, o);
-  const std::vector<std::string> ckpts = checkpoints_newest_first(o.out_dir + "/checkpoints");
-  ASSERT_EQ(ckpts.size(), 2u);
-  // Flip 64 bytes in the middle of the newest one (its parameters).
-  std::string bytes = read_bytes(ckpts[0]);
-  for (size_t i = bytes.size() / 2; i < bytes.size() / 2 + 64; ++i) bytes[i] ^= 0x5A;
-  std::ofstream(ckpts[0], std::ios::binary) << bytes;
-  Trainer t(c);
-  try {
-    t.load_checkpoint(ckpts[0]);
-    FAIL() << "a damaged checkpoint loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
-  }
-  // --resume says so and continues from the older one: the same end state as an undamaged run.
-  TrainOptions resumed = o;
-  resumed.resume = true;
-  const TrainOutcome b = run_training(c, resumed);
-  EXPECT_NE(log.str().find("trying an older checkpoint"), std::string::npos);
-  EXPECT_EQ(b.updates, 4);  // updates 3 and 4 again, from the checkpoint of update 2
-  TrainOptions full;
-  full.out_dir = fresh_dir("undamaged");
-  full.log = &log;
-  run_training(c, full);
-  Trainer ta(c), tb(c);
-  ta.load_checkpoint(latest_checkpoint(full.out_dir + "/checkpoints"));
-  tb.load_checkpoint(latest_checkpoint(o.out_dir + "/checkpoints"));
-  EXPECT_EQ(ta.flat_parameters(), tb.flat_parameters());
-}
 
 // train.converge_*: a resumed run rebuilds its streak from progress.csv, so a run whose last
 // updates already met the criterion stops at once, writes its model and says it converged.
@@ -367,36 +258,6 @@ TEST(Trainer, ConvergedRunStopsAndAResumeKeepsTheStreak) {
   EXPECT_EQ(again.steps, first.steps);  // no update: the streak was already 2
   const std::string summary = read_bytes(o.out_dir + "/summary.json");
   EXPECT_NE(summary.find("\"converged\": true"), std::string::npos) << summary;
-}
-
-TEST(Checkpoint, OlderFormatIsRefusedWithAClearMessage) {
-  const std::string path = fresh_dir("format1") + ".pt";
-  std::ofstream(path, std::ios::binary) << std::string("PK\x03\x04 an old torch archive", 24);
-  Trainer t(tiny_config());
-  try {
-    t.load_checkpoint(path);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("older sinav"), std::string::npos) << e.what();
-  }
-  // Format 2 (the config record before the field tables): a checkpoint of today with its
-  // version field (after the 8-byte magic) set to 2.
-  TrainOptions o;
-  o.out_dir = fresh_dir("format2");
-  std::ostringstream quiet;
-  o.log = &quiet;
-  run_training(tiny_config(), o);
-  std::string bytes = read_bytes(latest_checkpoint(o.out_dir + "/checkpoints"));
-  const uint32_t two = 2;
-  bytes.replace(8, sizeof two, reinterpret_cast<const char*>(&two), sizeof two);
-  std::ofstream(path, std::ios::binary) << bytes;
-  try {
-    t.load_checkpoint(path);
-    FAIL() << "a format-2 checkpoint loaded";
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("format version 2 of an older sinav"), std::string::npos)
-        << e.what();
-  }
 }
 
 // The two back ends on the same run: the same initial parameters, rollout noise and minibatches,

@@ -8,6 +8,9 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <nlohmann/json.hpp>
+
+#include "viz/scene_draw.h"
 #include "viz/viz_fixtures.h"
 
 namespace sinav {
@@ -51,6 +54,39 @@ TEST(ReplayHtml, WritesSelfContainedPage) {
   // Exactly the two scripts (data + code): the embedded JSON cannot close its tag early.
   EXPECT_EQ(count(page, "</script>"), 2u);
   EXPECT_NE(page.find("\"viol\""), std::string::npos);
+}
+
+// The page paints what the C++ side computed: the same violation count, contact points and
+// robot frames as the figures, for every step of a real episode with violations.
+TEST(ReplayHtml, DataIsWhatTheFiguresDraw) {
+  const EpisodeRecord rec = test::record_episode("passing_prox", BaselinePolicy::kOrca, 1, 0.0);
+  ASSERT_GT(viz::count_violations(rec), 0);
+  const std::string page = replay_html({rec}, {});
+  const std::string open = "<script type=\"application/json\" id=\"sinav-data\">";
+  const size_t begin = page.find(open) + open.size();
+  const size_t end = page.find("</script>", begin);
+  ASSERT_NE(end, std::string::npos);
+  const nlohmann::json data = nlohmann::json::parse(page.substr(begin, end - begin));
+  const nlohmann::json& e = data["episodes"][0];
+  const int n = static_cast<int>(rec.steps.size());
+  ASSERT_EQ(static_cast<int>(e["t"].size()), n);
+  EXPECT_EQ(e["violations_so_far"][n - 1].get<int>(), viz::count_violations(rec));
+  for (int k = 0; k < n; ++k) {
+    const RecordedStep& s = rec.steps[k];
+    ASSERT_EQ(e["robot_step"][k].get<int>(), viz::robot_last_step(rec, k));
+    const size_t expected = s.robot_active ? s.robot_violations.size() : 0;
+    ASSERT_EQ(e["sparks"][k].size(), expected) << "step " << k;
+    for (size_t j = 0; j < expected; ++j) {
+      const Vec2 c = viz::contact_point(rec, s.world, s.robot_violations[j]);
+      EXPECT_NEAR(e["sparks"][k][j][0].get<double>(), c.x, 5e-4);
+      EXPECT_NEAR(e["sparks"][k][j][1].get<double>(), c.y, 5e-4);
+    }
+  }
+  EXPECT_EQ(e["discs"].get<std::vector<int>>(), viz::disc_steps(rec, 1.0, n - 1));
+  EXPECT_EQ(data["style"]["scale_bars"].size(), std::size(viz::kScaleBarLengths));
+  // The script is the asset, whole: it reads the data, it does not compute it.
+  EXPECT_NE(page.find("e.sparks[s]"), std::string::npos);
+  EXPECT_EQ(page.find("PALETTE"), std::string::npos);
 }
 
 TEST(ReplayHtml, TitlesCannotBreakThePage) {

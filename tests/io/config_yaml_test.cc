@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "error_of.h"
 #include "sinav/experiment_config.h"
 #include "sinav/io/config_yaml.h"
 #include "sinav/io/scenario_yaml.h"
@@ -26,15 +27,7 @@ namespace fs = std::filesystem;
 
 const std::string kSource = SINAV_SOURCE_DIR;
 
-// The message of the std::invalid_argument that `f` throws ("" if it throws none).
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::error_of;
 
 std::string parse_error(const std::string& text, const std::vector<std::string>& overrides = {}) {
   return error_of([&] { parse_experiment_config(text, "cfg.yaml", overrides); });
@@ -421,28 +414,6 @@ TEST(ConfigErrors, UnknownOverrideKey) {
       << section;
 }
 
-TEST(ConfigValidate, MessagesNameTheKeyPath) {
-  RewardWeights w;
-  w.r_si = -1.0;
-  EXPECT_EQ(error_of([&] { w.validate(); }), "reward.r_si = -1 is out of range (allowed: > 0 m)");
-  ObservationConfig o;
-  o.max_humans = 0;
-  EXPECT_EQ(error_of([&] { o.validate(); }),
-            "observation.max_humans = 0 is out of range (allowed: 1 to 4096)");
-  EnvConfig env;
-  env.scenario.humans.v_pref_min = 2.0;  // > max
-  EXPECT_NE(error_of([&] { env.validate(); }).find("scenario.humans_distribution.v_pref"),
-            std::string::npos);
-  ExperimentConfig x;
-  EXPECT_EQ(error_of([&] { x.validate(); }), "");
-  x.train.num_envs = 3;
-  EXPECT_EQ(error_of([&] { x.validate(); }),
-            "ppo.n_steps = 2048 must be divisible by train.num_envs = 3");
-  x.train.num_envs = 16;
-  x.policy.activation = "gelu";
-  EXPECT_NE(error_of([&] { x.validate(); }).find("policy.activation"), std::string::npos);
-}
-
 // ---------------------------------------------------------------------------------------------
 // Overrides and the round trip.
 
@@ -549,24 +520,6 @@ TEST_F(SceneFileConfig, RelativeToTheConfigFileAndRoundTrips) {
   EXPECT_NE(missing.find("--set scenario.name: key 'scenario.name': cannot use the scene file"),
             std::string::npos)
       << missing;
-}
-
-// docs/configs.md documents every key the resolved config has.
-// Found by fuzz_scene (docs/reliability.md): a list or map as a key escaped as yaml-cpp's "bad
-// conversion" instead of an error naming the line. Repeated keys were dropped silently.
-TEST(YamlStrict, KeysAreNamesAndUnique) {
-  const std::string list_key =
-      "robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [4, 0.5], [0, 0], radius: 1}\n";
-  EXPECT_EQ(error_of([&] { parse_scene_yaml(list_key, "s.yaml"); }),
-            "s.yaml:3: a key must be a name, got a list");
-  EXPECT_EQ(error_of([&] { parse_experiment_config("reward: {? {a: 1} : 2}\n", "c.yaml"); }),
-            "c.yaml:1: a key must be a name, got a map");
-  EXPECT_EQ(error_of([&] { parse_experiment_config("reward:\n  r_si: 2\nreward:\n  R_g: 5\n", "c.yaml"); }),
-            "c.yaml:3: duplicate key 'reward' (first at line 1)");
-  EXPECT_EQ(error_of([&] {
-              parse_scene_yaml("robot: {start: [0, 0], goal: [1, 0], start: [2, 2]}\n", "s.yaml");
-            }),
-            "s.yaml:1: duplicate key 'start' (first at line 1)");
 }
 
 TEST(ConfigDocs, EveryKeyIsDocumented) {

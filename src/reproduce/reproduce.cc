@@ -1,0 +1,271 @@
+// The pipeline of `sinav reproduce`: train every planned run (reusing finished ones, resuming
+// killed ones), evaluate the models and the robots without learning, draw, write the report.
+#include "sinav/reproduce.h"
+
+#include <algorithm>
+#include <atomic>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <thread>
+
+#include "rl/trainer.h"
+#include "sinav/eval_report.h"
+#include "sinav/evaluate.h"
+#include "sinav/io/progress_csv.h"
+#include "sinav/policy_runner.h"
+#include "sinav/report.h"
+#include "sinav/viz/figure.h"
+#include "sinav/viz/plot.h"
+#include "sinav/viz/replay_html.h"
+
+namespace sinav {
+namespace {
+
+namespace fs = std::filesystem;
+
+// The number under `key` of a JSON object, or `fallback` (missing file, not an object, no key).
+double json_number(const nlohmann::json& j, const char* key, double fallback) {
+  if (!j.is_object() || !j.contains(key) || !j[key].is_number()) return fallback;
+  return j[key].get<double>();
+}
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return nlohmann::json();
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception&) {
+    return nlohmann::json();
+  }
+}
+
+// Log lines from parallel trainings, one at a time.
+class Log {
+ public:
+  explicit Log(std::ostream& out) : out_(out) {}
+  void line(const std::string& text) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    out_ << "reproduce: " << text << "\n" << std::flush;
+  }
+
+ private:
+  std::ostream& out_;
+  std::mutex mutex_;
+};
+
+// Trains one run unless a finished run with the same number of steps is there already; returns
+// its training wall time (summed over resumes). Its log goes to dir/train.log.
+double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir, Log& log) {
+  const nlohmann::json summary = read_json(dir + "/summary.json");
+  if (json_number(summary, "steps", 0.0) >= static_cast<double>(cfg.train.total_steps) &&
+      fs::exists(dir + "/model.pt")) {
+    log.line("reusing " + dir);
+    const nlohmann::json timing = read_json(dir + "/reproduce_timing.json");
+    return json_number(timing, "train_seconds",
+                       json_number(summary, "wall_seconds_this_process", 0.0));
+  }
+  rl::TrainOptions opt;
+  opt.out_dir = dir;
+  opt.resume = !rl::latest_checkpoint(dir + "/checkpoints").empty();
+  opt.force = !opt.resume;
+  log.line(std::string(opt.resume ? "resuming " : "training ") + dir + " (" +
+           std::to_string(cfg.train.total_steps) + " steps, log " + dir + "/train.log)");
+  fs::create_directories(dir);
+  std::ofstream train_log(dir + "/train.log", std::ios::app);
+  opt.log = &train_log;
+  const double before =
+      json_number(read_json(dir + "/reproduce_timing.json"), "train_seconds", 0.0);
+  const rl::TrainOutcome outcome = rl::run_training(cfg, opt);
+  const double total = (opt.resume ? before : 0.0) + outcome.wall_seconds;
+  std::ofstream(dir + "/reproduce_timing.json") << nlohmann::json{{"train_seconds", total}}.dump();
+  return total;
+}
+
+// Every run trained `jobs` at a time; returns each run's training seconds. The first failure is
+// rethrown once all workers stopped.
+std::vector<double> train_all(const std::vector<ReproduceRun>& runs, int jobs, Log& log) {
+  std::vector<double> seconds(runs.size(), 0.0);
+  std::atomic<size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  auto worker = [&] {
+    for (size_t i = next++; i < runs.size(); i = next++) {
+      try {
+        seconds[i] = train_or_reuse(runs[i].config, runs[i].dir, log);
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        if (!failure) failure = std::current_exception();
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(runs.size())); ++j) {
+    workers.emplace_back(worker);
+  }
+  worker();
+  for (std::thread& w : workers) w.join();
+  if (failure) std::rethrow_exception(failure);
+  return seconds;
+}
+
+// What the figures show: the first evaluation episode of each seed-0 model.
+struct FigureEpisodes {
+  std::map<std::string, std::vector<EpisodeRecord>> by_scenario;  // one per method
+  std::vector<EpisodeRecord> replay;
+  std::vector<std::string> replay_titles;
+};
+
+// One scenario's evaluation of `policy` in the world of `world`.
+EvalResult evaluate_in_world(const std::string& scenario, const ExperimentConfig& world,
+                             const RobotPolicy& policy, const ReproduceOptions& options,
+                             int record_episodes) {
+  EvalOptions eo;
+  eo.episodes = options.episodes;
+  eo.seed = options.eval_seed;
+  eo.record_episodes = record_episodes;
+  // evaluate() checks that the model fits the config (RobotPolicy::check_fits).
+  EvalResult r = evaluate(eval_env_config(scenario_in_world(scenario, world), policy), policy, eo);
+  r.summary.scenario = scenario;
+  return r;
+}
+
+// Every seed of a learned method: training success, curves, and its model on every scenario.
+MethodResults evaluate_method(size_t m, const std::vector<ReproduceRun>& runs,
+                              const std::vector<double>& train_seconds,
+                              const ReproduceOptions& options, std::vector<Curve>* curves,
+                              FigureEpisodes* figures, Log& log) {
+  const ReproduceMethod& method = reproduce_methods()[m];
+  MethodResults mr;
+  mr.key = method.key;
+  mr.label = method.label;
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const ReproduceRun& run = runs[i];
+    if (run.method != m) continue;
+    const std::string seed = std::to_string(run.seed);
+    mr.train_seconds.push_back(train_seconds[i]);
+    mr.run_dirs.push_back(run.dir);
+    const ProgressColumns c = read_progress_csv(run.dir + "/progress.csv");
+    mr.final_success_rate.push_back(c.success_rate.empty() ? 0.0 : c.success_rate.back());
+    curves->push_back({mr.label + " seed " + seed, c.step, c.success_rate});
+
+    std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(run.dir + "/model.pt");
+    const RobotPolicy policy = model_robot_policy(runner, method.label);
+    const std::string prefix = options.out_dir + "/eval/" + method.key + "_seed" + seed;
+    std::map<std::string, ScenarioMetrics> per_scenario;
+    std::vector<ScenarioMetrics> evaluated;
+    for (const std::string& scenario : reproduce_scenarios()) {
+      const EvalResult r =
+          evaluate_in_world(scenario, run.config, policy, options, run.seed == 0 ? 1 : 0);
+      per_scenario[scenario] = r.summary;
+      evaluated.push_back(r.summary);
+      write_episode_csv(prefix + "_" + scenario + ".csv", r.episodes);
+      if (!r.records.empty()) {
+        figures->by_scenario[scenario].push_back(r.records[0]);
+        figures->replay.push_back(r.records[0]);
+        figures->replay_titles.push_back(scenario + " — " + method.label);
+      }
+    }
+    std::ofstream(prefix + ".json") << scenario_metrics_json_array(evaluated) << "\n";
+    mr.seeds.push_back(per_scenario);
+    log.line("evaluated " + run.dir);
+  }
+  return mr;
+}
+
+// A robot without learning in the same world: the floor a learned policy must beat.
+MethodResults evaluate_baseline(BaselinePolicy baseline, const ExperimentConfig& world,
+                                const ReproduceOptions& options) {
+  MethodResults mr;
+  mr.learned = false;
+  mr.key = baseline == BaselinePolicy::kStraight ? "straight" : "orca";
+  mr.label = mr.key + " (no learning)";
+  const RobotPolicy policy = baseline_robot_policy(baseline);
+  std::map<std::string, ScenarioMetrics> per_scenario;
+  for (const std::string& scenario : reproduce_scenarios()) {
+    per_scenario[scenario] = evaluate_in_world(scenario, world, policy, options, 0).summary;
+  }
+  mr.seeds.push_back(per_scenario);
+  return mr;
+}
+
+void write_figures(const std::vector<Curve>& curves, const FigureEpisodes& episodes,
+                   const std::string& out, ReproduceReport* report) {
+  plot_curves(curves, "Training success rate", "environment steps",
+              "success rate (last 100 episodes)", out + "/figures/training_success.png");
+  report->figures.push_back({"figures/training_success.png",
+                             "Success rate during training (window of the last 100 episodes)."});
+  std::vector<std::string> titles;
+  for (const ReproduceMethod& m : reproduce_methods()) titles.push_back(m.label);
+  for (const std::string& scenario : reproduce_scenarios()) {
+    const std::string path = "figures/" + scenario + ".png";
+    const auto it = episodes.by_scenario.find(scenario);
+    render_side_by_side(
+        it == episodes.by_scenario.end() ? std::vector<EpisodeRecord>{} : it->second, titles,
+        out + "/" + path);
+    report->figures.push_back(
+        {path, scenario +
+                   ", first evaluation episode, seed-0 models: personal spaces as faded discs, "
+                   "red marks at violations (Fig. 6 style)."});
+  }
+  write_replay_html(episodes.replay, episodes.replay_titles, out + "/replay.html");
+}
+
+}  // namespace
+
+ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream& out) {
+  Log log(out);
+  const std::vector<ReproduceRun> runs = plan_reproduction(options);
+  if (runs.empty()) throw std::invalid_argument("reproduce: no runs (seeds must be >= 1)");
+  fs::create_directories(options.out_dir + "/figures");
+  fs::create_directories(options.out_dir + "/eval");
+
+  ReproduceReport report;
+  report.budget = options.budget;
+  report.steps_per_run = options.steps_per_run;
+  report.episodes = options.episodes;
+  report.command = options.command;
+  report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+
+  const std::vector<double> train_seconds = train_all(runs, options.jobs, log);
+
+  const ExperimentConfig& world = runs.front().config;
+  report.world = describe_world(world);
+  if (world.policy.log_std_init != 0.0) {
+    report.deviations.push_back(
+        "Every policy starts with log-std " +
+        std::to_string(world.policy.log_std_init).substr(0, 4) +
+        " (SB3's default 0: with it no policy learned here, docs/results.md).");
+  }
+  for (const ReproduceRun& run : runs) {
+    if (run.seed != 0) continue;
+    for (const std::string& d :
+         describe_deviations(reproduce_methods()[run.method].label, run.config)) {
+      report.deviations.push_back(d);
+    }
+  }
+
+  std::vector<Curve> curves;
+  FigureEpisodes episodes;
+  for (size_t m = 0; m < reproduce_methods().size(); ++m) {
+    report.methods.push_back(
+        evaluate_method(m, runs, train_seconds, options, &curves, &episodes, log));
+  }
+  for (BaselinePolicy baseline : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
+    report.methods.push_back(evaluate_baseline(baseline, world, options));
+  }
+  write_figures(curves, episodes, options.out_dir, &report);
+
+  ReproduceOutputs paths{options.out_dir + "/report.md", options.out_dir + "/report.html",
+                         options.out_dir + "/replay.html"};
+  std::ofstream(paths.report_md) << report_markdown(report);
+  std::ofstream(paths.report_html) << report_html(report, options.out_dir);
+  return paths;
+}
+
+}  // namespace sinav

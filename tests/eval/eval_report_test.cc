@@ -1,0 +1,82 @@
+// The evaluation's outputs (src/eval/eval_report.cc): the JSON carries every Table II number of
+// the evaluation it came from, the per-episode CSV one row per episode with its own counts.
+#include "sinav/eval_report.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "sinav/evaluate.h"
+
+namespace sinav {
+namespace {
+
+EvalResult orca_on_circle(int episodes) {
+  const RobotPolicy orca = baseline_robot_policy(BaselinePolicy::kOrca);
+  EvalOptions opt;
+  opt.episodes = episodes;
+  opt.seed = 4;
+  EvalResult r = evaluate(eval_env_config(scenario_by_name("circle_crossing_he"), orca), orca, opt);
+  r.summary.scenario = "circle_crossing_he";
+  return r;
+}
+
+TEST(EvalReport, JsonCarriesTheSummary) {
+  const EvalResult r = orca_on_circle(6);
+  const nlohmann::json j = nlohmann::json::parse(scenario_metrics_json(r.summary));
+  EXPECT_EQ(j["scenario"], "circle_crossing_he");
+  EXPECT_EQ(j["episodes"].get<int>(), 6);
+  EXPECT_EQ(j["success"].get<int>() + j["collisions"].get<int>() + j["timeouts"].get<int>(), 6);
+  EXPECT_EQ(j["proxemic_violations"].get<long long>(), r.summary.proxemic_violations);
+  EXPECT_DOUBLE_EQ(j["human_return"]["mean"].get<double>(), r.summary.human_return.mean);
+  EXPECT_EQ(j["distance_ratio_human"]["count"].get<int>(), r.summary.distance_ratio_human.count);
+  const nlohmann::json a =
+      nlohmann::json::parse(scenario_metrics_json_array({r.summary, r.summary}));
+  ASSERT_EQ(a.size(), 2u);
+  EXPECT_EQ(a[1], j);
+}
+
+TEST(EvalReport, EpisodeCsvHasARowPerEpisodeWithItsCounts) {
+  const EvalResult r = orca_on_circle(4);
+  const std::string path = ::testing::TempDir() + "/sinav_episodes.csv";
+  write_episode_csv(path, r.episodes);
+  std::ifstream in(path);
+  std::string header, line;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("episode,seed,end,steps,", 0), 0u);
+  long long violations = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::vector<std::string> cells;
+    std::stringstream s(line);
+    for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
+    ASSERT_EQ(cells.size(), 15u) << line;
+    EXPECT_EQ(cells[0], std::to_string(rows));
+    EXPECT_EQ(cells[3], std::to_string(r.episodes[rows].steps));
+    violations += std::stoll(cells[11]);
+    ++rows;
+  }
+  EXPECT_EQ(rows, 4);
+  EXPECT_EQ(violations, r.summary.proxemic_violations);
+  EXPECT_THROW(write_episode_csv("/nonexistent_sinav_dir/e.csv", r.episodes), std::runtime_error);
+}
+
+TEST(EvalReport, TableHasAHeaderAndARowPerScenario) {
+  const EvalResult r = orca_on_circle(2);
+  std::ostringstream out;
+  print_metrics_table(out, {r.summary, r.summary});
+  const std::string text = out.str();
+  EXPECT_EQ(text.rfind("scenario", 0), 0u);
+  size_t lines = 0;
+  for (char c : text) lines += c == '\n';
+  EXPECT_EQ(lines, 3u);
+  EXPECT_NE(text.find("circle_crossing_he"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace sinav
