@@ -155,7 +155,11 @@ bool StrictMap::has(const std::string& key) const {
 YAML::Node StrictMap::node(const std::string& key) const {
   known_.insert(key);
   if (!node_.IsMap()) return YAML::Node();
-  return node_[key];
+  const YAML::Node n = node_[key];
+  // A missing key: yaml-cpp returns an invalid node whose Type() throws its own InvalidNode;
+  // callers get an undefined one, so that "is it a list?" is false and their error names the key.
+  if (!n.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+  return n;
 }
 
 void StrictMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {

@@ -72,6 +72,10 @@ TEST_F(SweepPlanFile, MistakesNameTheLineOrTheCell) {
               load_sweep_plan(plan("configs: [configs/a.yaml]\nseeds: 2\nsett: []\n"));
             }).find(":3: unknown key 'sett'"),
             dir_.string().size() + std::string("/plan.yaml").size());
+  // A plan without configs escaped as yaml-cpp's "invalid node" before the reader's fix.
+  EXPECT_NE(error_of([&] { load_sweep_plan(plan("seeds: 2\n")); })
+                .find(":1: key 'configs': must be a non-empty list of experiment config files"),
+            std::string::npos);
   EXPECT_NE(error_of([&] {
               load_sweep_plan(plan("configs: [configs/a.yaml]\nseeds: [1, 1]\n"));
             }).find("seed 1 appears twice"),

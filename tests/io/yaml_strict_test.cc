@@ -36,6 +36,19 @@ TEST(StrictMap, ReadsValuesAndNamesTheKeyPathInErrors) {
             "f.yaml:3: key 'flag': expected a number, got 'true'");
 }
 
+// yaml-cpp's node for a missing key throws its own "invalid node" from IsSequence() and the
+// like; the reader hands out an undefined node instead, so a plan without its list gets the
+// reader's message (CalibrationPlan.MistakesNameTheLine, SweepPlanFile.MistakesNameTheLineOrTheCell).
+TEST(StrictMap, AMissingKeyIsAnUndefinedNode) {
+  const YAML::Node doc = io::parse_yaml("a: 1\n", "f.yaml");
+  io::StrictMap m(doc, "f.yaml", "");
+  const YAML::Node missing = m.node("list");
+  EXPECT_FALSE(missing.IsDefined());
+  EXPECT_NO_THROW((void)missing.IsSequence());
+  EXPECT_EQ(error_of([&] { m.fail(missing, "list", "is required"); }),
+            "f.yaml:1: key 'list': is required");
+}
+
 TEST(StrictMap, FinishListsTheKeysThatWereAskedFor) {
   const YAML::Node doc = io::parse_yaml("dt: 0.1\ndtt: 3\n", "f.yaml");
   io::StrictMap m(doc, "f.yaml", "sim");

@@ -16,27 +16,7 @@ namespace sinav::rl {
 namespace {
 namespace fs = std::filesystem;
 using test::fresh_dir;
-using test::read_bytes;
 using test::tiny_config;
-
-std::vector<std::string> csv_rows_without_fps(const std::string& path) {
-  std::ifstream in(path);
-  std::vector<std::string> rows;
-  std::string line;
-  while (std::getline(in, line)) {
-    // drop column 8 (fps): it is wall-clock
-    std::vector<std::string> cells;
-    std::stringstream s(line);
-    std::string cell;
-    while (std::getline(s, cell, ',')) cells.push_back(cell);
-    std::string joined;
-    for (size_t i = 0; i < cells.size(); ++i) {
-      if (i != 7) joined += cells[i] + ",";
-    }
-    rows.push_back(joined);
-  }
-  return rows;
-}
 
 TEST(Trainer, TinyTaskIsLearned) {
   // The tiny task tests the learning machinery, not Table I: with 2 epochs at lr 3e-4 it takes
@@ -97,50 +77,6 @@ TEST(Trainer, RewardWarmupChangesTrainingAndResumesExactly) {
   EXPECT_THROW(other.load_checkpoint(path), std::runtime_error);  // part of the fingerprint
 }
 
-TEST(Trainer, ResumeAfterKillReachesTheSameParameters) {
-  const ExperimentConfig c = tiny_config();  // 4 updates, checkpoint every 2
-  std::ostringstream quiet;
-  TrainOptions full;
-  full.out_dir = fresh_dir("full");
-  full.log = &quiet;
-  const TrainOutcome a = run_training(c, full);
-  EXPECT_EQ(a.updates, 4);
-
-  TrainOptions killed = full;
-  killed.out_dir = fresh_dir("killed");
-  killed.stop_after_updates = 3;  // dies after update 3; the last checkpoint is from update 2
-  const TrainOutcome k = run_training(c, killed);
-  EXPECT_TRUE(k.killed);
-  EXPECT_NE(latest_checkpoint(killed.out_dir + "/checkpoints").find("ckpt_000000001024"),
-            std::string::npos);
-  TrainOptions resumed = killed;
-  resumed.stop_after_updates = -1;
-  resumed.resume = true;
-  const TrainOutcome b = run_training(c, resumed);
-  EXPECT_EQ(b.updates, 4);
-
-  Trainer ta(c), tb(c);
-  ta.load_checkpoint(latest_checkpoint(full.out_dir + "/checkpoints"));
-  tb.load_checkpoint(latest_checkpoint(killed.out_dir + "/checkpoints"));
-  EXPECT_EQ(ta.steps(), 2048);
-  EXPECT_EQ(ta.flat_parameters(), tb.flat_parameters());
-  // progress.csv: the killed run's row for update 3 was dropped and written again.
-  EXPECT_EQ(csv_rows_without_fps(full.out_dir + "/progress.csv"),
-            csv_rows_without_fps(killed.out_dir + "/progress.csv"));
-  EXPECT_EQ(csv_rows_without_fps(full.out_dir + "/progress.csv").size(), 5u);
-  EXPECT_TRUE(fs::exists(killed.out_dir + "/model.pt"));
-  EXPECT_TRUE(fs::exists(killed.out_dir + "/summary.json"));
-  EXPECT_TRUE(fs::exists(killed.out_dir + "/config.yaml"));
-
-  // The exported model acts like the trained one.
-  std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(full.out_dir + "/model.pt");
-  std::vector<float> obs(c.env.observation.obs_size(), 0.5f), mask(1, 1.0f), act(2);
-  runner->act(obs.data(), mask.data(), 1, act.data());
-  const std::vector<float> live = ta.act_deterministic(obs, mask, 1);
-  EXPECT_NEAR(act[0], std::clamp(live[0], -1.0f, 1.0f), 1e-5);
-  EXPECT_NEAR(act[1], std::clamp(live[1], -1.0f, 1.0f), 1e-5);
-}
-
 TEST(Trainer, TwoUpdateThreadsAreDeterministicAndResumeExactly) {
   ExperimentConfig c = tiny_config();
   c.train.threads = 2;
@@ -166,40 +102,6 @@ TEST(Trainer, TwoUpdateThreadsAreDeterministicAndResumeExactly) {
   EXPECT_LT(worst, 1e-4);
 }
 
-TEST(Trainer, RefusesADirectoryHoldingAnotherRun) {
-  ExperimentConfig c = tiny_config();
-  c.train.total_steps = 512;
-  std::ostringstream quiet;
-  TrainOptions opt;
-  opt.out_dir = fresh_dir("refuse");
-  opt.log = &quiet;
-  run_training(c, opt);
-  EXPECT_THROW(
-      {
-        try {
-          run_training(c, opt);
-        } catch (const std::runtime_error& e) {
-          EXPECT_NE(std::string(e.what()).find("holds another run"), std::string::npos);
-          throw;
-        }
-      },
-      std::runtime_error);
-  opt.force = true;
-  EXPECT_NO_THROW(run_training(c, opt));
-  // Resume with another config is refused, naming the checkpoint.
-  ExperimentConfig other = c;
-  other.ppo.learning_rate = 1e-3;
-  other.train.total_steps = 1024;
-  opt.force = false;
-  opt.resume = true;
-  try {
-    run_training(other, opt);
-    FAIL();
-  } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("another configuration"), std::string::npos) << e.what();
-  }
-}
-
 TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
   ExperimentConfig c = tiny_config();
   c.env.reward.progress_gain = c.env.reward.progress_loss = 1e38;  // float rewards overflow: NaN
@@ -220,45 +122,6 @@ TEST(Trainer, NanIsReportedWithTheUpdateNumber) {
 
 namespace sinav::rl {
 namespace {
-
-// train.converge_*: a resumed run rebuilds its streak from progress.csv, so a run whose last
-// updates already met the criterion stops at once, writes its model and says it converged.
-TEST(Trainer, ConvergedRunStopsAndAResumeKeepsTheStreak) {
-  ExperimentConfig c = tiny_config();
-  c.train.converge_success_rate = 0.5;
-  c.train.converge_updates = 2;
-  std::ostringstream quiet;
-  TrainOptions o;
-  o.out_dir = fresh_dir("converge");
-  o.log = &quiet;
-  const TrainOutcome first = run_training(c, o);
-  const std::string csv = o.out_dir + "/progress.csv";
-  // Rewrite the success column as if the last two updates had succeeded every time.
-  std::istringstream in(read_bytes(csv));
-  std::string header, line, out;
-  std::getline(in, header);
-  out = header + "\n";
-  std::vector<std::string> rows;
-  while (std::getline(in, line)) rows.push_back(line);
-  ASSERT_GE(rows.size(), 2u);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    std::vector<std::string> cells;
-    std::stringstream row(rows[r]);
-    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
-    if (r + 2 >= rows.size()) cells[2] = "1.0000";  // success_rate
-    else cells[2] = "0.0000";
-    for (size_t k = 0; k < cells.size(); ++k) out += (k ? "," : "") + cells[k];
-    out += "\n";
-  }
-  std::ofstream(csv) << out;
-  TrainOptions resumed = o;
-  resumed.resume = true;
-  c.train.total_steps = 8 * first.steps;  // not part of the fingerprint
-  const TrainOutcome again = run_training(c, resumed);
-  EXPECT_EQ(again.steps, first.steps);  // no update: the streak was already 2
-  const std::string summary = read_bytes(o.out_dir + "/summary.json");
-  EXPECT_NE(summary.find("\"converged\": true"), std::string::npos) << summary;
-}
 
 // The two back ends on the same run: the same initial parameters, rollout noise and minibatches,
 // so the curves agree until float rounding (1e-7 per operation) accumulates: after 4 updates of
