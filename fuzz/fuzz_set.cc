@@ -1,5 +1,7 @@
 // libFuzzer target: `--set key.path=value` overrides. The input is split at newlines into
 // overrides applied to the default config (the train flags take the same path).
+#include <yaml-cpp/exceptions.h>
+
 #include <cstdint>
 #include <sstream>
 #include <stdexcept>
@@ -17,6 +19,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     (void)sinav::parse_experiment_config("", "defaults", overrides);
   } catch (const std::invalid_argument&) {
+  } catch (const YAML::Exception&) {
+    __builtin_trap();  // yaml-cpp's own error escaped the strict reader (no file:line:key)
   } catch (const std::runtime_error&) {  // a scene file that does not exist
   }
   return 0;
