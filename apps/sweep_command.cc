@@ -65,13 +65,9 @@ int run_task(const SweepPlan& plan, int task) {
   std::cerr << "sinav sweep: this sinav was built without libtorch (SINAV_WITH_TORCH=OFF)\n";
   return 1;
 #else
-  rl::TrainOptions opt;
-  opt.out_dir = cell.run_dir;
   // An interrupted cell continues from its newest checkpoint; one killed before its first
   // checkpoint starts again.
-  const fs::path ckdir = fs::path(cell.run_dir) / "checkpoints";
-  opt.resume = !rl::latest_checkpoint(ckdir.string()).empty();
-  opt.force = !opt.resume;
+  rl::TrainOptions opt = rl::continue_or_start(cell.run_dir);
   opt.progress_bar = false;
   opt.stop = install_stop_signals();
   std::cerr << "sinav sweep: cell " << task << " (" << cell.config_name << ", " << cell.variant

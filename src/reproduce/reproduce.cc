@@ -70,10 +70,7 @@ double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir, Log& 
     return json_number(timing, "train_seconds",
                        json_number(summary, "wall_seconds_this_process", 0.0));
   }
-  rl::TrainOptions opt;
-  opt.out_dir = dir;
-  opt.resume = !rl::latest_checkpoint(dir + "/checkpoints").empty();
-  opt.force = !opt.resume;
+  rl::TrainOptions opt = rl::continue_or_start(dir);
   log.line(std::string(opt.resume ? "resuming " : "training ") + dir + " (" +
            std::to_string(cfg.train.total_steps) + " steps, log " + dir + "/train.log)");
   fs::create_directories(dir);

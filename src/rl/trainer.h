@@ -89,6 +89,11 @@ struct TrainOutcome {
   std::string model_path;
 };
 
+// Options for a run directory that a job may find in any state (a sweep cell, a reproduce run):
+// continue from its newest checkpoint, or start afresh (replacing a run killed before its first
+// checkpoint).
+TrainOptions continue_or_start(const std::string& out_dir);
+
 // `sinav train`: out_dir/{config.yaml, progress.csv, checkpoints/, model.pt, summary.json}.
 // Throws std::runtime_error for an out_dir holding another run (without resume/force), a missing
 // checkpoint on resume, or a config that differs from the checkpoint's.

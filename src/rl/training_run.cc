@@ -45,6 +45,14 @@ std::string latest_checkpoint(const std::string& dir) {
   return all.empty() ? std::string() : all.front();
 }
 
+TrainOptions continue_or_start(const std::string& out_dir) {
+  TrainOptions opt;
+  opt.out_dir = out_dir;
+  opt.resume = !latest_checkpoint(out_dir + "/checkpoints").empty();
+  opt.force = !opt.resume;
+  return opt;
+}
+
 namespace {
 
 std::string checkpoint_name(const std::string& dir, int64_t step) {

@@ -10,20 +10,13 @@
 #include <memory>
 #include <string>
 
-#include "rl/policy.h"
+#include "rl/policy_fixtures.h"
 
 namespace sinav::rl {
 namespace {
 
-// The paper's network (k = 15: rows of 88 values), seeded.
-ActorCritic make_model() {
-  torch::manual_seed(7);
-  return ActorCritic(PolicyConfig{}, 88);
-}
-
-std::string temp_path(const std::string& name) {
-  return std::string(::testing::TempDir()) + "/sinav_runner_" + name;
-}
+using test::make_model;
+using test::temp_path;
 
 TEST(TorchScript, RunnerRejectsOtherLayouts) {
   ActorCritic model = make_model();

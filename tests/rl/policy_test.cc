@@ -7,18 +7,15 @@
 #include <fstream>
 #include <memory>
 
+#include "rl/policy_fixtures.h"
 #include "sinav/policy_runner.h"
 
 namespace sinav::rl {
 namespace {
 
-constexpr int kRow = 88;  // k = 15
-
-ActorCritic make_model() {
-  torch::manual_seed(7);
-  PolicyConfig pc;
-  return ActorCritic(pc, kRow);
-}
+using test::kRow;
+using test::make_model;
+using test::temp_path;
 
 // n real rows (random), padded in front to `rows` with garbage that the mask must hide.
 void make_obs(int n, int rows, torch::Tensor* obs, torch::Tensor* mask, uint64_t seed = 1) {
@@ -71,10 +68,6 @@ TEST(Policy, RobotPartIsConcatenated) {
   const torch::Tensor f = model->features(obs, mask, false);
   ASSERT_EQ(f.size(1), 64 + 6);
   EXPECT_TRUE(torch::equal(f.narrow(1, 64, 6), obs.select(1, 3).narrow(1, 0, 6)));
-}
-
-std::string temp_path(const std::string& name) {
-  return (std::string(::testing::TempDir()) + "/sinav_rl_" + name);
 }
 
 TEST(TorchScript, ExportedModuleGivesTheLiveActions) {
