@@ -115,7 +115,7 @@ endif()
 file(GLOB SINAV_REPORT_SOURCES CONFIGURE_DEPENDS src/report/*.cc)
 add_library(sinav_report ${SINAV_REPORT_SOURCES})
 target_include_directories(sinav_report PUBLIC include)
-target_link_libraries(sinav_report PUBLIC sinav_core PRIVATE sinav_viz nlohmann_json::nlohmann_json)
+target_link_libraries(sinav_report PUBLIC sinav_core PRIVATE sinav_eval sinav_viz nlohmann_json::nlohmann_json)
 target_link_libraries(sinav PRIVATE sinav_report)
 
 # The main job, `sinav reproduce` (training, evaluation, figures and the report): src/reproduce/.

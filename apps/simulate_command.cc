@@ -40,7 +40,7 @@ int run_simulate(const SimulateArgs& args) {
 
   SimWorkspace ws;
   int success = 0, collisions = 0, timeouts = 0;
-  long long violations = 0, hh_collisions = 0, hh_violations = 0;
+  long long violations = 0, entries = 0, hh_collisions = 0, hh_violations = 0;
   double success_time_sum = 0.0;
   for (int e = 0; e < args.episodes; ++e) {
     const Scene scene = make_scene(spec, mix_seed(args.seed, static_cast<uint64_t>(e)));
@@ -52,6 +52,7 @@ int run_simulate(const SimulateArgs& args) {
     timeouts += s.end == EpisodeEnd::kTimeout;
     if (s.end == EpisodeEnd::kSuccess) success_time_sum += s.robot_time;
     violations += s.proxemic_violations;
+    entries += s.proxemic_entries;
     hh_collisions += s.human_human_collisions;
     hh_violations += s.human_human_violations;
   }
@@ -68,6 +69,7 @@ int run_simulate(const SimulateArgs& args) {
                         {"collisions", collisions},
                         {"timeouts", timeouts},
                         {"proxemic_violations", violations},
+                        {"proxemic_entries", entries},
                         {"human_human_collisions", hh_collisions},
                         {"human_human_violations", hh_violations},
                         {"robot_time_mean", time_mean}};
@@ -81,6 +83,7 @@ int run_simulate(const SimulateArgs& args) {
     std::printf("  timeouts             %d\n", timeouts);
     std::printf("  proxemic violations  %lld  (robot into a human's personal space, step x human)\n",
                 violations);
+    std::printf("  proxemic entries     %lld  (the same, each intrusion counted once)\n", entries);
     std::printf("  human-human          %lld collisions, %lld violations (step x pair)\n",
                 hh_collisions, hh_violations);
     std::printf("  robot time (success) %.2f s mean\n", time_mean);

@@ -23,6 +23,7 @@
 
 #ifdef SINAV_WITH_TORCH
 #include "rl/trainer.h"
+#include "sinav/sweep_eval.h"
 #endif
 
 namespace sinav::cli {
@@ -44,7 +45,7 @@ int list_cells(const SweepPlan& plan) {
   for (const SweepCell& c : plan.cells) {
     std::printf("%-5d %-28s %-14s %-8llu %-8s %s\n", c.index, c.config_name.c_str(),
                 c.variant.c_str(), static_cast<unsigned long long>(c.seed),
-                sweep_cell_state_name(sweep_cell_state(c)), c.run_dir.c_str());
+                sweep_cell_state_name(sweep_cell_state(plan, c)), c.run_dir.c_str());
   }
   return 0;
 }
@@ -56,7 +57,8 @@ int run_task(const SweepPlan& plan, int task) {
   }
   const SweepCell& cell = plan.cells[task];
   const ExperimentConfig config = sweep_cell_config(cell);
-  if (sweep_cell_state(cell) == SweepCellState::kDone) {
+  const SweepCellState state = sweep_cell_state(plan, cell);
+  if (state == SweepCellState::kDone) {
     std::cerr << "sinav sweep: cell " << task << " is done (" << cell.run_dir << "), skipped\n";
     return 0;
   }
@@ -65,6 +67,12 @@ int run_task(const SweepPlan& plan, int task) {
   std::cerr << "sinav sweep: this sinav was built without libtorch (SINAV_WITH_TORCH=OFF)\n";
   return 1;
 #else
+  if (state == SweepCellState::kTrained) {
+    std::cerr << "sinav sweep: cell " << task << " is trained; evaluating " << cell.run_dir
+              << "/model.pt\n";
+    evaluate_sweep_cell(plan, cell);
+    return 0;
+  }
   // An interrupted cell continues from its newest checkpoint; one killed before its first
   // checkpoint starts again.
   rl::TrainOptions opt = rl::continue_or_start(cell.run_dir);
@@ -80,6 +88,10 @@ int run_task(const SweepPlan& plan, int task) {
               << "; checkpoint written, the next run of this cell resumes it\n";
     return stop_exit_code();
   }
+  if (plan.eval.enabled()) {
+    std::cerr << "sinav sweep: cell " << task << " trained; evaluating\n";
+    evaluate_sweep_cell(plan, cell);
+  }
   return 0;
 #endif
 }
@@ -91,7 +103,7 @@ int run_all(const SweepArgs& args, const SweepPlan& plan) {
                                  : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<int> todo;
   for (const SweepCell& c : plan.cells) {
-    if (sweep_cell_state(c) != SweepCellState::kDone) todo.push_back(c.index);
+    if (sweep_cell_state(plan, c) != SweepCellState::kDone) todo.push_back(c.index);
   }
   std::cerr << "sinav sweep: " << plan.cells.size() << " cells, " << todo.size() << " to run, "
             << jobs << " at a time\n";
@@ -148,7 +160,11 @@ int run_all(const SweepArgs& args, const SweepPlan& plan) {
 
 // The report of the finished cells (src/report/sweep_report.cc), also printed.
 int write_report(const SweepPlan& plan) {
-  const ReportPage page = write_sweep_report(plan);
+  std::vector<SweepBaseline> baselines;
+#ifdef SINAV_WITH_TORCH
+  baselines = evaluate_sweep_baselines(plan);
+#endif
+  const ReportPage page = write_sweep_report(plan, baselines);
   std::cout << page_markdown(page);
   std::cerr << "sinav sweep: wrote " << plan.out << "/report.md, report.html\n";
   return 0;

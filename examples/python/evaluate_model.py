@@ -30,7 +30,7 @@ def main():
     torch.set_num_threads(1)
     model = torch.jit.load(args.model)
     model.eval()
-    overrides = {"history": int(model.history), "ego_frame": bool(model.ego_frame)}
+    overrides = {"history": int(model.history), "frame": sinav.model_frame(model)}
     if args.humans is not None:
         overrides["humans"] = args.humans
     env = sinav.make(args.scenario, **overrides)

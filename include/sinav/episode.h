@@ -24,6 +24,7 @@ struct EpisodeLedger {
   double robot_path_length = 0.0;  // m
   double straight_distance = 0.0;  // m, |goal - start| of the robot
   int proxemic_violations = 0;     // (step, human) pairs with surface(0, i) < r_prox_i
+  int proxemic_entries = 0;        // the same counted once per intrusion (events.robot_entries)
   int human_human_collisions = 0;  // (step, pair) counts
   int human_human_violations = 0;  // (step, ordered pair) counts
 

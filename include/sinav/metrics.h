@@ -44,7 +44,8 @@ struct ScenarioMetrics {
   std::string policy;
   int episodes = 0;
   int success = 0, collisions = 0, timeouts = 0;
-  long long proxemic_violations = 0;
+  long long proxemic_violations = 0;  // human-steps inside a personal space
+  long long proxemic_entries = 0;     // intrusions: each counted once (compares with the paper)
   MeanStd distance_ratio_robot, distance_ratio_human;
   MeanStd time_ratio_robot, time_ratio_human;
   MeanStd human_return;

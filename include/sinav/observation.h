@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sinav/binary.h"
@@ -23,10 +24,24 @@ constexpr int kRobotFeatures = 6;
 constexpr int kHumanConstantFeatures = 2;
 constexpr int kTemporalFeatures = 5;
 
+// The frame the observation's vectors (dp_g, dp, dv) are written in (SPEC §5; the paper lists
+// the quantities, not their frame; docs/observation.md). The history is kept in the world frame
+// and rotated with the current frame when written, so every row of one observation shares it.
+enum class ObservationFrame {
+  kWorld,    // as the world has them; theta the world heading
+  kHeading,  // rotated by -theta into the robot's heading frame; theta the world heading
+  kGoal,     // gym-collision-avoidance's: x axis toward the goal (dp_g = (d_g, 0)), theta the
+             // heading relative to the goal direction, in (-pi, pi]
+};
+const std::vector<std::string>& observation_frame_names();  // world, heading, goal (by value)
+inline const char* observation_frame_name(ObservationFrame f) {
+  return observation_frame_names()[static_cast<int>(f)].c_str();
+}
+
 struct ObservationConfig {
   int history = 15;     // k >= 0: past temporal parts kept per human (paper: 0 or 15)
   int max_humans = 7;   // rows per observation, >= 1; scenes with more humans keep the closest
-  bool ego_frame = false;  // rotate vectors into the robot's heading frame (default: world frame)
+  ObservationFrame frame = ObservationFrame::kWorld;
   // Scale distances and relative positions by 1 / kPositionScale and the heading by 1 / pi, as
   // gym-collision-avoidance (the paper's env's model) normalises its observations; velocities and
   // radii stay in m/s and m.

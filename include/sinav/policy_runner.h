@@ -19,7 +19,7 @@ struct PolicyModelInfo {
   int max_humans = 7;   // rows per observation in training (the LSTM accepts any number)
   int row_size = 88;    // values per row (ObservationConfig::row_size of `history`)
   int lstm_hidden = 64;
-  bool ego_frame = false;  // observation vectors in the robot's heading frame
+  ObservationFrame frame = ObservationFrame::kWorld;  // observation.frame
   bool normalize = false;  // observation.normalize
   std::string kinematics = "unicycle";              // unicycle | holonomic
   std::string reward_model = "socially_integrated";  // what it was trained with (informational)
@@ -30,7 +30,7 @@ struct PolicyModelInfo {
     ObservationConfig o;
     o.history = history;
     o.max_humans = max_humans;
-    o.ego_frame = ego_frame;
+    o.frame = frame;
     o.normalize = normalize;
     return o;
   }

@@ -23,6 +23,15 @@ enum class SocialWeighting {
   kInverseDistance,  // lambda_i = M (1/d_i) / sum_j (1/d_j): closer humans count more, mean 1
 };
 
+// How the personal-space penalty R_prox is paid (SPEC §6; the paper: "using sparse reward for
+// proxemic violations leads to better results and generalization than dense reward"). The same
+// rule for the socially integrated R_i and the socially aware robot's own r_0prox term.
+enum class ProxemicPayment {
+  kEveryStep,  // on every step the robot is inside the space
+  kPerEntry,   // once, on the step the robot enters a space it was not inside at the step before
+};
+const std::vector<std::string>& proxemic_payment_names();  // every_step, per_entry (by value)
+
 struct RewardWeights {
   double goal = 4.0;            // R_g
   double collision = 4.0;       // R_c
@@ -37,6 +46,7 @@ struct RewardWeights {
   // added to R_nav (the paper's other placement of the velocity reward). 0 = the paper's method.
   double nav_velocity = 0.0;
   SocialWeighting weighting = SocialWeighting::kUniform;
+  ProxemicPayment proxemic_payment = ProxemicPayment::kEveryStep;
 
   void validate() const;
 };
@@ -62,8 +72,8 @@ const char* reward_model_name(RewardModel model);
 RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress);
 
 // The socially integrated R_SA (also the human_return metric): the humans within r_SI of the
-// robot, their speeds from `world`, their personal-space violations from `events` (the same
-// events termination and the metrics read).
+// robot, their speeds from `world`, their personal-space violations (or, paid per entry, the
+// entries) from `events` (the same events termination and the metrics read).
 double socially_adaptive_reward(const RewardWeights& w, const World& world,
                                 const StepEvents& events, int* humans_in_range = nullptr);
 

@@ -2,20 +2,27 @@
 // config and variant, with 95% confidence intervals across seeds and every seed's success curve.
 #pragma once
 
+#include <vector>
+
 #include "sinav/io/sweep_plan.h"
 #include "sinav/report.h"
+#include "sinav/sweep_eval.h"
 
 namespace sinav {
 
-// A cell's run directory: done (summary.json written), partial (progress.csv only), pending.
-enum class SweepCellState { kPending, kPartial, kDone };
-SweepCellState sweep_cell_state(const SweepCell& cell);
+// A cell's run directory: done (summary.json written and, when the plan evaluates, eval.json),
+// trained (summary.json but no eval.json yet), partial (progress.csv only), pending.
+enum class SweepCellState { kPending, kPartial, kTrained, kDone };
+SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& cell);
 const char* sweep_cell_state_name(SweepCellState state);
 
-// One row per (config, variant) over its finished cells: final training success, how many
+// One row per (config, variant) over its trained cells: final training success, how many
 // converged (the run's train.converge_* keys; 0.95 for 20 updates when it sets none) and when,
-// env steps and training minutes; unfinished cells are named in the table's note. Draws the
-// curves into plan.out/success_curves.png and writes plan.out/report.md and report.html.
-ReportPage write_sweep_report(const SweepPlan& plan);
+// env steps and training minutes; unfinished cells are named in the table's note. When the plan
+// evaluates, a second table per (config, variant, scenario) over the evaluated cells, with
+// `baselines` (evaluate_sweep_baselines) beside them. Draws the curves into
+// plan.out/success_curves.png and writes plan.out/report.md and report.html.
+ReportPage write_sweep_report(const SweepPlan& plan,
+                              const std::vector<SweepBaseline>& baselines = {});
 
 }  // namespace sinav

@@ -1,5 +1,6 @@
 // N environments stepped together into contiguous buffers (EnvPool / PufferLib style). Env i uses
-// seed stream `seed + i`: its e-th episode is drawn from mix_seed(seed + i, e). Envs that end an
+// seed stream vec_env_seed(seed, i): its e-th episode is drawn from mix_seed(vec_env_seed(seed, i),
+// e). Envs that end an
 // episode reset in the same step; their final observation and info are kept. Results are
 // identical for any thread count (each env writes only its own rows).
 #pragma once
@@ -12,6 +13,12 @@
 #include "sinav/thread_pool.h"
 
 namespace sinav {
+
+// The seed stream of env `index` of a vector env seeded `seed`: `seed` itself for env 0 (a
+// one-env run draws what a single env does), a SplitMix64 hash of (seed, index) for the others,
+// so nearby seeds share no env streams (with `seed + index`, seeds s and s + 1 shared 15 of 16)
+// and no seed wraps around onto another's.
+uint64_t vec_env_seed(uint64_t seed, int index);
 
 class VecEnv {
  public:
@@ -60,7 +67,7 @@ class VecEnv {
   void reset_env(int i);
 
   std::vector<Env> envs_;
-  std::vector<uint64_t> seeds_;       // (num_envs), seed + i
+  std::vector<uint64_t> seeds_;       // (num_envs), vec_env_seed(seed, i)
   std::vector<uint64_t> episodes_;    // (num_envs), episodes started
   std::vector<float> obs_, mask_, final_obs_, final_mask_, reward_;
   std::vector<uint8_t> terminated_, truncated_;

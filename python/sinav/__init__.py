@@ -12,12 +12,13 @@ See docs/python.md.
 
 from . import _sinav, spaces
 from ._config import load_config
-from ._sinav import Config, mix_seed, reward_model_names, scenario_names
+from ._sinav import Config, mix_seed, reward_model_names, scenario_names, vec_env_seed
 from .env import SinavEnv, make
 from .vector import VecEnv
 
 __all__ = ["Config", "SinavEnv", "VecEnv", "evaluate", "features", "load_config", "make",
-           "mix_seed", "reward_model_names", "scenario_names", "spaces"]
+           "mix_seed", "model_frame", "reward_model_names", "scenario_names", "spaces",
+           "vec_env_seed"]
 
 __version__ = "0.1.0"
 
@@ -25,6 +26,14 @@ __version__ = "0.1.0"
 def features() -> dict:
     """What this build has: {"render": bool, "evaluate": bool, "gymnasium": bool}."""
     return dict(_sinav._features, gymnasium=spaces.HAVE_GYMNASIUM)
+
+
+def model_frame(module) -> str:
+    """The observation frame ("world", "heading" or "goal") a model.pt loaded with
+    torch.jit.load was trained in: its `frame` attribute, or `ego_frame` for older models."""
+    if hasattr(module, "frame"):
+        return str(module.frame)
+    return "heading" if bool(module.ego_frame) else "world"
 
 
 def evaluate(config, policy, episodes=100, seed=0, name=""):

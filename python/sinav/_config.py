@@ -12,7 +12,7 @@ from . import _sinav
 ALIASES = {
     "history": "observation.history",
     "max_humans": "observation.max_humans",
-    "ego_frame": "observation.ego_frame",
+    "frame": "observation.frame",
     "normalize": "observation.normalize",
     "humans": "scenario.humans",
     "reward_model": "reward.model",

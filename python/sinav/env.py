@@ -117,7 +117,7 @@ def make(name_or_config, *, render_mode=None, overrides=(), render_width=640, re
         humans); an experiment config (.yaml with scenario/observation/reward/... sections, as
         `sinav train` reads); or a Config from sinav.load_config.
     overrides: ["key.path=value", ...] in YAML syntax, as `--set` on the command line.
-    kwargs: config keys: history, max_humans, ego_frame, humans, reward_model, weighting,
+    kwargs: config keys: history, max_humans, frame, humans, reward_model, weighting,
         invalid_action, dt, or any section__key (reward__r_si=2.0).
     A bad name, key or value raises ValueError with the config reader's message.
     """

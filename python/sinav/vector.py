@@ -22,9 +22,10 @@ def _count(name, value, lo, hi):
 class VecEnv:
     """num_envs environments stepped together in C++ (GIL released, `threads` workers).
 
-    Env i draws its e-th episode from mix_seed(seed + i, e), exactly the scenes a single env
-    reset with seed=seed + i draws. Arrays are views onto the C++ buffers, made once and
-    overwritten in place by every step (copy what you keep):
+    Env i draws its e-th episode from mix_seed(vec_env_seed(seed, i), e), exactly the scenes a
+    single env reset with seed=vec_env_seed(seed, i) draws (env 0: seed itself). Arrays are
+    views onto the C++ buffers, made once and overwritten in place by every step (copy what you
+    keep):
 
       observations (num_envs, max_humans, row_size) float32   masks (num_envs, max_humans) float32
       rewards (num_envs,) float32   terminated, truncated (num_envs,) bool

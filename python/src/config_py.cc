@@ -10,6 +10,7 @@
 #include "sinav/io/scenario_yaml.h"
 #include "sinav/rng.h"
 #include "sinav/scenario.h"
+#include "sinav/vec_env.h"
 
 namespace sinav::py_bind {
 
@@ -104,6 +105,7 @@ py::dict summary_to_dict(const EpisodeLedger& s) {
   d["robot_path_length"] = s.robot_path_length;
   d["straight_distance"] = s.straight_distance;
   d["proxemic_violations"] = s.proxemic_violations;
+  d["proxemic_entries"] = s.proxemic_entries;
   d["human_human_collisions"] = s.human_human_collisions;
   d["human_human_violations"] = s.human_human_violations;
   return d;
@@ -121,6 +123,7 @@ py::dict info_to_dict(const StepInfo& info) {
   py::dict events;
   events["robot_collisions"] = py::cast(info.events.robot_collisions);
   events["robot_violations"] = py::cast(info.events.robot_violations);
+  events["robot_entries"] = py::cast(info.events.robot_entries);
   events["human_collisions"] = info.events.human_collisions;
   events["human_violations"] = info.events.human_violations;
   events["robot_at_goal"] = info.events.robot_at_goal;
@@ -197,8 +200,10 @@ void bind_config(py::module_& m) {
                              [](const ExperimentConfig& c) { return c.env.observation.max_humans; })
       .def_property_readonly("row_size",
                              [](const ExperimentConfig& c) { return c.env.observation.row_size(); })
-      .def_property_readonly("ego_frame",
-                             [](const ExperimentConfig& c) { return c.env.observation.ego_frame; })
+      .def_property_readonly("frame",
+                             [](const ExperimentConfig& c) {
+                               return std::string(observation_frame_name(c.env.observation.frame));
+                             })
       .def_property_readonly("reward_model",
                              [](const ExperimentConfig& c) { return reward_model_name(c.env.reward_model); })
       .def_property_readonly("dt", [](const ExperimentConfig& c) { return c.env.scenario.sim.dt; })
@@ -222,6 +227,8 @@ void bind_config(py::module_& m) {
   m.def("reward_model_names", &reward_model_names);
   m.def("mix_seed", &mix_seed, py::arg("seed"), py::arg("stream"),
         "The seed of episode `stream` of seed stream `seed` (as the C++ VecEnv and evaluator use).");
+  m.def("vec_env_seed", &vec_env_seed, py::arg("seed"), py::arg("index"),
+        "The seed stream of env `index` of a VecEnv seeded `seed` (`seed` itself for env 0).");
 }
 
 }  // namespace sinav::py_bind

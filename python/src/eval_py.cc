@@ -32,6 +32,7 @@ py::dict scenario_metrics(const ScenarioMetrics& s) {
   d["collisions"] = s.collisions;
   d["timeouts"] = s.timeouts;
   d["proxemic_violations"] = s.proxemic_violations;
+  d["proxemic_entries"] = s.proxemic_entries;
   d["distance_ratio_robot"] = mean_std(s.distance_ratio_robot);
   d["distance_ratio_human"] = mean_std(s.distance_ratio_human);
   d["time_ratio_robot"] = mean_std(s.time_ratio_robot);
@@ -55,6 +56,7 @@ py::dict episode_metrics(const EpisodeMetrics& e) {
   d["humans"] = e.humans;
   d["humans_arrived"] = e.humans_arrived;
   d["proxemic_violations"] = e.proxemic_violations;
+  d["proxemic_entries"] = e.proxemic_entries;
   d["human_return"] = e.human_return;
   d["human_human_collisions"] = e.human_human_collisions;
   d["human_human_violations"] = e.human_human_violations;

@@ -24,7 +24,7 @@ void bind_policy(py::module_& m) {
         d["max_humans"] = i.max_humans;
         d["row_size"] = i.row_size;
         d["lstm_hidden"] = i.lstm_hidden;
-        d["ego_frame"] = i.ego_frame;
+        d["frame"] = observation_frame_name(i.frame);
         d["normalize"] = i.normalize;
         d["kinematics"] = i.kinematics;
         d["reward_model"] = i.reward_model;

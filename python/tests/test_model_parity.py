@@ -152,9 +152,9 @@ def test_model_parity(model_path):
     module = torch.jit.load(path)
     module.eval()
     history = int(module.history)
-    ego = bool(module.ego_frame)
+    frame = sinav.model_frame(module)
     # The env `sinav eval` builds for a model: the scenario, the model's history, all humans.
-    env = sinav.make(SCENARIO, humans=HUMANS, history=history, ego_frame=ego)
+    env = sinav.make(SCENARIO, humans=HUMANS, history=history, frame=frame)
     act = torch_policy(module)
     episodes = python_episodes(env, act)
 

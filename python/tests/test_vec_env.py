@@ -60,9 +60,10 @@ def test_views_keep_the_vec_env_alive():
 
 
 def run_single_envs(config, n, seed, actions):
-    """What VecEnv(seed) must produce, from n single envs seeded seed + i (auto-reset by hand)."""
+    """What VecEnv(seed) must produce, from n single envs seeded vec_env_seed(seed, i) (auto-reset
+    by hand)."""
     envs = [sinav.make(config) for _ in range(n)]
-    obs = [e.reset(seed=seed + i)[0] for i, e in enumerate(envs)]
+    obs = [e.reset(seed=sinav.vec_env_seed(seed, i))[0] for i, e in enumerate(envs)]
     out = []
     for a in actions:
         step = []

@@ -109,9 +109,13 @@ void for_each_field(ObservationConfig& o, FieldVisitor& v) {
                 "rows per observation (default: `scenario.humans`); fewer humans are padded "
                 "(mask 0), more keep the closest"},
             o.max_humans, {1, 4096});
-  v.boolean({"ego_frame", "", "rotate vectors into the robot's heading frame (the paper: world "
-                              "frame)"},
-            o.ego_frame);
+  enum_field(v,
+             {"frame", "",
+              "the frame of the vectors dp_g, dp, dv (the paper names the quantities, not their "
+              "frame): `world`; `heading`, rotated into the robot's heading frame; `goal`, "
+              "gym-collision-avoidance's, x axis toward the goal and theta relative to the goal "
+              "direction. docs/observation.md, docs/learning.md"},
+             o.frame, observation_frame_names());
   v.boolean({"normalize", "",
              "divide distances and relative positions by 5 m and the heading by pi "
              "(gym-collision-avoidance's fixed normalisation); velocities and radii unchanged"},
@@ -129,6 +133,15 @@ void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v
   v.real({"R_gd2", "1/m", "per metre away from the goal"}, w.progress_loss, kWeight);
   v.real({"R_v", "s/m", "velocity term"}, w.velocity, kWeight);
   v.real({"R_prox", "", "personal-space term"}, w.proxemic, kWeight);
+  enum_field(v,
+             {"proxemic_payment", "",
+              "when `R_prox` is paid, for the socially integrated R_i and the socially aware "
+              "`r_0prox` term alike: on `every_step` inside a personal space, or once `per_entry` "
+              "(the step the robot enters a space it was not inside at the step before). The "
+              "paper: \"using sparse reward for proxemic violations leads to better results and "
+              "generalization than dense reward\". Also how `human_return` is counted. "
+              "docs/learning.md"},
+             w.proxemic_payment, proxemic_payment_names());
   v.real({"r_si", "m", "social integration radius, centre distance"}, w.r_si,
          {kPositive, kInf, "> 0 m"});
   v.real({"r_0prox", "m", "the socially aware robot's fixed personal space"}, w.robot_r_prox,

@@ -13,7 +13,8 @@ namespace {
 
 constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
-constexpr uint32_t kStateVersion = 3;  // 3: field by field; 2: World::legs, the human rules
+constexpr uint32_t kStateVersion = 4;  // 4: entries and robot-human distances in the events;
+                                       // 3: field by field; 2: World::legs, the human rules
 
 template <typename E>
 void put_enum(BinaryWriter& out, E e) {
@@ -150,7 +151,7 @@ void save_summary(const EpisodeLedger& e, BinaryWriter& out) {
                    e.straight_distance}) {
     out.put(v);
   }
-  for (int v : {e.steps, e.proxemic_violations, e.human_human_collisions,
+  for (int v : {e.steps, e.proxemic_violations, e.proxemic_entries, e.human_human_collisions,
                 e.human_human_violations}) {
     out.put<int32_t>(v);
   }
@@ -163,8 +164,8 @@ EpisodeLedger load_summary(BinaryReader& in) {
                     &e.straight_distance}) {
     *v = in.get<double>();
   }
-  for (int* v : {&e.steps, &e.proxemic_violations, &e.human_human_collisions,
-                 &e.human_human_violations}) {
+  for (int* v : {&e.steps, &e.proxemic_violations, &e.proxemic_entries,
+                 &e.human_human_collisions, &e.human_human_violations}) {
     *v = in.get<int32_t>();
   }
   return e;
@@ -174,6 +175,9 @@ void save_info(const StepInfo& info, BinaryWriter& out) {
   save_reward_terms(info.reward, out);
   out.put_vector(info.events.robot_collisions);
   out.put_vector(info.events.robot_violations);
+  out.put_vector(info.events.robot_entries);
+  out.put_vector(info.events.robot_surface);
+  out.put_vector(info.events.robot_surface_before);
   out.put(info.events.human_collisions);
   out.put(info.events.human_violations);
   out.put<uint8_t>(info.events.robot_at_goal ? 1 : 0);
@@ -187,6 +191,9 @@ void load_info(StepInfo* info, BinaryReader& in) {
   info->reward = load_reward_terms(in);
   in.get_vector(&info->events.robot_collisions);
   in.get_vector(&info->events.robot_violations);
+  in.get_vector(&info->events.robot_entries);
+  in.get_vector(&info->events.robot_surface);
+  in.get_vector(&info->events.robot_surface_before);
   info->events.human_collisions = in.get<int>();
   info->events.human_violations = in.get<int>();
   info->events.robot_at_goal = in.get<uint8_t>() != 0;

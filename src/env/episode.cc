@@ -16,6 +16,7 @@ void EpisodeLedger::add_step(const World& world, const StepEvents& events, Episo
   ep_return += reward;
   human_return += human_reward;
   proxemic_violations += static_cast<int>(events.robot_violations.size());
+  proxemic_entries += static_cast<int>(events.robot_entries.size());
   human_human_collisions += events.human_collisions;
   human_human_violations += events.human_violations;
   robot_time = world.time;

@@ -7,6 +7,11 @@
 
 namespace sinav {
 
+const std::vector<std::string>& observation_frame_names() {
+  static const std::vector<std::string> names = {"world", "heading", "goal"};
+  return names;
+}
+
 ObservationBuilder::ObservationBuilder(const ObservationConfig& config) : config_(config) {
   column_scale_.assign(config_.row_size(), 1.0f);
   if (!config_.normalize) return;
@@ -62,11 +67,15 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
   const int max_rows = config_.max_humans;
   const AgentParams& robot = scene.agents[0];
   const double theta = world.robot_heading;
-  // Ego frame: every vector rotated by -theta into the robot's current heading frame.
-  const double c = std::cos(-theta), s = std::sin(-theta);
-  const bool ego = config_.ego_frame;
+  const Vec2 dp_goal = robot.goal - world.pos[0];
+  // The frame's angle: every vector is rotated by -angle (the world frame: no rotation).
+  double angle = 0.0;
+  if (config_.frame == ObservationFrame::kHeading) angle = theta;
+  if (config_.frame == ObservationFrame::kGoal) angle = std::atan2(dp_goal.y, dp_goal.x);
+  const bool rotate = config_.frame != ObservationFrame::kWorld;
+  const double c = std::cos(-angle), s = std::sin(-angle);
   auto frame = [&](float x, float y, float* out) {
-    if (ego) {
+    if (rotate) {
       out[0] = static_cast<float>(c * x - s * y);
       out[1] = static_cast<float>(s * x + c * y);
     } else {
@@ -87,11 +96,12 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
   const int skipped = num_humans_ - used;  // the farthest humans beyond max_humans
   const int pad = max_rows - used;
 
-  const Vec2 dp_goal = robot.goal - world.pos[0];
   float robot_part[kRobotFeatures];
   robot_part[0] = static_cast<float>(norm(dp_goal));
   frame(static_cast<float>(dp_goal.x), static_cast<float>(dp_goal.y), &robot_part[1]);
-  robot_part[3] = static_cast<float>(theta);
+  robot_part[3] = static_cast<float>(config_.frame == ObservationFrame::kGoal
+                                         ? wrap_angle(theta - angle)
+                                         : theta);
   robot_part[4] = static_cast<float>(robot.v_pref);
   robot_part[5] = static_cast<float>(robot.radius);
 

@@ -12,6 +12,11 @@ const std::vector<std::string>& reward_model_names() {
   return names;
 }
 
+const std::vector<std::string>& proxemic_payment_names() {
+  static const std::vector<std::string> names = {"every_step", "per_entry"};
+  return names;
+}
+
 RewardModel parse_reward_model(const std::string& name) {
   if (name == "socially_integrated") return RewardModel::kSociallyIntegrated;
   if (name == "socially_aware") return RewardModel::kSociallyAware;
@@ -60,9 +65,12 @@ double socially_adaptive_reward(const RewardWeights& w, const World& world,
     if (d >= w.r_si) continue;
     // Human i's reward for the robot: speed mismatch and intrusion into its personal space.
     const double speed_gap = std::fabs(norm(world.vel[i]) - robot_speed);
-    // The violation is the step's event (events.h), so reward and metrics count the same ones.
-    const bool violated = std::find(events.robot_violations.begin(), events.robot_violations.end(),
-                                    i) != events.robot_violations.end();
+    // The violation (or entry) is the step's event (events.h), so reward and metrics count the
+    // same ones.
+    const std::vector<int>& paid = w.proxemic_payment == ProxemicPayment::kPerEntry
+                                       ? events.robot_entries
+                                       : events.robot_violations;
+    const bool violated = std::find(paid.begin(), paid.end(), i) != paid.end();
     const double r_i = -w.velocity * speed_gap - (violated ? w.proxemic : 0.0);
     const double lambda = w.weighting == SocialWeighting::kUniform
                               ? 1.0
@@ -96,11 +104,15 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
     t.velocity = -w.velocity * speed_gap;
     if (model == RewardModel::kSociallyAware) {
       // ...and one fixed personal space around it, the same for every human.
+      // Paid per entry, only the humans that came closer than r_0prox at this step count.
+      const bool per_entry = w.proxemic_payment == ProxemicPayment::kPerEntry;
       int m = 0, intrusions = 0;
       for (int i = 1; i < world.num_agents(); ++i) {
         if (center_distance(world, 0, i) >= w.r_si) continue;
         ++m;
-        if (surface_distance(scene, world, 0, i) < w.robot_r_prox) ++intrusions;
+        const bool inside = per_entry ? events.robot_entered(i, w.robot_r_prox)
+                                      : surface_distance(scene, world, 0, i) < w.robot_r_prox;
+        if (inside) ++intrusions;
       }
       t.humans_in_range = m;
       if (m > 0) t.proxemic = -w.proxemic * intrusions / m;

@@ -9,13 +9,19 @@
 
 namespace sinav {
 
+uint64_t vec_env_seed(uint64_t seed, int index) {
+  if (index == 0) return seed;
+  // A stream id of its own (top bit set) keeps these apart from the episodes' mix_seed(seed, e).
+  return mix_seed(seed, (uint64_t{1} << 63) | static_cast<uint64_t>(index));
+}
+
 VecEnv::VecEnv(const EnvConfig& config, int num_envs, uint64_t seed, int threads) {
   if (num_envs < 1) throw std::invalid_argument("num_envs must be >= 1");
   if (threads < 1) throw std::invalid_argument("threads must be >= 1");
   envs_.reserve(num_envs);
   for (int i = 0; i < num_envs; ++i) {
     envs_.emplace_back(config);
-    seeds_.push_back(seed + static_cast<uint64_t>(i));
+    seeds_.push_back(vec_env_seed(seed, i));
   }
   episodes_.assign(num_envs, 0);
   const size_t obs = static_cast<size_t>(num_envs) * obs_size();

@@ -39,6 +39,7 @@ ScenarioMetrics aggregate(const std::string& scenario, const std::string& policy
     s.collisions += e.end == EpisodeEnd::kCollision;
     s.timeouts += e.end == EpisodeEnd::kTimeout;
     s.proxemic_violations += e.proxemic_violations;
+    s.proxemic_entries += e.proxemic_entries;
     s.human_human_collisions += e.human_human_collisions;
     s.human_human_violations += e.human_human_violations;
     if (e.end == EpisodeEnd::kSuccess) {

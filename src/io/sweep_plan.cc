@@ -81,6 +81,26 @@ SweepPlan load_sweep_plan(const std::string& path) {
       v.finish();
     }
   }
+  const YAML::Node eval = top.node("eval");
+  if (eval.IsDefined() && !eval.IsNull()) {
+    io::StrictMap e(eval, path, "eval");
+    const YAML::Node scenarios = e.node("scenarios");
+    if (!scenarios.IsSequence() || scenarios.size() == 0) {
+      e.fail(scenarios, "scenarios", "must be a non-empty list of scenario names");
+    }
+    for (const YAML::Node& s : scenarios) {
+      if (!s.IsScalar()) e.fail(s, "scenarios", "expected a scenario name");
+      try {
+        (void)scenario_by_name(s.Scalar());
+      } catch (const std::invalid_argument& err) {
+        e.fail(s, "scenarios", err.what());
+      }
+      plan.eval.scenarios.push_back(s.Scalar());
+    }
+    plan.eval.episodes = e.integer("episodes", plan.eval.episodes, 1, 1000000);
+    plan.eval.seed = static_cast<uint64_t>(e.integer("seed", 1000, 0, 1 << 30));
+    e.finish();
+  }
   top.finish();
 
   for (const std::string& config : plan.configs) {
@@ -114,6 +134,10 @@ SweepPlan load_sweep_plan(const std::string& path) {
 
 ExperimentConfig sweep_cell_config(const SweepCell& cell) {
   return load_experiment_config(cell.config_path, cell.overrides);
+}
+
+std::string sweep_eval_path(const SweepCell& cell) {
+  return (fs::path(cell.run_dir) / "eval.json").string();
 }
 
 }  // namespace sinav

@@ -245,6 +245,18 @@ StrictMap StrictMap::child(const std::string& key) {
   return StrictMap(node(key), file_, key_path(key), origins_);
 }
 
+namespace {
+
+// Keys that were renamed, with what replaces them, so an older config's error says what to write.
+const char* renamed_key(const std::string& path) {
+  if (path == "observation.ego_frame") {
+    return "; it was replaced by observation.frame (ego_frame: true is frame: heading)";
+  }
+  return "";
+}
+
+}  // namespace
+
 void StrictMap::finish() const {
   if (!node_.IsMap()) return;
   for (const auto& kv : node_) {
@@ -253,7 +265,9 @@ void StrictMap::finish() const {
       std::string list;
       for (const std::string& k : known_) list += (list.empty() ? "" : ", ") + k;
       throw std::invalid_argument(
-          located(file_, kv.first, "unknown key '" + key_path(key) + "' (allowed: " + list + ")",
+          located(file_, kv.first,
+                  "unknown key '" + key_path(key) + "' (allowed: " + list + ")" +
+                      renamed_key(key_path(key)),
                   origins_.get()));
     }
   }

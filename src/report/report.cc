@@ -77,9 +77,11 @@ Table table2(const ReproduceReport& r) {
   Table t;
   t.title = "Table II — circle crossing, " + std::to_string(r.episodes) +
             " episodes per scenario (ours | paper)";
-  t.header = {"Scenario", "Method", "Col.", "Timeout", "# Proxemic violations",
-              "Distance ratio robot", "Distance ratio human", "Time ratio robot",
-              "Time ratio human", "Human return"};
+  // The paper does not say how it counts violations; its figures are of the size of our entry
+  // counts (SPEC §8), so the entries stand beside the paper's and the human-steps follow.
+  t.header = {"Scenario", "Method", "Col.", "Timeout", "# Proxemic violations (entries)",
+              "Violation human-steps", "Distance ratio robot", "Distance ratio human",
+              "Time ratio robot", "Time ratio human", "Human return"};
   const std::pair<const char*, const char*> scenarios[] = {{"HO", "circle_crossing_ho"},
                                                            {"HE", "circle_crossing_he"}};
   for (const auto& [short_name, scenario] : scenarios) {
@@ -98,9 +100,12 @@ Table table2(const ReproduceReport& r) {
                                    }), "%.1f"),
                          p ? std::to_string(p->timeouts) : ""));
       row.push_back(both(seed_cell(per_seed(m, scenario, [](const ScenarioMetrics& s) {
-                                     return double(s.proxemic_violations);
+                                     return double(s.proxemic_entries);
                                    }), "%.0f"),
                          p ? std::to_string(p->violations) : ""));
+      row.push_back(seed_cell(per_seed(m, scenario, [](const ScenarioMetrics& s) {
+                                return double(s.proxemic_violations);
+                              }), "%.0f"));
       row.push_back(both(ratio_cell(per_seed_ms(m, scenario, &ScenarioMetrics::distance_ratio_robot)),
                          p ? paper_ms(p->dist_robot, p->dist_robot_std) : ""));
       row.push_back(both(ratio_cell(per_seed_ms(m, scenario, &ScenarioMetrics::distance_ratio_human)),
@@ -127,8 +132,8 @@ Table table2(const ReproduceReport& r) {
 Table scenario_table(const ReproduceReport& r, const std::string& scenario) {
   Table t;
   t.title = "Scenario " + scenario;
-  t.header = {"Method", "Success", "Col.", "Timeout", "# Proxemic violations",
-              "Distance ratio robot", "Time ratio robot", "Human return",
+  t.header = {"Method", "Success", "Col.", "Timeout", "# Proxemic violations (entries)",
+              "Violation human-steps", "Distance ratio robot", "Time ratio robot", "Human return",
               "Human-human col. / viol."};
   for (const MethodResults& m : r.methods) {
     auto count = [&](int ScenarioMetrics::*f) {
@@ -142,6 +147,9 @@ Table scenario_table(const ReproduceReport& r, const std::string& scenario) {
     t.rows.push_back(
         {m.label, count(&ScenarioMetrics::success), count(&ScenarioMetrics::collisions),
          count(&ScenarioMetrics::timeouts),
+         seed_cell(per_seed(m, scenario,
+                            [](const ScenarioMetrics& s) { return double(s.proxemic_entries); }),
+                   "%.0f"),
          seed_cell(per_seed(m, scenario,
                             [](const ScenarioMetrics& s) { return double(s.proxemic_violations); }),
                    "%.0f"),

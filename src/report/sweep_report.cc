@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "sinav/eval_report.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/viz/plot.h"
 
@@ -28,19 +29,98 @@ std::string mean_ci(const std::vector<double>& values, int digits) {
   return fixed(s.mean, digits) + " ± " + fixed(s.ci95, digits);
 }
 
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+// The evaluation rows: one per (config, variant, scenario) over its evaluated cells (each a
+// seed: counts per 100 episodes, ratios and human return the seed's episode mean; ± the 95 %
+// interval across seeds), then the robots without learning of each variant's world.
+ReportTable evaluation_table(const SweepPlan& plan, const std::vector<SweepBaseline>& baselines) {
+  ReportTable t;
+  t.title = "Evaluation (" + std::to_string(plan.eval.episodes) + " episodes per scenario, seed " +
+            std::to_string(plan.eval.seed) + ", deterministic policy)";
+  t.header = {"config", "variant", "scenario", "seeds", "success", "collisions", "timeouts",
+              "violations (entries)", "violation human-steps", "time ratio robot",
+              "human return"};
+  auto per100 = [](double count, int episodes) { return episodes > 0 ? 100.0 * count / episodes : 0.0; };
+  struct Column {
+    std::vector<double> success, collisions, timeouts, entries, steps, time_ratio, human_return;
+    void add(const ScenarioMetrics& m, double (*per)(double, int)) {
+      success.push_back(per(m.success, m.episodes));
+      collisions.push_back(per(m.collisions, m.episodes));
+      timeouts.push_back(per(m.timeouts, m.episodes));
+      entries.push_back(per(static_cast<double>(m.proxemic_entries), m.episodes));
+      steps.push_back(per(static_cast<double>(m.proxemic_violations), m.episodes));
+      if (m.time_ratio_robot.count > 0) time_ratio.push_back(m.time_ratio_robot.mean);
+      human_return.push_back(m.human_return.mean);
+    }
+    std::vector<std::string> cells(int seeds) const {
+      return {std::to_string(seeds), mean_ci(success, 1),    mean_ci(collisions, 1),
+              mean_ci(timeouts, 1),  mean_ci(entries, 0),    mean_ci(steps, 0),
+              mean_ci(time_ratio, 3), mean_ci(human_return, 2)};
+    }
+  };
+  for (const std::string& config : plan.configs) {
+    for (const std::string& variant : plan.variants) {
+      for (size_t s = 0; s < plan.eval.scenarios.size(); ++s) {
+        Column col;
+        int seeds = 0;
+        for (const SweepCell& c : plan.cells) {
+          if (c.config_path != config || c.variant != variant) continue;
+          if (sweep_cell_state(plan, c) != SweepCellState::kDone) continue;
+          const std::string path = sweep_eval_path(c);
+          const std::vector<ScenarioMetrics> all =
+              scenario_metrics_from_json_array(read_text(path), path);
+          if (s >= all.size()) continue;
+          col.add(all[s], per100);
+          ++seeds;
+        }
+        std::vector<std::string> row = {fs::path(config).stem().string(), variant,
+                                        plan.eval.scenarios[s]};
+        for (const std::string& cell : col.cells(seeds)) row.push_back(cell);
+        t.rows.push_back(row);
+      }
+    }
+  }
+  for (const SweepBaseline& b : baselines) {
+    for (const ScenarioMetrics& m : b.metrics) {
+      Column col;
+      col.add(m, per100);
+      std::vector<std::string> row = {b.policy + " (no learning)", b.variant, m.scenario};
+      for (const std::string& cell : col.cells(1)) row.push_back(cell);
+      t.rows.push_back(row);
+    }
+  }
+  t.note = "Counts per 100 episodes. Violations (entries) count each intrusion into a personal "
+           "space once and compare with the paper's Table II; human-steps count every step inside "
+           "(SPEC §8). The robots without learning are evaluated in the world of each variant.";
+  return t;
+}
+
 }  // namespace
 
-SweepCellState sweep_cell_state(const SweepCell& c) {
-  if (fs::exists(fs::path(c.run_dir) / "summary.json")) return SweepCellState::kDone;
+SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& c) {
+  if (fs::exists(fs::path(c.run_dir) / "summary.json")) {
+    if (plan.eval.enabled() && !fs::exists(sweep_eval_path(c))) return SweepCellState::kTrained;
+    return SweepCellState::kDone;
+  }
   if (fs::exists(fs::path(c.run_dir) / "progress.csv")) return SweepCellState::kPartial;
   return SweepCellState::kPending;
 }
 
 const char* sweep_cell_state_name(SweepCellState s) {
-  return s == SweepCellState::kDone ? "done" : s == SweepCellState::kPartial ? "partial" : "pending";
+  switch (s) {
+    case SweepCellState::kPending: return "pending";
+    case SweepCellState::kPartial: return "partial";
+    case SweepCellState::kTrained: return "trained";
+    case SweepCellState::kDone: return "done";
+  }
+  return "?";
 }
 
-ReportPage write_sweep_report(const SweepPlan& plan) {
+ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBaseline>& baselines) {
   ReportPage page;
   page.title = "sinav sweep: " + plan.name;
   page.intro =
@@ -72,8 +152,8 @@ ReportPage write_sweep_report(const SweepPlan& plan) {
           curves.push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
                             p.step, p.success_rate});
         }
-        const SweepCellState state = sweep_cell_state(c);
-        if (state != SweepCellState::kDone) {
+        const SweepCellState state = sweep_cell_state(plan, c);
+        if (state != SweepCellState::kDone && state != SweepCellState::kTrained) {
           unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " +
                                c.variant + ", seed " + std::to_string(c.seed) + ", " +
                                sweep_cell_state_name(state) + ")");
@@ -111,6 +191,7 @@ ReportPage write_sweep_report(const SweepPlan& plan) {
     table.note.back() = '.';
   }
   page.tables.push_back(table);
+  if (plan.eval.enabled()) page.tables.push_back(evaluation_table(plan, baselines));
   fs::create_directories(plan.out);
   if (!curves.empty()) {
     plot_curves(curves, "Training success rate per seed", "env steps",

@@ -56,7 +56,7 @@ PolicyModelInfo layout_of(const ExperimentConfig& c) {
   l.history = c.env.observation.history;
   l.max_humans = c.env.observation.max_humans;
   l.row_size = c.env.observation.row_size();
-  l.ego_frame = c.env.observation.ego_frame;
+  l.frame = c.env.observation.frame;
   l.normalize = c.env.observation.normalize;
   l.kinematics = kinematics_name(c.env.scenario.sim.kinematics);
   l.reward_model = reward_model_name(c.env.reward_model);

@@ -154,6 +154,11 @@ std::string policy_content_hash(const torch::jit::Module& m) {
     const bool v = m.hasattr(key) && m.attr(key).toBool();
     mix(&v, sizeof v);
   }
+  // Models written before observation.frame existed have ego_frame only (their hash is unchanged).
+  if (m.hasattr("frame")) {
+    const std::string& v = m.attr("frame").toStringRef();
+    mix(v.data(), v.size());
+  }
   for (const char* key : {"kinematics", "reward_model", "format"}) {
     const std::string& v = m.attr(key).toStringRef();
     mix(v.data(), v.size());
@@ -190,7 +195,8 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& l
   m.register_attribute("history", c10::IntType::get(), layout.history);
   m.register_attribute("max_humans", c10::IntType::get(), layout.max_humans);
   m.register_attribute("row_size", c10::IntType::get(), layout.row_size);
-  m.register_attribute("ego_frame", c10::BoolType::get(), layout.ego_frame);
+  m.register_attribute("frame", c10::StringType::get(),
+                       std::string(observation_frame_name(layout.frame)));
   m.register_attribute("normalize", c10::BoolType::get(), layout.normalize);
   m.register_attribute("lstm_hidden", c10::IntType::get(), model->config().lstm_hidden);
   m.register_attribute("kinematics", c10::StringType::get(), layout.kinematics);

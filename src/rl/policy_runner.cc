@@ -53,6 +53,19 @@ class TorchScriptRunner final : public PolicyRunner {
   torch::jit::Module module_;
 };
 
+// The observation frame a model was trained in: its `frame` attribute, or for models written
+// before observation.frame existed, the `ego_frame` flag (true: the heading frame).
+ObservationFrame model_frame(const torch::jit::Module& m) {
+  if (!m.hasattr("frame")) {
+    return m.attr("ego_frame").toBool() ? ObservationFrame::kHeading : ObservationFrame::kWorld;
+  }
+  const std::string& name = m.attr("frame").toStringRef();
+  const auto& names = observation_frame_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) throw std::runtime_error("unknown observation frame '" + name + "'");
+  return static_cast<ObservationFrame>(it - names.begin());
+}
+
 }  // namespace
 
 std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
@@ -75,7 +88,7 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     info.history = static_cast<int>(m.attr("history").toInt());
     info.max_humans = static_cast<int>(m.attr("max_humans").toInt());
     info.row_size = static_cast<int>(m.attr("row_size").toInt());
-    info.ego_frame = m.attr("ego_frame").toBool();
+    info.frame = model_frame(m);
     // Models written before observation.normalize existed saw unscaled observations.
     info.normalize = m.hasattr("normalize") && m.attr("normalize").toBool();
     info.lstm_hidden = static_cast<int>(m.attr("lstm_hidden").toInt());
@@ -128,9 +141,9 @@ void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kin
     diff += " row size: expected " + std::to_string(info_.row_size) + ", got " +
             std::to_string(obs.row_size()) + ";";
   }
-  if (obs.ego_frame != info_.ego_frame) {
-    diff += std::string(" frame: expected ") + (info_.ego_frame ? "ego" : "world") + ", got " +
-            (obs.ego_frame ? "ego" : "world") + ";";
+  if (obs.frame != info_.frame) {
+    diff += std::string(" observation.frame: expected ") + observation_frame_name(info_.frame) +
+            ", got " + observation_frame_name(obs.frame) + ";";
   }
   if (obs.normalize != info_.normalize) {
     diff += std::string(" observation.normalize: expected ") + (info_.normalize ? "true" : "false") +

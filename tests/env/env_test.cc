@@ -91,6 +91,43 @@ TEST(Env, RobotAloneDrivingStraightSucceedsWithTheGoalReward) {
   EXPECT_NEAR(env.info().episode.ep_return, 13 * 0.02 + 4.0, 1e-9);
 }
 
+// A robot driving straight past a standing human whose space it crosses: the ledger counts the
+// human-steps inside (every step with surface < r_prox) and the one entry, and the two
+// payments of R_prox differ by exactly the steps after the entry.
+TEST(Env, BothViolationCountsAndBothPaymentsOnAHandBuiltScene) {
+  // Robot (0, 0) -> (8, 0) at 1 m/s (0.2 m per step); human standing at (3, 0.9), r_prox 0.8:
+  // surface < 0.8 while |x - 3| < sqrt(1.4^2 - 0.9^2) = 1.072 m, i.e. x = 2.0, 2.2, ..., 4.0.
+  Scene scene = test::scene_of({test::agent({0, 0}, {8, 0}), test::agent({3, 0.9}, {3, 0.9})});
+  scene.agents[1].r_prox = 0.8;
+  scene.agents[1].policy = HumanPolicy::kStatic;
+  scene.time_limit = agent_time_limit(scene.config, scene.agents[0]);
+  double social_sum[2] = {0.0, 0.0};
+  EpisodeLedger ledger[2];
+  for (int payment = 0; payment < 2; ++payment) {
+    EnvConfig cfg = circle_config(0);
+    cfg.reward.proxemic_payment = static_cast<ProxemicPayment>(payment);
+    Env env(cfg);
+    std::vector<float> obs(env.obs_size()), mask(7);
+    env.reset_scene(scene, obs.data(), mask.data());
+    const float full[2] = {1.0f, 0.0f};
+    while (!env.done()) {
+      env.step(full, obs.data(), mask.data());
+      social_sum[payment] += env.info().reward.social;
+    }
+    ledger[payment] = env.info().episode;
+    EXPECT_EQ(ledger[payment].end, EpisodeEnd::kSuccess);
+  }
+  for (const EpisodeLedger& l : ledger) {
+    EXPECT_EQ(l.proxemic_violations, 11);
+    EXPECT_EQ(l.proxemic_entries, 1);
+  }
+  // The robot at full speed and a standing human: R_i = -R_v * 1.0 (- R_prox when paid), M = 1
+  // while the human is within r_SI; the penalties differ by the 10 steps inside after the entry.
+  EXPECT_NEAR(social_sum[0] - social_sum[1], -1.1 * 10, 1e-9);
+  EXPECT_NEAR(ledger[0].human_return, social_sum[0], 1e-9);
+  EXPECT_NEAR(ledger[1].human_return, social_sum[1], 1e-9);
+}
+
 TEST(Env, TrainingRewardChangesTheRobotRewardButNotTheMetrics) {
   // Two envs on the same episode, one with the personal-space penalty switched off for the robot
   // (the reward warm-up's start): same world, same human_return, different robot reward whenever

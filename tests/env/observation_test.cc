@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "fixtures.h"
 
 namespace sinav {
@@ -119,12 +121,12 @@ TEST(Observation, HistoryStartsFilledAndShiftsNewestFirst) {
   EXPECT_FLOAT_EQ(d_seen[0], 1.1f);
 }
 
-TEST(Observation, EgoFrameRotatesVectorsButNotDistances) {
+TEST(Observation, HeadingFrameRotatesVectorsButNotDistances) {
   Hand h;
   ObservationConfig world_cfg, ego_cfg;
   world_cfg.history = ego_cfg.history = 0;
   world_cfg.max_humans = ego_cfg.max_humans = 2;
-  ego_cfg.ego_frame = true;
+  ego_cfg.frame = ObservationFrame::kHeading;
   ObservationBuilder bw(world_cfg), be(ego_cfg);
   bw.reset(h.scene, h.world);
   be.reset(h.scene, h.world);
@@ -132,10 +134,74 @@ TEST(Observation, EgoFrameRotatesVectorsButNotDistances) {
   bw.write(h.scene, h.world, ow.data(), m.data());
   be.write(h.scene, h.world, oe.data(), m.data());
   EXPECT_FLOAT_EQ(oe[0], ow[0]);  // d_g
+  EXPECT_FLOAT_EQ(oe[3], ow[3]);  // theta: the world heading in this frame
   EXPECT_FLOAT_EQ(oe[8], ow[8]);  // d
   const Vec2 g = rotated({ow[1], ow[2]}, -0.3);
   EXPECT_NEAR(oe[1], g.x, 1e-5);
   EXPECT_NEAR(oe[2], g.y, 1e-5);
+}
+
+TEST(Observation, GoalFramePutsTheGoalOnTheXAxis) {
+  Hand h;  // goal (3, 4): direction atan2(4, 3), heading 0.3
+  ObservationConfig world_cfg, goal_cfg;
+  world_cfg.history = goal_cfg.history = 0;
+  world_cfg.max_humans = goal_cfg.max_humans = 2;
+  goal_cfg.frame = ObservationFrame::kGoal;
+  ObservationBuilder bw(world_cfg), bg(goal_cfg);
+  bw.reset(h.scene, h.world);
+  bg.reset(h.scene, h.world);
+  std::vector<float> ow(26), og(26), m(2);
+  bw.write(h.scene, h.world, ow.data(), m.data());
+  bg.write(h.scene, h.world, og.data(), m.data());
+  const double goal_angle = std::atan2(4.0, 3.0);
+  for (int r = 0; r < 2; ++r) {
+    const float* w = &ow[13 * r];
+    const float* g = &og[13 * r];
+    EXPECT_FLOAT_EQ(g[0], 5.0f);                  // d_g
+    EXPECT_NEAR(g[1], 5.0, 1e-5);                 // dp_g = (d_g, 0)
+    EXPECT_NEAR(g[2], 0.0, 1e-5);
+    EXPECT_NEAR(g[3], 0.3 - goal_angle, 1e-6);    // heading relative to the goal direction
+    EXPECT_FLOAT_EQ(g[8], w[8]);                  // d unchanged
+    const Vec2 dp = rotated({w[9], w[10]}, -goal_angle), dv = rotated({w[11], w[12]}, -goal_angle);
+    EXPECT_NEAR(g[9], dp.x, 1e-5);
+    EXPECT_NEAR(g[10], dp.y, 1e-5);
+    EXPECT_NEAR(g[11], dv.x, 1e-5);
+    EXPECT_NEAR(g[12], dv.y, 1e-5);
+  }
+}
+
+// Every temporal part of a row, the old ones included, is written in the frame of the current
+// step: a human standing still while the robot turns in place keeps one relative position in the
+// world, so in the heading frame all history slots agree with each other (and rotate with the
+// robot), and in the goal frame (the goal does not move) they agree with the world's.
+TEST(Observation, HistoryIsRotatedWithTheCurrentFrame) {
+  for (ObservationFrame frame : {ObservationFrame::kHeading, ObservationFrame::kGoal}) {
+    Hand h;
+    h.world.vel[0] = {0.0, 0.0};
+    h.world.vel[1] = {0.0, 0.0};
+    ObservationConfig cfg;
+    cfg.history = 3;
+    cfg.max_humans = 2;
+    cfg.frame = frame;
+    ObservationBuilder b(cfg);
+    b.reset(h.scene, h.world);
+    std::vector<float> obs(cfg.obs_size()), mask(2);
+    for (int t = 0; t < 5; ++t) {
+      h.world.robot_heading += 0.4;  // turns in place
+      b.update(h.scene, h.world);
+    }
+    b.write(h.scene, h.world, obs.data(), mask.data());
+    const int row = cfg.row_size();
+    const float* human_a = &obs[8];  // row 0: A at (2, 0), dp = (-2, 0) in the world
+    const double angle =
+        frame == ObservationFrame::kHeading ? h.world.robot_heading : std::atan2(4.0, 3.0);
+    const Vec2 expected = rotated({-2.0, 0.0}, -angle);
+    for (int j = 0; j <= cfg.history; ++j) {
+      EXPECT_NEAR(human_a[5 * j + 1], expected.x, 1e-5) << observation_frame_name(frame) << " t-" << j;
+      EXPECT_NEAR(human_a[5 * j + 2], expected.y, 1e-5) << observation_frame_name(frame) << " t-" << j;
+    }
+    EXPECT_EQ(row, 6 + 2 + 5 * 4);
+  }
 }
 
 }  // namespace

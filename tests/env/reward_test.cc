@@ -160,6 +160,41 @@ TEST(SociallyIntegratedReward, ReadsTheViolationsFromTheStepEvents) {
   EXPECT_NEAR(socially_adaptive_reward(w, hw.world, both), -1.1, 1e-12);
 }
 
+// Paid per entry, R_prox is paid on the step the robot enters a space and not while it stays
+// inside; for the socially aware robot the same rule applies to its own r_0prox.
+TEST(ProxemicPayment, PerEntryPaysOncePerIntrusion) {
+  // Human 1 at surface 0.5 m < r_prox 0.8, standing; the robot standing too (no speed gap).
+  HandWorld hw = hand_world({0.0, 0.0}, {{{1.1, 0.0}, {0.0, 0.0}}}, {0.8});
+  RewardWeights every, entry;
+  entry.proxemic_payment = ProxemicPayment::kPerEntry;
+  // First step of the episode: an entry, both pay.
+  EXPECT_NEAR(socially_adaptive_reward(every, hw.world, hw.events), -1.1, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(entry, hw.world, hw.events), -1.1, 1e-12);
+  // The next step, still inside: every_step pays again, per_entry does not.
+  compute_events(hw.scene, hw.world, &hw.events);
+  EXPECT_NEAR(socially_adaptive_reward(every, hw.world, hw.events), -1.1, 1e-12);
+  EXPECT_EQ(socially_adaptive_reward(entry, hw.world, hw.events), 0.0);
+
+  // Socially aware, r_0prox 0.2: a human at surface 0.1 m.
+  HandWorld sa = hand_world({1.0, 0.0}, {{{0.7, 0.0}, {0.0, 0.0}}}, {0.0});
+  auto proxemic = [&](const RewardWeights& w) {
+    return compute_reward(RewardModel::kSociallyAware, w, sa.scene, sa.world, sa.events,
+                          EpisodeEnd::kRunning, 5.0, 5.0)
+        .proxemic;
+  };
+  EXPECT_NEAR(proxemic(every), -1.1, 1e-12);
+  EXPECT_NEAR(proxemic(entry), -1.1, 1e-12);
+  compute_events(sa.scene, sa.world, &sa.events);  // stays inside
+  EXPECT_NEAR(proxemic(every), -1.1, 1e-12);
+  EXPECT_EQ(proxemic(entry), 0.0);
+  sa.world.pos[0] = {-1.0, 0.0};  // leaves...
+  compute_events(sa.scene, sa.world, &sa.events);
+  EXPECT_EQ(proxemic(entry), 0.0);
+  sa.world.pos[0] = {0.0, 0.0};  // ...and comes back: paid again
+  compute_events(sa.scene, sa.world, &sa.events);
+  EXPECT_NEAR(proxemic(entry), -1.1, 1e-12);
+}
+
 TEST(SociallyIntegratedReward, OptionalPreferredSpeedTerm) {
   HandWorld hw = hand_world({0.25, 0.0}, {{{5.0, 0.0}, {0.0, 0.0}}}, {0.0});
   RewardWeights w;

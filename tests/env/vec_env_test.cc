@@ -35,7 +35,8 @@ TEST(VecEnv, EqualsSingleEnvsWithTheSameSeeds) {
     singles.emplace_back(config(3));
     obs[i].resize(singles[i].obs_size());
     mask[i].resize(7);
-    singles[i].reset(mix_seed(seed + i, episodes[i]++), obs[i].data(), mask[i].data());
+    singles[i].reset(mix_seed(vec_env_seed(seed, i), episodes[i]++), obs[i].data(),
+                     mask[i].data());
   }
   Rng rng(3);
   int finished = 0;
@@ -54,7 +55,8 @@ TEST(VecEnv, EqualsSingleEnvsWithTheSameSeeds) {
                                  sizeof(float) * obs[i].size()));
         EXPECT_EQ(vec.info(i).end, singles[i].info().end);
         EXPECT_EQ(vec.info(i).episode.steps, singles[i].info().episode.steps);
-        singles[i].reset(mix_seed(seed + i, episodes[i]++), obs[i].data(), mask[i].data());
+        singles[i].reset(mix_seed(vec_env_seed(seed, i), episodes[i]++), obs[i].data(),
+                         mask[i].data());
       }
       ASSERT_EQ(0, std::memcmp(vec.observations() + off, obs[i].data(),
                                sizeof(float) * obs[i].size()));

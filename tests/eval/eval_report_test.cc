@@ -41,6 +41,21 @@ TEST(EvalReport, JsonCarriesTheSummary) {
   EXPECT_EQ(a[1], j);
 }
 
+TEST(EvalReport, JsonArrayReadsBackWhatWasWritten) {
+  const EvalResult r = orca_on_circle(3);
+  ScenarioMetrics m = r.summary;
+  m.proxemic_entries = 7;  // distinct values, so a swapped field would show
+  m.proxemic_violations = 41;
+  const std::vector<ScenarioMetrics> back =
+      scenario_metrics_from_json_array(scenario_metrics_json_array({m, r.summary}), "test");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(scenario_metrics_json(back[0]), scenario_metrics_json(m));
+  EXPECT_EQ(scenario_metrics_json(back[1]), scenario_metrics_json(r.summary));
+  EXPECT_THROW(scenario_metrics_from_json_array("{}", "x.json"), std::invalid_argument);
+  EXPECT_THROW(scenario_metrics_from_json_array("[1]", "x.json"), std::invalid_argument);
+  EXPECT_THROW(scenario_metrics_from_json_array("not json", "x.json"), std::invalid_argument);
+}
+
 TEST(EvalReport, EpisodeCsvHasARowPerEpisodeWithItsCounts) {
   const EvalResult r = orca_on_circle(4);
   const std::string path = ::testing::TempDir() + "/sinav_episodes.csv";
@@ -49,20 +64,23 @@ TEST(EvalReport, EpisodeCsvHasARowPerEpisodeWithItsCounts) {
   std::string header, line;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("episode,seed,end,steps,", 0), 0u);
-  long long violations = 0;
+  long long violations = 0, entries = 0;
   int rows = 0;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 15u) << line;
+    ASSERT_EQ(cells.size(), 16u) << line;
     EXPECT_EQ(cells[0], std::to_string(rows));
     EXPECT_EQ(cells[3], std::to_string(r.episodes[rows].steps));
     violations += std::stoll(cells[11]);
+    entries += std::stoll(cells[12]);
     ++rows;
   }
   EXPECT_EQ(rows, 4);
   EXPECT_EQ(violations, r.summary.proxemic_violations);
+  EXPECT_EQ(entries, r.summary.proxemic_entries);
+  EXPECT_LE(entries, violations);
   EXPECT_THROW(write_episode_csv("/nonexistent_sinav_dir/e.csv", r.episodes), std::runtime_error);
 }
 

@@ -91,7 +91,7 @@ std::vector<std::string> differences(const ExperimentConfig& a, const Experiment
   const ObservationConfig &oa = a.env.observation, &ob = b.env.observation;
   cmp("observation.history", oa.history, ob.history);
   cmp("observation.max_humans", oa.max_humans, ob.max_humans);
-  cmp("observation.ego_frame", oa.ego_frame, ob.ego_frame);
+  cmp("observation.frame", oa.frame, ob.frame);
   cmp("reward.model", a.env.reward_model, b.env.reward_model);
   const RewardWeights &wa = a.env.reward, &wb = b.env.reward;
   cmp("reward.weighting", wa.weighting, wb.weighting);
@@ -150,7 +150,7 @@ scenario:
   min_separation: 0.9
 sim: {dt: 0.1, time_horizon: 4, neighbor_dist: 8, safety_margin: 0.02, goal_tolerance: 0.15,
       robot_cooperation: 0.4, grid_threshold: 32, kinematics: holonomic}
-observation: {history: 3, max_humans: 10, ego_frame: true}
+observation: {history: 3, max_humans: 10, frame: goal}
 reward: {model: socially_aware, weighting: inverse_distance, R_g: 5, R_c: 6, R_time: 7,
          R_gd1: 0.15, R_gd2: 0.25, R_v: 0.01, R_prox: 2.2, r_si: 2.5, r_0prox: 0.3}
 env: {invalid_action: zero}
@@ -268,8 +268,16 @@ TEST(ConfigErrors, UnknownKeyNamesLineAndAllowedKeys) {
   const std::string e = parse_error("reward:\n  R_g: 4\n  R_goal: 5\n");
   EXPECT_NE(e.find("cfg.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'reward.R_goal'"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_time, R_v, R_vpref, model, r_0prox, r_si, "
-                   "weighting"),
+  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_time, R_v, R_vpref, model, "
+                   "proxemic_payment, r_0prox, r_si, weighting"),
+            std::string::npos)
+      << e;
+}
+
+TEST(ConfigErrors, ARenamedKeySaysWhatReplacedIt) {
+  const std::string e = parse_error("observation:\n  ego_frame: true\n");
+  EXPECT_NE(e.find("unknown key 'observation.ego_frame'"), std::string::npos) << e;
+  EXPECT_NE(e.find("replaced by observation.frame (ego_frame: true is frame: heading)"),
             std::string::npos)
       << e;
 }
@@ -422,7 +430,7 @@ TEST(ConfigOverrides, ChangeValuesAndWinOverTheFile) {
   const ExperimentConfig c = parse_experiment_config(
       file, "cfg.yaml",
       {"reward.r_si=2.0", "ppo.n_steps=1024", "scenario.name=circle_crossing_he",
-       "policy.policy_layers=[128, 64]", "train.seed = 7", "observation.ego_frame=true",
+       "policy.policy_layers=[128, 64]", "train.seed = 7", "observation.frame=heading",
        "reward.model=socially_aware", "scenario.humans=11", "sim.kinematics=holonomic"});
   EXPECT_DOUBLE_EQ(c.env.reward.r_si, 2.0);
   EXPECT_EQ(c.ppo.n_steps, 1024);
@@ -430,7 +438,7 @@ TEST(ConfigOverrides, ChangeValuesAndWinOverTheFile) {
   EXPECT_EQ(std::get<CircleCrossing>(c.env.scenario.kind).proxemics, ProxemicMode::kHeterogeneous);
   EXPECT_EQ(c.policy.policy_layers, (std::vector<int>{128, 64}));
   EXPECT_EQ(c.train.seed, 7u);
-  EXPECT_TRUE(c.env.observation.ego_frame);
+  EXPECT_EQ(c.env.observation.frame, ObservationFrame::kHeading);
   EXPECT_EQ(c.env.reward_model, RewardModel::kSociallyAware);
   EXPECT_EQ(scenario_num_humans(c.env.scenario), 11);
   EXPECT_EQ(c.env.observation.max_humans, 11);

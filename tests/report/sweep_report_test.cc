@@ -46,8 +46,8 @@ TEST_F(SweepReport, FinishedCellsAreAggregatedAndTheOthersNamed) {
   cell(1, "0.70", true);            // finished, not converged
   cell(2, "0.10 0.20", false);      // partial
   const SweepPlan plan = load_sweep_plan((dir_ / "plan.yaml").string());
-  EXPECT_EQ(sweep_cell_state(plan.cells[0]), SweepCellState::kDone);
-  EXPECT_EQ(sweep_cell_state(plan.cells[2]), SweepCellState::kPartial);
+  EXPECT_EQ(sweep_cell_state(plan, plan.cells[0]), SweepCellState::kDone);
+  EXPECT_EQ(sweep_cell_state(plan, plan.cells[2]), SweepCellState::kPartial);
   const ReportPage page = write_sweep_report(plan);
   ASSERT_EQ(page.tables.size(), 1u);
   const ReportTable& t = page.tables[0];
@@ -67,7 +67,7 @@ TEST_F(SweepReport, FinishedCellsAreAggregatedAndTheOthersNamed) {
 
 TEST_F(SweepReport, NothingFinishedGivesDashes) {
   const SweepPlan plan = load_sweep_plan((dir_ / "plan.yaml").string());
-  EXPECT_EQ(sweep_cell_state(plan.cells[1]), SweepCellState::kPending);
+  EXPECT_EQ(sweep_cell_state(plan, plan.cells[1]), SweepCellState::kPending);
   const ReportPage page = write_sweep_report(plan);
   EXPECT_EQ(page.tables[0].rows[0][2], "0/3");
   EXPECT_EQ(page.tables[0].rows[0][3], "–");

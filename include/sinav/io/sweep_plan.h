@@ -9,6 +9,10 @@
 //   variants:                           # optional; default one variant "base"
 //     - {name: rv}
 //     - {name: no_rv, set: [reward.R_v=0]}
+//   eval:                               # optional: evaluate every trained model (eval.json)
+//     scenarios: [circle_crossing_ho, circle_crossing_he]   # in the cell's own world
+//     episodes: 100
+//     seed: 1000
 //
 // Cell i (0-based) is config i / (V·S), variant (i / S) % V, seed index i % S; its run directory
 // is OUT/CONFIG_STEM/VARIANT/seedSEED.
@@ -32,12 +36,22 @@ struct SweepCell {
   std::string run_dir;
 };
 
+// What every cell's model is evaluated on once trained (the cell's RUN_DIR/eval.json), and the
+// robots without learning beside them in the report.
+struct SweepEval {
+  std::vector<std::string> scenarios;  // empty: no evaluation
+  int episodes = 100;
+  uint64_t seed = 1000;
+  bool enabled() const { return !scenarios.empty(); }
+};
+
 struct SweepPlan {
   std::string name;
   std::string out;
   std::vector<std::string> configs;
   std::vector<std::string> variants;
   std::vector<uint64_t> seeds;
+  SweepEval eval;
   std::vector<SweepCell> cells;
 };
 
@@ -47,5 +61,8 @@ SweepPlan load_sweep_plan(const std::string& path);
 
 // The experiment config of one cell.
 ExperimentConfig sweep_cell_config(const SweepCell& cell);
+
+// Where a cell's evaluation goes (RUN_DIR/eval.json).
+std::string sweep_eval_path(const SweepCell& cell);
 
 }  // namespace sinav

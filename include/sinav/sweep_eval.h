@@ -1,0 +1,28 @@
+// The evaluation half of a sweep (docs/sweeps.md): once a cell has trained, its model is
+// evaluated on the plan's `eval` scenarios in the cell's own world and the metrics go to
+// RUN_DIR/eval.json; the report sets the robots without learning (straight, orca) beside them,
+// evaluated in the world of each variant. Needs the trainer's model loader (a build with
+// libtorch).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sinav/io/sweep_plan.h"
+#include "sinav/metrics.h"
+
+namespace sinav {
+
+// Evaluates RUN_DIR/model.pt on plan.eval's scenarios and writes RUN_DIR/eval.json atomically.
+// Throws std::runtime_error naming the model or the file.
+void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell);
+
+// One robot without learning in the world of one variant (the first config's cell of it).
+struct SweepBaseline {
+  std::string variant;
+  std::string policy;                    // straight | orca
+  std::vector<ScenarioMetrics> metrics;  // one per plan.eval scenario
+};
+std::vector<SweepBaseline> evaluate_sweep_baselines(const SweepPlan& plan);
+
+}  // namespace sinav

@@ -1,0 +1,63 @@
+#include "sinav/sweep_eval.h"
+
+#include <filesystem>
+#include <memory>
+
+#include "rl/files.h"
+#include "sinav/eval_report.h"
+#include "sinav/evaluate.h"
+#include "sinav/policy_runner.h"
+#include "sinav/reproduce.h"
+
+namespace sinav {
+namespace {
+
+// Every plan.eval scenario of `policy` in the world of `world`.
+std::vector<ScenarioMetrics> evaluate_on_plan(const SweepEval& plan_eval,
+                                              const ExperimentConfig& world,
+                                              const RobotPolicy& policy) {
+  EvalOptions options;
+  options.episodes = plan_eval.episodes;
+  options.seed = plan_eval.seed;
+  std::vector<ScenarioMetrics> out;
+  for (const std::string& scenario : plan_eval.scenarios) {
+    EvalResult r =
+        evaluate(eval_env_config(scenario_in_world(scenario, world), policy), policy, options);
+    r.summary.scenario = scenario;
+    out.push_back(r.summary);
+  }
+  return out;
+}
+
+}  // namespace
+
+void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell) {
+  const ExperimentConfig config = sweep_cell_config(cell);
+  std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(cell.run_dir + "/model.pt");
+  const RobotPolicy policy = model_robot_policy(runner, cell.config_name + "/" + cell.variant);
+  const std::vector<ScenarioMetrics> metrics = evaluate_on_plan(plan.eval, config, policy);
+  rl::write_file_atomic(sweep_eval_path(cell), scenario_metrics_json_array(metrics) + "\n");
+}
+
+std::vector<SweepBaseline> evaluate_sweep_baselines(const SweepPlan& plan) {
+  std::vector<SweepBaseline> out;
+  if (!plan.eval.enabled()) return out;
+  for (const std::string& variant : plan.variants) {
+    const SweepCell* first = nullptr;
+    for (const SweepCell& c : plan.cells) {
+      if (c.variant == variant) {
+        first = &c;
+        break;
+      }
+    }
+    if (first == nullptr) continue;
+    const ExperimentConfig world = sweep_cell_config(*first);
+    for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
+      const RobotPolicy policy = baseline_robot_policy(b);
+      out.push_back({variant, policy.name, evaluate_on_plan(plan.eval, world, policy)});
+    }
+  }
+  return out;
+}
+
+}  // namespace sinav
