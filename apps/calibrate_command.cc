@@ -1,11 +1,13 @@
 // `sinav calibrate PLAN.yaml`: measures candidate worlds (docs/calibration.md) and prints the
 // tables in Markdown.
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
+#include "sinav/base/files.h"
 #include "sinav/calibration.h"
+#include "status_line.h"
 
 namespace sinav::cli {
 namespace {
@@ -14,22 +16,38 @@ struct CalibrateArgs {
   std::string plan;
   int episodes = 0;  // 0: the plan's
   std::string out;
+  bool quiet = false;
 };
 
+// Where --out can be written, checked before the minutes of work that precede the write.
+void check_output_file(const std::string& path) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw UsageError("--out " + path + " is a directory, not a file");
+  const fs::path parent = fs::path(path).parent_path();
+  if (!parent.empty() && !fs::is_directory(parent, ec)) {
+    throw UsageError("--out " + path + ": the directory " + parent.string() + " does not exist");
+  }
+}
+
 int run_calibrate(const CalibrateArgs& args) {
+  if (!args.out.empty()) check_output_file(args.out);
   CalibrationPlan plan = load_calibration_plan(args.plan);
   if (args.episodes > 0) plan.episodes = args.episodes;
-  const auto results = run_calibration(
-      plan, [](const std::string& name) { std::cerr << "calibrate: " << name << "\n"; });
+  StatusLine status(args.quiet, 0.0);
+  size_t world = 0;
+  const auto results = run_calibration(plan, [&](const std::string& name) {
+    status.show("calibrate: world " + std::to_string(++world) + "/" +
+                    std::to_string(plan.worlds.size()) + " " + name,
+                true);
+  });
+  status.finish();
   const std::string text = calibration_markdown(plan, results);
   if (args.out.empty()) {
     std::cout << text;
     return 0;
   }
-  std::ofstream out(args.out);
-  out << text;
-  out.close();
-  if (!out) throw std::runtime_error(args.out + ": cannot write");
+  write_file_atomic(args.out, text);
   std::cerr << "calibrate: wrote " << args.out << "\n";
   return 0;
 }
@@ -45,7 +63,8 @@ void add_calibrate(CLI::App& app) {
       ->required();
   add_episodes_option(sub, &args->episodes,
                       "episodes per scenario and robot (default: the plan's)", 0);
-  sub->add_option("--out", args->out, "write the Markdown tables to this file");
+  add_path_option(sub, "--out", &args->out, "write the Markdown tables to this file");
+  sub->add_flag("--quiet", args->quiet, "no progress line");
   register_command(sub, [args] { return run_calibrate(*args); });
 }
 

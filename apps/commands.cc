@@ -56,6 +56,14 @@ CLI::Option* add_episodes_option(CLI::App* sub, int* episodes, const std::string
       ->check(CLI::Range(min_episodes, kMaxEpisodes));
 }
 
+CLI::Option* add_path_option(CLI::App* sub, const std::string& name, std::string* path,
+                             const std::string& help) {
+  auto not_empty = [](std::string& text) -> std::string {
+    return text.empty() ? "an empty path (give a file or directory name)" : "";
+  };
+  return sub->add_option(name, *path, help)->check(CLI::Validator(not_empty, "PATH"));
+}
+
 void register_command(CLI::App* sub, std::function<int()> run) { registry()[sub] = std::move(run); }
 
 int run_selected(const CLI::App& app) {

@@ -29,6 +29,10 @@ CLI::Option* add_seed_option(CLI::App* sub, const std::string& name, uint64_t* s
 CLI::Option* add_episodes_option(CLI::App* sub, int* episodes, const std::string& help,
                                  int min_episodes = 1);
 
+// A path option (--out, --trajectories): an empty value is a usage error naming the option.
+CLI::Option* add_path_option(CLI::App* sub, const std::string& name, std::string* path,
+                             const std::string& help);
+
 // SIGINT and SIGTERM set the returned flag (a training loop checks it after each update and
 // writes a checkpoint); a second signal kills at once. stop_exit_code() is 128 + the signal.
 std::atomic<bool>* install_stop_signals();

@@ -78,7 +78,9 @@ void add_config(CLI::App& app) {
     const bool checking = check->parsed();
     const ConfigArgs& args = checking ? *check_args : *show_args;
     check_override_syntax(args.overrides);
-    const ExperimentConfig cfg = load_experiment_config(args.file, args.overrides);
+    // `default` (as in `sinav train default`) is Table I without a file.
+    const bool defaults = args.file == "default" || args.file == "paper";
+    const ExperimentConfig cfg = load_experiment_config(defaults ? "" : args.file, args.overrides);
     if (checking) {
       std::cout << args.file << ": ok\n";
     } else {

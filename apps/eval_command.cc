@@ -1,4 +1,6 @@
 // `sinav eval`: the Table II metrics of one policy on one or more scenarios.
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -9,6 +11,8 @@
 #include "scenario_arg.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
+#include "sinav/io/run_watch.h"
+#include "status_line.h"
 
 namespace sinav::cli {
 namespace {
@@ -21,6 +25,7 @@ struct EvalArgs {
   int humans = -1;
   std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   bool json = false;
+  bool quiet = false;
   std::string out;
 };
 
@@ -43,23 +48,49 @@ int run_eval(const EvalArgs& args) {
   const RobotPolicy policy = load_robot_policy(args.policy);
   if (!args.out.empty()) std::filesystem::create_directories(args.out);
 
+  // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
+  // and written, and the exit code says it was stopped.
   EvalOptions opt;
   opt.episodes = args.episodes;
   opt.seed = args.seed;
+  opt.stop = install_stop_signals();
+  StatusLine status(args.quiet, 10.0);
+  const auto t0 = std::chrono::steady_clock::now();
   std::vector<ScenarioMetrics> all;
-  for (const ScenarioSpec& spec : specs) {
+  bool stopped = false;
+  for (size_t k = 0; k < specs.size() && !stopped; ++k) {
+    const ScenarioSpec& spec = specs[k];
+    opt.on_episode = [&](int done) {
+      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double total = static_cast<double>(specs.size()) * args.episodes;
+      const double so_far = static_cast<double>(k) * args.episodes + done;
+      status.show("eval: " + spec.name + " " + std::to_string(done) + "/" +
+                  std::to_string(args.episodes) + " episodes (" +
+                  short_count(so_far / std::max(s, 1e-9)) + "/s, ETA " +
+                  short_duration((total - so_far) * s / so_far) + ")");
+    };
     const EnvConfig cfg = eval_env_config(spec, policy);
     const EvalResult r = evaluate(cfg, policy, opt);
+    stopped = r.interrupted;
+    if (r.episodes.empty()) break;
     all.push_back(r.summary);
     if (!args.out.empty()) {
       std::string file = std::filesystem::path(spec.name).stem().string();
       write_episode_csv(args.out + "/episodes_" + file + ".csv", r.episodes);
     }
   }
+  restore_stop_signals();
+  status.finish();
   if (args.json) {
     std::cout << scenario_metrics_json_array(all) << "\n";
   } else {
     print_metrics_table(std::cout, all);
+  }
+  if (stopped) {
+    std::cerr << "sinav eval: stopped; the metrics above are of the episodes finished ("
+              << (all.empty() ? 0 : all.back().episodes) << " of " << args.episodes
+              << " on the last scenario)\n";
+    return stop_exit_code();
   }
   return 0;
 }
@@ -80,7 +111,8 @@ void add_eval(CLI::App& app) {
                   "KEY=VALUE config override for every scenario, e.g. sim.human_robot_space=0 "
                   "(repeatable; docs/configs.md)");
   sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
-  sub->add_option("--out", args->out, "directory for per-episode CSV files");
+  sub->add_flag("--quiet", args->quiet, "no progress line");
+  add_path_option(sub, "--out", &args->out, "directory for per-episode CSV files");
   register_command(sub, [args] { return run_eval(*args); });
 }
 

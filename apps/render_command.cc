@@ -67,7 +67,7 @@ void add_render(CLI::App& app) {
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
-  sub->add_option("--out", args->out, "FILE.png, .svg, .pdf or .html")->required();
+  add_path_option(sub, "--out", &args->out, "FILE.png, .svg, .pdf or .html")->required();
   register_command(sub, [args] { return run_render(*args); });
 }
 

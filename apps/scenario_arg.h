@@ -9,8 +9,8 @@
 
 namespace sinav::cli {
 
-// Throws UsageError for an unknown scenario name, std::invalid_argument naming the key for a bad
-// override (exit 1, as in `sinav train`), std::runtime_error for a bad scene file.
+// Throws UsageError for an unknown scenario name, OverrideError naming the --set for a bad
+// override (exit 2, as in `sinav train`), std::runtime_error for a bad scene file.
 ScenarioSpec scenario_arg(const std::string& name, int humans, const std::vector<std::string>& sets);
 
 }  // namespace sinav::cli

@@ -107,7 +107,7 @@ void add_simulate(CLI::App& app) {
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   sub->add_flag("--json", args->json, "print one JSON object");
-  sub->add_option("--trajectories", args->trajectories,
+  add_path_option(sub, "--trajectories", &args->trajectories,
                   "write step,episode,agent,x,y,vx,vy,r_prox to this CSV");
   register_command(sub, [args] { return run_simulate(*args); });
 }

@@ -8,6 +8,20 @@
 #include <string>
 
 #include "commands.h"
+#include "sinav/io/config_yaml.h"
+
+namespace {
+
+// Output that never reached its file (stdout redirected to a full disk or /dev/full) is a failure:
+// flushes both streams and returns false when either reports an error.
+bool stdout_written() {
+  std::cout.flush();
+  const bool cpp_ok = !std::cout.fail();
+  const bool c_ok = std::fflush(stdout) == 0 && std::ferror(stdout) == 0;
+  return cpp_ok && c_ok;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sinav: socially integrated crowd navigation (simulator, training, evaluation)"};
@@ -28,8 +42,17 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
   try {
-    return sinav::cli::run_selected(app);
+    const int code = sinav::cli::run_selected(app);
+    if (!stdout_written()) {
+      std::cerr << "sinav: error: cannot write to standard output (disk full or closed?)\n";
+      return 1;
+    }
+    return code;
   } catch (const sinav::cli::UsageError& e) {
+    std::cerr << "sinav: usage error: " << e.what() << "\n";
+    return 2;
+  } catch (const sinav::OverrideError& e) {
+    // A --set value or a flag the user typed (one rule for every command: exit 2).
     std::cerr << "sinav: usage error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

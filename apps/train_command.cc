@@ -27,6 +27,7 @@ struct TrainArgs {
   std::string steps, seed, envs, threads;
   bool resume = false;
   bool force = false;
+  bool quiet = false;
   std::vector<std::string> set;
 };
 
@@ -40,15 +41,8 @@ ExperimentConfig load_config(const TrainArgs& a) {
   flag("--envs", a.envs, "train.num_envs");
   flag("--threads", a.threads, "train.threads");
   const bool defaults = a.config == "default" || a.config == "paper";
-  try {
-    // Errors name the file and the key, or the flag.
-    return load_experiment_config(defaults ? "" : a.config, a.set, flags);
-  } catch (const std::invalid_argument& e) {
-    for (const FlagOverride& f : flags) {
-      if (std::string(e.what()).rfind(f.flag + ":", 0) == 0) throw UsageError(e.what());
-    }
-    throw;
-  }
+  // Errors name the file and the key, or the --set or flag the user typed (OverrideError: exit 2).
+  return load_experiment_config(defaults ? "" : a.config, a.set, flags);
 }
 
 int run_train(const TrainArgs& a) {
@@ -64,6 +58,7 @@ int run_train(const TrainArgs& a) {
   opt.resume = a.resume;
   opt.force = a.force;
   opt.progress_bar = ::isatty(STDERR_FILENO);
+  opt.quiet = a.quiet;
   // SIGINT (Ctrl-C) and SIGTERM (what `timeout`, Slurm and Kubernetes send) both finish the
   // update, write a checkpoint and exit 128 + the signal.
   opt.stop = install_stop_signals();
@@ -93,13 +88,14 @@ void add_train(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("train", "Train the robot policy with PPO (SPEC §7)");
   sub->add_option("CONFIG", a->config, "experiment YAML file, or `default` (the paper's Table I)")
       ->required();
-  sub->add_option("--out", a->out, "run directory")->required();
+  add_path_option(sub, "--out", &a->out, "run directory")->required();
   sub->add_option("--steps", a->steps, "total env steps (train.total_steps)");
   sub->add_option("--seed", a->seed, "seed (train.seed)");
   sub->add_option("--envs", a->envs, "parallel envs (train.num_envs)");
   sub->add_option("--threads", a->threads, "env stepping threads (train.threads)");
   sub->add_flag("--resume", a->resume, "continue from the newest checkpoint in DIR/checkpoints");
   sub->add_flag("--force", a->force, "overwrite a previous run in DIR");
+  sub->add_flag("--quiet", a->quiet, "no progress line (only the result)");
   sub->add_option("--set", a->set, "override a config key: --set ppo.learning_rate=1e-4");
   register_command(sub, [a] { return run_train(*a); });
 }

@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 
 # Every *_test.cc under sim/, env/ and io/ is a core test (no libtorch).
-file(GLOB SINAV_CORE_TEST_SOURCES CONFIGURE_DEPENDS sim/*_test.cc env/*_test.cc io/*_test.cc)
+file(GLOB SINAV_CORE_TEST_SOURCES CONFIGURE_DEPENDS base/*_test.cc sim/*_test.cc env/*_test.cc io/*_test.cc)
 add_executable(sinav_core_tests ${SINAV_CORE_TEST_SOURCES})
 # src/ too: tests/io reaches the io layer's private reader (io/yaml_strict.h, on yaml-cpp).
 target_include_directories(sinav_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)

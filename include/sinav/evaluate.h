@@ -3,6 +3,8 @@
 // until they all arrive or time runs out, so every human's ratios are known.
 #pragma once
 
+#include <atomic>
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -37,12 +39,17 @@ struct EvalOptions {
   int episodes = 100;
   uint64_t seed = 0;       // episode e uses mix_seed(seed, e)
   int record_episodes = 0; // keep an EpisodeRecord of the first this many episodes
+  // Checked after every episode: once set, the evaluation ends with the episodes finished so far
+  // (a stop signal).
+  const std::atomic<bool>* stop = nullptr;
+  std::function<void(int done)> on_episode;  // after every episode (a progress line)
 };
 
 struct EvalResult {
-  ScenarioMetrics summary;
+  ScenarioMetrics summary;  // over `episodes`
   std::vector<EpisodeMetrics> episodes;
   std::vector<EpisodeRecord> records;
+  bool interrupted = false;  // stopped by EvalOptions::stop before options.episodes
 };
 
 // The env config evaluation uses for a scenario: its scenario, the policy's observation layout

@@ -6,7 +6,9 @@
 // ones are resumed. Needs the trainer (a build with libtorch).
 #pragma once
 
+#include <atomic>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -27,6 +29,13 @@ struct ReproduceOptions {
   int envs = -1;        // parallel envs per run; -1: the configs'
   int jobs = 1;         // trainings at once (more than one: one thread each)
   std::string command;  // the command line, printed in the report
+  // Once set (a stop signal), the trainings checkpoint and return; run_reproduction returns with
+  // `stopped` and the next call resumes them.
+  const std::atomic<bool>* stop = nullptr;
+  // Called about every `progress_seconds` while runs train with a line on each of them
+  // (steps, rate, ETA, success; io/run_watch.h). Unset: no line.
+  std::function<void(const std::string&)> progress;
+  double progress_seconds = 1.0;
 };
 
 // A named budget's options (quick: 2 M steps and 1 seed; paper: 2 M steps and 3 seeds). Throws
@@ -71,6 +80,7 @@ std::vector<std::string> describe_deviations(const std::string& label,
 // The paths run_reproduction wrote (the report as Markdown and HTML, the replay page).
 struct ReproduceOutputs {
   std::string report_md, report_html, replay_html;
+  bool stopped = false;  // ReproduceOptions::stop ended the trainings: no report was written
 };
 
 // Trains (or reuses, or resumes) every run of plan_reproduction, evaluates, draws and writes the

@@ -10,15 +10,10 @@
 
 namespace sinav {
 
-// A cell's run directory: done (summary.json written and, when the plan evaluates, eval.json),
-// trained (summary.json but no eval.json yet), partial (progress.csv only), pending.
-enum class SweepCellState { kPending, kPartial, kTrained, kDone };
-SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& cell);
-const char* sweep_cell_state_name(SweepCellState state);
-
-// One row per (config, variant) over its trained cells: final training success, how many
-// converged (the run's train.converge_* keys; 0.95 for 20 updates when it sets none) and when,
-// env steps and training minutes; unfinished cells are named in the table's note. When the plan
+// One row per (config, variant) over its trained cells (sweep_cell_status): final training
+// success, how many converged (the run's train.converge_* keys; 0.95 for 20 updates when it sets
+// none) and when, env steps and training minutes; unfinished, stale and damaged cells are named,
+// with the reason, in the table's note. When the plan
 // evaluates, a second table per (config, variant, scenario) over the evaluated cells, with
 // `baselines` (evaluate_sweep_baselines) beside them. Draws the curves into
 // plan.out/success_curves.png and writes plan.out/report.md and report.html.

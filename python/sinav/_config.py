@@ -22,6 +22,19 @@ ALIASES = {
 }
 
 
+MAX_SEED = 2**64 - 1
+
+
+def check_seed(seed) -> int:
+    """A seed as an int in [0, 2**64), or ValueError saying what was given."""
+    if isinstance(seed, (bool, float)) or not hasattr(seed, "__index__"):
+        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed!r}")
+    seed = int(seed)
+    if not 0 <= seed <= MAX_SEED:
+        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
+    return seed
+
+
 def _yaml_value(value) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -39,6 +52,8 @@ def _yaml_value(value) -> str:
 def override_strings(overrides=(), kwargs=None) -> list[str]:
     """["key.path=value", ...] from explicit overrides and keyword arguments."""
     out = []
+    if isinstance(overrides, str):  # one override given bare: overrides="sim.dt=0.1"
+        overrides = [overrides]
     for o in overrides or ():
         if not isinstance(o, str) or "=" not in o:
             raise ValueError(f"an override must be a 'key.path=value' string, got {o!r}")

@@ -7,7 +7,7 @@ import os
 import numpy as np
 
 from . import _sinav, spaces
-from ._config import resolve
+from ._config import check_seed as _check_seed, resolve
 
 try:  # pragma: no cover - depends on the machine
     import gymnasium as _gym
@@ -15,16 +15,6 @@ try:  # pragma: no cover - depends on the machine
 except ImportError:  # pragma: no cover
     _Base = object
 
-_MAX_SEED = 2**64 - 1
-
-
-def _check_seed(seed) -> int:
-    if isinstance(seed, (bool, float)) or not isinstance(seed, (int, np.integer)):
-        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed!r}")
-    seed = int(seed)
-    if not 0 <= seed <= _MAX_SEED:
-        raise ValueError(f"seed must be an integer in [0, 2**64), got {seed}")
-    return seed
 
 
 class SinavEnv(_Base):
@@ -35,8 +25,8 @@ class SinavEnv(_Base):
     Action: (2,) float32 in [-1, 1] (clipped), the normalised (v, dtheta) of SPEC §3.
 
     Seeding: reset(seed=s) starts seed stream s; its e-th episode (counting from that reset) is
-    the scene of mix_seed(s, e), the same scene `sinav eval --seed s` and env i of
-    VecEnv(seed=s - i) draw. reset() without a seed continues the stream.
+    the scene of mix_seed(s, e), the same scene `sinav eval --seed s` and env 0 of VecEnv(seed=s)
+    draw (env i of VecEnv(seed=s) draws the stream vec_env_seed(s, i)). reset() without a seed continues the stream.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 5}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import _sinav, spaces
-from ._config import resolve
+from ._config import check_seed as _check_seed, resolve
 
 
 def _count(name, value, lo, hi):
@@ -48,7 +48,7 @@ class VecEnv:
         self._build(seed)
 
     def _build(self, seed):
-        self.seed = int(seed)
+        self.seed = _check_seed(seed)
         self._core = _sinav.VecEnv(self.config, self.num_envs, self.seed, self.threads)
         v = self._core._views()
         self.observations, self.masks = v["obs"], v["mask"]
@@ -62,7 +62,7 @@ class VecEnv:
         arrays are then new views: fetch them again)."""
         if options:
             raise ValueError("VecEnv.reset takes no options")
-        if seed is not None and int(seed) != self.seed:
+        if seed is not None and _check_seed(seed) != self.seed:
             self._build(seed)
         self._core.reset()
         self._started = True
@@ -81,15 +81,22 @@ class VecEnv:
         return ({"obs": self.observations, "mask": self.masks}, self.rewards, self.terminated,
                 self.truncated, info)
 
+    def _env_index(self, env) -> int:
+        if isinstance(env, bool) or not isinstance(env, (int, np.integer)):
+            raise TypeError(f"env must be an integer index, got {env!r}")
+        if not 0 <= int(env) < self.num_envs:
+            raise IndexError(f"env {env} is out of range (0 to {self.num_envs - 1})")
+        return int(env)
+
     def info(self, env: int) -> dict:
         """The full info of env's last step (for an env that just ended: of its final step)."""
-        return self._core.info(env)
+        return self._core.info(self._env_index(env))
 
     def world(self, env: int) -> dict:
-        return self._core.world(env)
+        return self._core.world(self._env_index(env))
 
     def scene(self, env: int) -> dict:
-        return self._core.scene(env)
+        return self._core.scene(self._env_index(env))
 
     def close(self):
         pass

@@ -3,6 +3,8 @@
 // (libtorch) exists; sinav.features()["policy_runner"] reports it.
 #include "bindings.h"
 
+#include <cmath>
+
 #ifdef SINAV_PY_HAS_RL
 #include "sinav/policy_runner.h"
 #endif
@@ -42,6 +44,13 @@ void bind_policy(py::module_& m) {
                throw py::value_error("mask must have shape (batch, rows)");
              }
              const int batch = static_cast<int>(obs.shape(0)), rows = static_cast<int>(obs.shape(1));
+             const float* values = obs.data();
+             for (py::ssize_t k = 0; k < obs.size(); ++k) {
+               if (!std::isfinite(values[k])) {
+                 throw py::value_error("obs holds a non-finite value (NaN or inf) at flat index " +
+                                       std::to_string(k));
+               }
+             }
              py::array_t<float> out({static_cast<py::ssize_t>(batch), py::ssize_t{2}});
              float* o = out.mutable_data();
              const float* ob = obs.data();

@@ -1,10 +1,12 @@
 #include "sinav/eval_report.h"
 
 #include <cstdio>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
+
+#include "sinav/base/files.h"
 
 namespace sinav {
 namespace {
@@ -115,8 +117,7 @@ void print_metrics_table(std::ostream& out, const std::vector<ScenarioMetrics>& 
 }
 
 void write_episode_csv(const std::string& path, const std::vector<EpisodeMetrics>& episodes) {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot open for writing");
+  std::ostringstream out;
   out << "episode,seed,end,steps,robot_time,distance_ratio_robot,time_ratio_robot,humans,"
          "humans_arrived,distance_ratio_human_mean,time_ratio_human_mean,proxemic_violations,"
          "proxemic_entries,human_return,human_human_collisions,human_human_violations\n";
@@ -132,8 +133,7 @@ void write_episode_csv(const std::string& path, const std::vector<EpisodeMetrics
                   m.human_human_violations);
     out << line;
   }
-  out.close();
-  if (out.fail()) throw std::runtime_error(path + ": write failed");
+  write_file_atomic(path, out.str());
 }
 
 }  // namespace sinav

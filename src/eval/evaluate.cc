@@ -171,11 +171,16 @@ EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const Ev
   if (options.episodes <= 0) throw std::invalid_argument("episodes must be positive");
   EvalResult result;
   for (int e = 0; e < options.episodes; ++e) {
+    if (options.stop != nullptr && options.stop->load()) {
+      result.interrupted = true;
+      break;
+    }
     EpisodeRecord rec;
     const bool keep = e < options.record_episodes;
     result.episodes.push_back(run_eval_episode(
         config, policy, mix_seed(options.seed, static_cast<uint64_t>(e)), keep ? &rec : nullptr));
     if (keep) result.records.push_back(std::move(rec));
+    if (options.on_episode) options.on_episode(e + 1);
   }
   result.summary = aggregate(config.scenario.name, policy.name, result.episodes);
   return result;

@@ -3,6 +3,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "sinav/io/config_yaml.h"
 #include "yaml_strict.h"
 
 namespace sinav {
@@ -17,7 +18,7 @@ CalibrationPlan parse_calibration_plan(const std::string& text, const std::strin
   io::StrictMap top(root, source_name, "");
   CalibrationPlan plan;
   plan.episodes = top.integer("episodes", plan.episodes, 1, 1000000);
-  plan.seed = static_cast<uint64_t>(top.integer("seed", static_cast<int>(plan.seed), 0, 1 << 30));
+  plan.seed = top.seed("seed", plan.seed);
   const YAML::Node worlds = top.node("worlds");
   if (!worlds.IsSequence() || worlds.size() == 0) {
     top.fail(worlds, "worlds", "must be a non-empty list of worlds");
@@ -35,6 +36,20 @@ CalibrationPlan parse_calibration_plan(const std::string& text, const std::strin
     world.set = io::override_list(w, "set");
     world.circle_set = io::override_list(w, "circle_set");
     w.finish();
+    // Every world's overrides are checked now, on both kinds of scene it runs, so a mistake in
+    // the last world does not wait for the others' episodes.
+    for (const bool circle : {true, false}) {
+      std::vector<std::string> overrides{circle ? "scenario.name=circle_crossing"
+                                                : "scenario.name=passing_prox"};
+      overrides.insert(overrides.end(), world.set.begin(), world.set.end());
+      if (circle) overrides.insert(overrides.end(), world.circle_set.begin(), world.circle_set.end());
+      try {
+        (void)parse_experiment_config("", "world '" + world.name + "'", overrides);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(io::located(
+            source_name, worlds[k], "calibration world '" + world.name + "': " + e.what()));
+      }
+    }
     plan.worlds.push_back(std::move(world));
   }
   top.finish();

@@ -269,9 +269,61 @@ std::string scenario_name_override(const std::string& name) {
   return "scenario.name=" + quoted(name);
 }
 
+namespace {
+
+// Where an error message comes from: an override or a flag the user typed (the label starts it,
+// or the key it set is named in a rule across keys), or the text.
+void throw_located_in_input(const std::string& msg, const std::vector<std::string>& overrides,
+                            const std::vector<FlagOverride>& flags) {
+  if (msg.rfind("--set ", 0) == 0) throw OverrideError(msg);
+  for (const FlagOverride& f : flags) {
+    if (msg.rfind(f.flag + ":", 0) == 0 || msg.rfind(f.flag + " ", 0) == 0) throw OverrideError(msg);
+  }
+  // A rule across keys ("ppo.n_steps = 2048 must be divisible by train.num_envs = 3") names the
+  // typed value that took part in it.
+  auto key_of = [](const std::string& assignment) {
+    return trim(assignment.substr(0, assignment.find('=')));
+  };
+  for (const FlagOverride& f : flags) {
+    const std::string key = key_of(f.assignment);
+    if (msg.find(key + " ") != std::string::npos) {
+      throw OverrideError(msg + " (" + key + " was set by " + f.flag + " " +
+                          trim(f.assignment.substr(f.assignment.find('=') + 1)) + ")");
+    }
+  }
+  for (const std::string& o : overrides) {
+    const std::string key = key_of(o);
+    if (msg.find(key + " ") != std::string::npos) {
+      throw OverrideError(msg + " (" + key + " was set by --set " + o + ")");
+    }
+  }
+  throw std::invalid_argument(msg);
+}
+
+ExperimentConfig parse_config_tree(const std::string& text, const std::string& source_name,
+                                   const std::vector<std::string>& overrides,
+                                   const std::vector<FlagOverride>& flags);
+
+}  // namespace
+
 ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source_name,
                                          const std::vector<std::string>& overrides,
                                          const std::vector<FlagOverride>& flags) {
+  try {
+    return parse_config_tree(text, source_name, overrides, flags);
+  } catch (const OverrideError&) {
+    throw;
+  } catch (const std::invalid_argument& e) {
+    throw_located_in_input(e.what(), overrides, flags);
+  }
+  return {};  // not reached
+}
+
+namespace {
+
+ExperimentConfig parse_config_tree(const std::string& text, const std::string& source_name,
+                                   const std::vector<std::string>& overrides,
+                                   const std::vector<FlagOverride>& flags) {
   YAML::Node root = io::parse_yaml(text, source_name);
   if (!root.IsNull() && !root.IsMap()) {
     throw std::invalid_argument(io::located(
@@ -309,10 +361,18 @@ ExperimentConfig parse_experiment_config(const std::string& text, const std::str
   return cfg;
 }
 
+}  // namespace
+
 ExperimentConfig load_experiment_config(const std::string& path,
                                         const std::vector<std::string>& overrides,
                                         const std::vector<FlagOverride>& flags) {
   const std::string text = path.empty() ? std::string() : io::read_text_file(path);
+  // An empty file is more likely a mistake (a wrong path, a truncated copy) than a wish for the
+  // defaults, which `default` or `{}` ask for.
+  if (!path.empty() && io::parse_yaml(text, path).IsNull()) {
+    throw std::invalid_argument(path + ": the file is empty (write {} or use `default` for the "
+                                       "defaults)");
+  }
   return parse_experiment_config(text, path.empty() ? "defaults" : path, overrides, flags);
 }
 

@@ -1,5 +1,6 @@
 #include "sinav/io/progress_csv.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -23,18 +24,25 @@ ProgressColumns read_progress_csv(const std::string& path) {
   std::string line;
   if (!std::getline(in, line)) return c;
   const std::vector<std::string> header = split_csv_line(line);
-  int step_col = -1, success_col = -1;
-  for (size_t k = 0; k < header.size(); ++k) {
-    if (header[k] == "step") step_col = static_cast<int>(k);
-    if (header[k] == "success_rate") success_col = static_cast<int>(k);
-  }
-  if (step_col < 0 || success_col < 0) return c;
+  // Each wanted column's place in the header (-1: absent).
+  std::vector<std::pair<int, std::vector<double>*>> wanted;
+  auto place = [&](const char* name, std::vector<double>* out) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    wanted.emplace_back(it == header.end() ? -1 : static_cast<int>(it - header.begin()), out);
+  };
+#define SINAV_COLUMN(name) place(#name, &c.name);
+  SINAV_PROGRESS_COLUMNS(SINAV_COLUMN)
+#undef SINAV_COLUMN
+  int last_col = 0;
+  for (const auto& [col, out] : wanted) last_col = std::max(last_col, col);
+  if (wanted[0].first < 0 || wanted[2].first < 0) return c;  // no step or success_rate
   for (int line_no = 2; std::getline(in, line); ++line_no) {
     const std::vector<std::string> cells = split_csv_line(line);
-    if (static_cast<int>(cells.size()) <= std::max(step_col, success_col)) continue;  // torn tail
+    if (static_cast<int>(cells.size()) <= last_col) continue;  // torn tail
     try {
-      c.step.push_back(std::stod(cells[step_col]));
-      c.success_rate.push_back(std::stod(cells[success_col]));
+      for (const auto& [col, out] : wanted) {
+        if (col >= 0) out->push_back(std::stod(cells[col]));
+      }
     } catch (const std::exception&) {
       throw std::invalid_argument(path + ":" + std::to_string(line_no) + ": not a progress row");
     }

@@ -70,6 +70,19 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
       const Vec2 dh = a.goal - a.start;
       a.start_heading = std::atan2(dh.y, dh.x);
       h.finish();
+      // Agents that start overlapping collide before the first step (three humans on one point
+      // used to move in lockstep, colliding every step).
+      for (size_t other = 0; other < scene.agents.size(); ++other) {
+        const AgentParams& b = scene.agents[other];
+        if (norm(a.start - b.start) < a.radius + b.radius) {
+          h.fail(humans[k], "start",
+                 "overlaps the start of " +
+                     (other == 0 ? std::string("the robot")
+                                 : "humans[" + std::to_string(other - 1) + "]") +
+                     " (centres closer than the sum of the radii): every agent needs a free "
+                     "start");
+        }
+      }
       scene.agents.push_back(a);
     }
   }

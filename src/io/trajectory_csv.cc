@@ -5,7 +5,8 @@
 
 namespace sinav {
 
-TrajectoryWriter::TrajectoryWriter(const std::string& path) : path_(path), out_(path) {
+TrajectoryWriter::TrajectoryWriter(const std::string& path)
+    : file_(path), out_(file_.temp_path()) {
   if (!out_) throw std::runtime_error(path + ": cannot open for writing");
   out_ << "step,episode,agent,x,y,vx,vy,r_prox\n";
 }
@@ -22,7 +23,8 @@ void TrajectoryWriter::write(const Scene& scene, const World& world, int episode
 
 void TrajectoryWriter::close() {
   out_.close();
-  if (out_.fail()) throw std::runtime_error(path_ + ": write failed");
+  if (out_.fail()) throw std::runtime_error(file_.path() + ": write failed");
+  file_.commit();
 }
 
 }  // namespace sinav

@@ -198,6 +198,19 @@ int StrictMap::integer(const std::string& key, int fallback, int lo, int hi) {
   return static_cast<int>(v);
 }
 
+uint64_t StrictMap::seed(const std::string& key, uint64_t fallback) {
+  const YAML::Node n = node(key);
+  if (!n.IsDefined() || n.IsNull()) return fallback;
+  uint64_t v = 0;
+  if (!n.IsScalar() || n.Scalar().empty() ||
+      n.Scalar().find_first_not_of("0123456789") != std::string::npos ||
+      !YAML::convert<uint64_t>::decode(n, v)) {
+    fail(n, key, "expected a seed 0 to 2^64 - 1, got '" +
+                     (n.IsScalar() ? n.Scalar() : std::string("a non-scalar")) + "'");
+  }
+  return v;
+}
+
 bool StrictMap::boolean(const std::string& key, bool fallback) {
   const YAML::Node n = node(key);
   if (!n.IsDefined() || n.IsNull()) return fallback;
@@ -232,8 +245,11 @@ Vec2 StrictMap::vec2(const std::string& key) {
   if (!n.IsDefined() || n.IsNull()) fail(n, key, "is required (a list [x, y] in metres)");
   double x, y;
   if (!n.IsSequence() || n.size() != 2 || !YAML::convert<double>::decode(n[0], x) ||
-      !YAML::convert<double>::decode(n[1], y) || !std::isfinite(x) || !std::isfinite(y)) {
+      !YAML::convert<double>::decode(n[1], y)) {
     fail(n, key, "expected a list [x, y] of two numbers");
+  }
+  if (!std::isfinite(x) || !std::isfinite(y)) {
+    fail(n, key, "[" + n[0].Scalar() + ", " + n[1].Scalar() + "]: coordinates must be finite numbers");
   }
   if (std::fabs(x) > kMaxCoordinate || std::fabs(y) > kMaxCoordinate) {
     fail(n, key, "coordinates must lie within ±" + std::to_string(int(kMaxCoordinate)) + " m");

@@ -4,6 +4,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <set>
@@ -40,6 +41,7 @@ class StrictMap {
 
   double number(const std::string& key, double fallback, double lo, double hi, const char* allowed);
   int integer(const std::string& key, int fallback, int lo, int hi);
+  uint64_t seed(const std::string& key, uint64_t fallback);  // 0 to 2^64 - 1, decimal
   bool boolean(const std::string& key, bool fallback);
   std::string text(const std::string& key, const std::string& fallback,
                    const std::vector<std::string>& choices = {});

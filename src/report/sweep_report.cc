@@ -2,13 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "sinav/base/files.h"
 #include "sinav/eval_report.h"
 #include "sinav/io/progress_csv.h"
+#include "sinav/io/run_dir.h"
 #include "sinav/viz/plot.h"
 
 namespace sinav {
@@ -29,9 +29,12 @@ std::string mean_ci(const std::vector<double>& values, int digits) {
   return fixed(s.mean, digits) + " ± " + fixed(s.ci95, digits);
 }
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+// The cells of one (config, variant): group = config * V + variant, its seeds in plan order.
+std::vector<SweepCell> group_cells(const SweepPlan& plan, size_t group) {
+  std::vector<SweepCell> cells;
+  const int64_t s = static_cast<int64_t>(plan.seeds.size());
+  for (int64_t k = 0; k < s; ++k) cells.push_back(plan.cell(static_cast<int64_t>(group) * s + k));
+  return cells;
 }
 
 // The evaluation rows: one per (config, variant, scenario) over its evaluated cells (each a
@@ -62,26 +65,28 @@ ReportTable evaluation_table(const SweepPlan& plan, const std::vector<SweepBasel
               mean_ci(time_ratio, 3), mean_ci(human_return, 2)};
     }
   };
-  for (const std::string& config : plan.configs) {
-    for (const std::string& variant : plan.variants) {
-      for (size_t s = 0; s < plan.eval.scenarios.size(); ++s) {
-        Column col;
-        int seeds = 0;
-        for (const SweepCell& c : plan.cells) {
-          if (c.config_path != config || c.variant != variant) continue;
-          if (sweep_cell_state(plan, c) != SweepCellState::kDone) continue;
-          const std::string path = sweep_eval_path(c);
-          const std::vector<ScenarioMetrics> all =
-              scenario_metrics_from_json_array(read_text(path), path);
-          if (s >= all.size()) continue;
-          col.add(all[s], per100);
-          ++seeds;
-        }
-        std::vector<std::string> row = {fs::path(config).stem().string(), variant,
-                                        plan.eval.scenarios[s]};
-        for (const std::string& cell : col.cells(seeds)) row.push_back(cell);
-        t.rows.push_back(row);
+  for (size_t group = 0; group < plan.configs.size() * plan.variants.size(); ++group) {
+    const std::string& config = plan.configs[group / plan.variants.size()];
+    const std::string& variant = plan.variants[group % plan.variants.size()];
+    std::vector<SweepCell> evaluated;
+    for (const SweepCell& c : group_cells(plan, group)) {
+      if (sweep_cell_state(plan, c) == SweepCellState::kDone) evaluated.push_back(c);
+    }
+    for (size_t s = 0; s < plan.eval.scenarios.size(); ++s) {
+      Column col;
+      int seeds = 0;
+      for (const SweepCell& c : evaluated) {
+        const std::string path = sweep_eval_path(c);
+        const std::vector<ScenarioMetrics> all =
+            scenario_metrics_from_json_array(read_file(path), path);
+        if (s >= all.size()) continue;
+        col.add(all[s], per100);
+        ++seeds;
       }
+      std::vector<std::string> row = {fs::path(config).stem().string(), variant,
+                                      plan.eval.scenarios[s]};
+      for (const std::string& cell : col.cells(seeds)) row.push_back(cell);
+      t.rows.push_back(row);
     }
   }
   for (const SweepBaseline& b : baselines) {
@@ -101,25 +106,6 @@ ReportTable evaluation_table(const SweepPlan& plan, const std::vector<SweepBasel
 
 }  // namespace
 
-SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& c) {
-  if (fs::exists(fs::path(c.run_dir) / "summary.json")) {
-    if (plan.eval.enabled() && !fs::exists(sweep_eval_path(c))) return SweepCellState::kTrained;
-    return SweepCellState::kDone;
-  }
-  if (fs::exists(fs::path(c.run_dir) / "progress.csv")) return SweepCellState::kPartial;
-  return SweepCellState::kPending;
-}
-
-const char* sweep_cell_state_name(SweepCellState s) {
-  switch (s) {
-    case SweepCellState::kPending: return "pending";
-    case SweepCellState::kPartial: return "partial";
-    case SweepCellState::kTrained: return "trained";
-    case SweepCellState::kDone: return "done";
-  }
-  return "?";
-}
-
 ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBaseline>& baselines) {
   ReportPage page;
   page.title = "sinav sweep: " + plan.name;
@@ -129,7 +115,7 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
       "training success rate over the last 100 episodes of each run. A run converged when that "
       "rate held >= the threshold for the given number of updates in a row (the run's "
       "train.converge_* keys; 0.95 and 20 updates when its config sets none).";
-  page.facts.push_back("Plan: " + plan.name + ", " + std::to_string(plan.cells.size()) +
+  page.facts.push_back("Plan: " + plan.name + ", " + std::to_string(plan.num_cells()) +
                        " cells (" + std::to_string(plan.configs.size()) + " configs x " +
                        std::to_string(plan.variants.size()) + " variants x " +
                        std::to_string(plan.seeds.size()) + " seeds)");
@@ -139,39 +125,42 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
   table.header = {"config", "variant", "finished", "success (last 100)", "converged",
                   "steps to converge (M)", "env steps (M)", "train minutes"};
   std::vector<Curve> curves;
-  std::vector<std::string> unfinished;
-  for (const std::string& config : plan.configs) {
-    for (const std::string& variant : plan.variants) {
+  std::vector<std::string> unfinished;  // partial, stale, damaged: named one by one
+  int64_t pending = 0;
+  for (size_t group = 0; group < plan.configs.size() * plan.variants.size(); ++group) {
+    {  // one row per (config, variant)
+      const std::string& config = plan.configs[group / plan.variants.size()];
+      const std::string& variant = plan.variants[group % plan.variants.size()];
       std::vector<double> success, converge_steps, steps, minutes;
       int finished = 0, converged = 0, total = 0;
-      for (const SweepCell& c : plan.cells) {
-        if (c.config_path != config || c.variant != variant) continue;
+      for (const SweepCell& c : group_cells(plan, group)) {
         ++total;
-        const ProgressColumns p = read_progress_csv(c.run_dir + "/progress.csv");
+        const ProgressColumns p = read_progress_csv(RunDir{c.run_dir}.progress_csv());
         if (!p.step.empty()) {
           curves.push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
                             p.step, p.success_rate});
         }
-        const SweepCellState state = sweep_cell_state(plan, c);
-        if (state != SweepCellState::kDone && state != SweepCellState::kTrained) {
+        const SweepCellStatus status = sweep_cell_status(plan, c);
+        if (status.state == SweepCellState::kPending) {
+          ++pending;
+          continue;
+        }
+        if (status.state != SweepCellState::kDone && status.state != SweepCellState::kTrained) {
           unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " +
                                c.variant + ", seed " + std::to_string(c.seed) + ", " +
-                               sweep_cell_state_name(state) + ")");
+                               sweep_cell_state_name(status.state) +
+                               (status.why.empty() ? "" : ": " + status.why) + ")");
           continue;
         }
         ++finished;
-        std::ifstream in(c.run_dir + "/summary.json");
-        const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+        const RunSummary summary = read_run_summary(RunDir{c.run_dir}.summary());
         const ExperimentConfig cfg = sweep_cell_config(c);
         const bool has_criterion = cfg.train.converge_success_rate > 0.0;
         const double threshold = has_criterion ? cfg.train.converge_success_rate : 0.95;
         const int window = has_criterion ? cfg.train.converge_updates : 20;
         success.push_back(p.success_rate.empty() ? 0.0 : p.success_rate.back());
         steps.push_back((p.step.empty() ? 0.0 : p.step.back()) / 1e6);
-        if (j.is_object() && j.contains("wall_seconds_this_process") &&
-            j["wall_seconds_this_process"].is_number()) {
-          minutes.push_back(j["wall_seconds_this_process"].get<double>() / 60.0);
-        }
+        minutes.push_back(summary.wall_seconds_this_process / 60.0);
         const double at = converged_step(p, threshold, window);
         if (at >= 0.0) {
           ++converged;
@@ -185,8 +174,10 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
                             mean_ci(converge_steps, 2), mean_ci(steps, 2), mean_ci(minutes, 1)});
     }
   }
+  if (pending > 0) table.note = std::to_string(pending) + " cells not started.";
   if (!unfinished.empty()) {
-    table.note = "Unfinished cells (not in the statistics):";
+    table.note += std::string(table.note.empty() ? "" : " ") +
+                  "Unfinished, stale or damaged cells (not in the statistics):";
     for (const std::string& u : unfinished) table.note += " " + u + ";";
     table.note.back() = '.';
   }
@@ -198,8 +189,8 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
                 "success rate (last 100 episodes)", plan.out + "/success_curves.png");
     page.figures.push_back({"success_curves.png", "Training success rate of every run, per seed"});
   }
-  std::ofstream(plan.out + "/report.md") << page_markdown(page);
-  std::ofstream(plan.out + "/report.html") << page_html(page, plan.out);
+  write_file_atomic(plan.out + "/report.md", page_markdown(page));
+  write_file_atomic(plan.out + "/report.html", page_html(page, plan.out));
   return page;
 }
 

@@ -3,6 +3,7 @@
 #include "sinav/reproduce.h"
 
 #include <algorithm>
+#include <chrono>
 #include <atomic>
 #include <exception>
 #include <filesystem>
@@ -15,9 +16,11 @@
 #include <thread>
 
 #include "rl/trainer.h"
+#include "sinav/base/files.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 #include "sinav/io/progress_csv.h"
+#include "sinav/io/run_watch.h"
 #include "sinav/policy_runner.h"
 #include "sinav/report.h"
 #include "sinav/viz/figure.h"
@@ -60,8 +63,10 @@ class Log {
 };
 
 // Trains one run unless a finished run with the same number of steps is there already; returns
-// its training wall time (summed over resumes). Its log goes to dir/train.log.
-double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir, Log& log) {
+// its training wall time (summed over resumes). Its log goes to dir/train.log. A stop leaves a
+// checkpoint that the next call resumes.
+double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir,
+                      const std::atomic<bool>* stop, Log& log) {
   const nlohmann::json summary = read_json(dir + "/summary.json");
   if (json_number(summary, "steps", 0.0) >= static_cast<double>(cfg.train.total_steps) &&
       fs::exists(dir + "/model.pt")) {
@@ -76,37 +81,66 @@ double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir, Log& 
   fs::create_directories(dir);
   std::ofstream train_log(dir + "/train.log", std::ios::app);
   opt.log = &train_log;
+  opt.stop = stop;
   const double before =
       json_number(read_json(dir + "/reproduce_timing.json"), "train_seconds", 0.0);
   const rl::TrainOutcome outcome = rl::run_training(cfg, opt);
   const double total = (opt.resume ? before : 0.0) + outcome.wall_seconds;
-  std::ofstream(dir + "/reproduce_timing.json") << nlohmann::json{{"train_seconds", total}}.dump();
+  if (outcome.interrupted) log.line("stopped " + dir + " at step " + std::to_string(outcome.steps));
+  write_file_atomic(dir + "/reproduce_timing.json", nlohmann::json{{"train_seconds", total}}.dump());
   return total;
 }
 
+std::string run_label(const ReproduceRun& run) {
+  return std::string(reproduce_methods()[run.method].key) + "_seed" + std::to_string(run.seed);
+}
+
 // Every run trained `jobs` at a time; returns each run's training seconds. The first failure is
-// rethrown once all workers stopped.
-std::vector<double> train_all(const std::vector<ReproduceRun>& runs, int jobs, Log& log) {
+// rethrown once all workers stopped. While they train, a watcher reports their progress.
+std::vector<double> train_all(const std::vector<ReproduceRun>& runs,
+                              const ReproduceOptions& options, Log& log) {
   std::vector<double> seconds(runs.size(), 0.0);
   std::atomic<size_t> next{0};
   std::exception_ptr failure;
-  std::mutex failure_mutex;
+  std::mutex mutex;  // failure and watch
+  RunWatch watch;
+  auto stopped = [&] { return options.stop != nullptr && options.stop->load(); };
   auto worker = [&] {
-    for (size_t i = next++; i < runs.size(); i = next++) {
+    for (size_t i = next++; i < runs.size() && !stopped(); i = next++) {
+      {
+        std::lock_guard<std::mutex> lock(mutex);
+        watch.add(run_label(runs[i]), runs[i].dir, runs[i].config.train.total_steps);
+      }
       try {
-        seconds[i] = train_or_reuse(runs[i].config, runs[i].dir, log);
+        seconds[i] = train_or_reuse(runs[i].config, runs[i].dir, options.stop, log);
       } catch (...) {
-        std::lock_guard<std::mutex> lock(failure_mutex);
+        std::lock_guard<std::mutex> lock(mutex);
         if (!failure) failure = std::current_exception();
       }
+      std::lock_guard<std::mutex> lock(mutex);
+      watch.remove(run_label(runs[i]));
     }
   };
+  std::atomic<bool> finished{false};
+  std::thread watcher([&] {
+    if (!options.progress) return;
+    while (!finished.load()) {
+      for (double waited = 0.0; waited < options.progress_seconds && !finished.load();
+           waited += 0.05) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!finished.load() && !watch.empty()) options.progress("reproduce: " + watch.line());
+    }
+  });
   std::vector<std::thread> workers;
-  for (int j = 1; j < std::min<int>(jobs, static_cast<int>(runs.size())); ++j) {
+  for (int j = 1; j < std::min<int>(options.jobs, static_cast<int>(runs.size())); ++j) {
     workers.emplace_back(worker);
   }
   worker();
   for (std::thread& w : workers) w.join();
+  finished.store(true);
+  watcher.join();
   if (failure) std::rethrow_exception(failure);
   return seconds;
 }
@@ -168,7 +202,7 @@ MethodResults evaluate_method(size_t m, const std::vector<ReproduceRun>& runs,
         figures->replay_titles.push_back(scenario + " — " + method.label);
       }
     }
-    std::ofstream(prefix + ".json") << scenario_metrics_json_array(evaluated) << "\n";
+    write_file_atomic(prefix + ".json", scenario_metrics_json_array(evaluated) + "\n");
     mr.seeds.push_back(per_scenario);
     log.line("evaluated " + run.dir);
   }
@@ -229,7 +263,12 @@ ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream&
   report.command = options.command;
   report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
 
-  const std::vector<double> train_seconds = train_all(runs, options.jobs, log);
+  const std::vector<double> train_seconds = train_all(runs, options, log);
+  if (options.stop != nullptr && options.stop->load()) {
+    ReproduceOutputs stopped;
+    stopped.stopped = true;
+    return stopped;
+  }
 
   const ExperimentConfig& world = runs.front().config;
   report.world = describe_world(world);
@@ -260,8 +299,8 @@ ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream&
 
   ReproduceOutputs paths{options.out_dir + "/report.md", options.out_dir + "/report.html",
                          options.out_dir + "/replay.html"};
-  std::ofstream(paths.report_md) << report_markdown(report);
-  std::ofstream(paths.report_html) << report_html(report, options.out_dir);
+  write_file_atomic(paths.report_md, report_markdown(report));
+  write_file_atomic(paths.report_html, report_html(report, options.out_dir));
   return paths;
 }
 

@@ -51,21 +51,25 @@ std::vector<ReproduceRun> plan_reproduction(const ReproduceOptions& options) {
           static_cast<long long>(static_cast<double>(v) * options.steps_per_run /
                                  static_cast<double>(as_shipped.train.total_steps)));
     };
+    // --steps and --envs as the flags they are, so that an error names them (exit 2).
+    std::vector<FlagOverride> flags = {
+        {"--steps", "train.total_steps=" + std::to_string(options.steps_per_run)}};
+    if (options.envs > 0) {
+      flags.push_back({"--envs", "train.num_envs=" + std::to_string(options.envs)});
+    }
     for (int seed = 0; seed < options.seeds; ++seed) {
       std::vector<std::string> overrides = {
-          "train.total_steps=" + std::to_string(options.steps_per_run),
           "train.seed=" + std::to_string(seed),
           "train.reward_warmup_steps=" + scaled(as_shipped.train.reward_warmup_steps),
           "train.world_warmup_start=" + scaled(as_shipped.train.world_warmup_start),
           "train.world_warmup_steps=" + scaled(as_shipped.train.world_warmup_steps)};
-      if (options.envs > 0) overrides.push_back("train.num_envs=" + std::to_string(options.envs));
       if (options.jobs > 1)
         overrides.push_back("train.threads=1");  // the cores go to parallel runs
       ReproduceRun run;
       run.method = m;
       run.seed = seed;
       run.dir = options.out_dir + "/train/" + methods[m].key + "_seed" + std::to_string(seed);
-      run.config = load_experiment_config(path, overrides);
+      run.config = load_experiment_config(path, overrides, flags);
       runs.push_back(std::move(run));
     }
   }

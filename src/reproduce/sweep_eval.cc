@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <memory>
 
-#include "rl/files.h"
+#include "sinav/base/files.h"
 #include "sinav/eval_report.h"
 #include "sinav/evaluate.h"
 #include "sinav/policy_runner.h"
@@ -36,22 +36,17 @@ void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell) {
   std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(cell.run_dir + "/model.pt");
   const RobotPolicy policy = model_robot_policy(runner, cell.config_name + "/" + cell.variant);
   const std::vector<ScenarioMetrics> metrics = evaluate_on_plan(plan.eval, config, policy);
-  rl::write_file_atomic(sweep_eval_path(cell), scenario_metrics_json_array(metrics) + "\n");
+  write_file_atomic(sweep_eval_path(cell), scenario_metrics_json_array(metrics) + "\n");
 }
 
 std::vector<SweepBaseline> evaluate_sweep_baselines(const SweepPlan& plan) {
   std::vector<SweepBaseline> out;
   if (!plan.eval.enabled()) return out;
-  for (const std::string& variant : plan.variants) {
-    const SweepCell* first = nullptr;
-    for (const SweepCell& c : plan.cells) {
-      if (c.variant == variant) {
-        first = &c;
-        break;
-      }
-    }
-    if (first == nullptr) continue;
-    const ExperimentConfig world = sweep_cell_config(*first);
+  for (size_t v = 0; v < plan.variants.size(); ++v) {
+    const std::string& variant = plan.variants[v];
+    // The variant's first cell (of the first config) gives its world.
+    const SweepCell first = plan.cell(static_cast<int64_t>(v * plan.seeds.size()));
+    const ExperimentConfig world = sweep_cell_config(first);
     for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
       const RobotPolicy policy = baseline_robot_policy(b);
       out.push_back({variant, policy.name, evaluate_on_plan(plan.eval, world, policy)});

@@ -4,10 +4,8 @@
 #include <torch/torch.h>
 
 #include <mutex>
-#include <sstream>
 #include <stdexcept>
 
-#include "rl/files.h"
 #include "rl/policy.h"
 #include "rl/ppo.h"
 
@@ -159,10 +157,7 @@ void export_policy(const ExperimentConfig& config, const std::vector<float>& par
                    const std::string& path) {
   ActorCritic model(config.policy, config.env.observation.row_size());
   from_flat(params, nn::param_layout(net_shape(config)), model);
-  torch::jit::Module script = make_torchscript(model, layout_of(config));
-  std::ostringstream os;
-  script.save(os);
-  write_file_atomic(path, os.str());
+  export_torchscript(model, layout_of(config), path);
 }
 
 }  // namespace sinav::rl

@@ -9,6 +9,8 @@
 #include <stdexcept>
 
 #include "nn/gaussian.h"
+#include "sinav/base/files.h"
+#include "sinav/io/model_seal.h"
 
 namespace sinav::rl {
 namespace {
@@ -249,7 +251,9 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& l
 
 void export_torchscript(ActorCritic& model, const PolicyModelInfo& layout, const std::string& path) {
   torch::jit::Module m = make_torchscript(model, layout);
-  m.save(path);
+  std::ostringstream zip;
+  m.save(zip);
+  write_file_atomic(path, seal_model_file(zip.str()));
 }
 
 }  // namespace sinav::rl

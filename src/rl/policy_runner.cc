@@ -9,6 +9,8 @@
 
 #include "rl/policy.h"
 #include "rl/torch_setup.h"
+#include "sinav/base/files.h"
+#include "sinav/io/model_seal.h"
 
 namespace sinav {
 namespace {
@@ -33,7 +35,16 @@ class TorchScriptRunner final : public PolicyRunner {
     const torch::Tensor o = torch::from_blob(const_cast<float*>(obs),
                                              {batch, rows, static_cast<int64_t>(info_.row_size)});
     const torch::Tensor m = torch::from_blob(const_cast<float*>(mask), {batch, rows});
-    const c10::IValue result = module_.forward({o, m});
+    c10::IValue result;
+    try {
+      result = module_.forward({o, m});
+    } catch (const c10::Error& e) {
+      // TorchScript's own message is a multi-line traceback; its first line says what failed.
+      std::string what = e.what_without_backtrace();
+      const size_t nl = what.find('\n');
+      if (nl != std::string::npos) what.resize(nl);
+      throw std::runtime_error("policy model " + path_ + " failed in forward: " + what);
+    }
     if (!result.isTensor()) {
       throw std::runtime_error("policy model " + path_ + ": forward returned " +
                                result.tagKind() + ", expected a tensor of actions (batch, 2)");
@@ -66,16 +77,37 @@ ObservationFrame model_frame(const torch::jit::Module& m) {
   return static_cast<ObservationFrame>(it - names.begin());
 }
 
+// An integer attribute, refused outside [lo, hi] (a cast would wrap 2^32 + 15 to 15).
+int int_attr(const torch::jit::Module& m, const char* key, int64_t lo, int64_t hi) {
+  const int64_t v = m.attr(key).toInt();
+  if (v < lo || v > hi) {
+    throw std::runtime_error(std::string("attribute ") + key + " = " + std::to_string(v) +
+                             " is out of range [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "]");
+  }
+  return static_cast<int>(v);
+}
+
+// Larger than any policy sinav writes (the paper's network is 0.8 MB): refused unread.
+constexpr size_t kMaxModelBytes = size_t{1} << 30;
+
 }  // namespace
 
 std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("policy model " + path + " does not exist");
   }
+  if (std::filesystem::is_directory(path)) {
+    throw std::runtime_error("policy model " + path + " is a directory, not a model file");
+  }
+  // The bytes are checked before libtorch parses them: a damaged archive can crash its parser.
+  const std::string bytes = read_file(path, kMaxModelBytes);
+  check_model_seal(bytes, path);
   rl::configure_torch_threads(1);
   torch::jit::Module m;
   try {
-    m = torch::jit::load(path);
+    std::istringstream in(bytes);
+    m = torch::jit::load(in);
   } catch (const std::exception& e) {
     throw std::runtime_error("cannot load policy model " + path +
                              " (not a TorchScript file or corrupt): " + trim_c10(e.what()));
@@ -85,13 +117,13 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     if (!m.hasattr("format") || m.attr("format").toStringRef() != "sinav-policy-1") {
       throw std::runtime_error("no format attribute sinav-policy-1");
     }
-    info.history = static_cast<int>(m.attr("history").toInt());
-    info.max_humans = static_cast<int>(m.attr("max_humans").toInt());
-    info.row_size = static_cast<int>(m.attr("row_size").toInt());
+    info.history = int_attr(m, "history", 0, 1000);
+    info.max_humans = int_attr(m, "max_humans", 1, 4096);
+    info.row_size = int_attr(m, "row_size", 1, 1 << 20);
     info.frame = model_frame(m);
     // Models written before observation.normalize existed saw unscaled observations.
     info.normalize = m.hasattr("normalize") && m.attr("normalize").toBool();
-    info.lstm_hidden = static_cast<int>(m.attr("lstm_hidden").toInt());
+    info.lstm_hidden = int_attr(m, "lstm_hidden", 1, 65536);
     info.kinematics = m.attr("kinematics").toStringRef();
     info.reward_model = m.attr("reward_model").toStringRef();
     info.sinav_version = m.attr("sinav_version").toStringRef();

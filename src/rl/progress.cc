@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "rl/files.h"
+#include "sinav/base/files.h"
 
 namespace sinav::rl {
 

@@ -8,7 +8,8 @@
 #include "nn/gaussian.h"
 #include "rl/checkpoint.h"
 #include "rl/config_text.h"
-#include "rl/files.h"
+#include "rl/memory_estimate.h"
+#include "sinav/base/files.h"
 #include "rl/gae.h"
 #include "rl/learner.h"
 #include "rl/rollout.h"
@@ -49,6 +50,7 @@ std::string config_difference(const std::string& saved, const std::string& now) 
 
 const ExperimentConfig& validated(const ExperimentConfig& c) {
   c.validate();
+  check_training_memory(c);  // before anything of that size is allocated
   return c;
 }
 

@@ -72,6 +72,7 @@ struct TrainOptions {
   bool resume = false;        // continue from the last checkpoint in out_dir/checkpoints
   bool force = false;         // overwrite a previous run in out_dir
   bool progress_bar = false;  // a redrawn terminal line instead of plain log lines
+  bool quiet = false;         // no line per update or per 10 s (only what goes wrong)
   const std::atomic<bool>* stop = nullptr;  // set (e.g. by SIGINT): checkpoint after this update
   // Test hook: return after this many updates of this process without writing anything more
   // (a SIGKILL at an update boundary). < 0: off.

@@ -1,17 +1,17 @@
-// The run directory of `sinav train` (trainer.h): config.yaml, progress.csv, checkpoints/,
-// model.pt, summary.json.
+// The run directory of `sinav train` (trainer.h; its files: io/run_dir.h). run_training reads as
+// its stages: prepare the directory, start or resume, train until done, finish (model, summary).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
-#include <nlohmann/json.hpp>
 
 #include "rl/config_text.h"
-#include "rl/files.h"
 #include "rl/torch_setup.h"
 #include "rl/trainer.h"
+#include "sinav/base/files.h"
 #include "sinav/io/progress_csv.h"
+#include "sinav/io/run_dir.h"
 
 namespace sinav::rl {
 namespace fs = std::filesystem;
@@ -74,25 +74,124 @@ void prune_checkpoints(const std::string& dir) {
 
 }  // namespace
 
-TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& opt) {
-  std::ostream& log = opt.log ? *opt.log : std::cerr;
-  const fs::path out(opt.out_dir);
-  const fs::path ckdir = out / "checkpoints";
-  const fs::path csv = out / "progress.csv";
-  const RunDirLock lock(opt.out_dir);  // held until this function returns
-  const bool has_run = fs::exists(csv) || fs::exists(ckdir) || fs::exists(out / "model.pt");
+namespace {
+
+// A run directory may hold one run: refused unless resumed or forced; forced, it is cleared.
+void prepare_run_dir(const RunDir& run, const TrainOptions& opt) {
+  const bool has_run = fs::exists(run.progress_csv()) || fs::exists(run.checkpoints()) ||
+                       fs::exists(run.model());
   if (has_run && !opt.resume && !opt.force) {
-    throw std::runtime_error(opt.out_dir +
+    throw std::runtime_error(run.dir +
                              " holds another run (progress.csv, checkpoints/ or model.pt); use "
                              "--resume to continue it or --force to overwrite it");
   }
   if (opt.force && !opt.resume) {
-    for (const char* f : {"progress.csv", "model.pt", "summary.json", "config.yaml"}) {
-      fs::remove(out / f);
+    for (const std::string& f : {run.progress_csv(), run.model(), run.summary(), run.config()}) {
+      fs::remove(f);
     }
-    fs::remove_all(ckdir);
+    fs::remove_all(run.checkpoints());
   }
-  fs::create_directories(ckdir);
+  fs::create_directories(run.checkpoints());
+}
+
+// Loads the newest checkpoint that loads (a damaged newer one is reported and skipped) and cuts
+// progress.csv back to it; returns its path.
+std::string resume_from_checkpoint(Trainer& trainer, const ExperimentConfig& config,
+                                   const RunDir& run, std::ostream& log) {
+  const std::vector<std::string> candidates = checkpoints_newest_first(run.checkpoints());
+  if (candidates.empty()) throw std::runtime_error("--resume: no checkpoint in " + run.checkpoints());
+  if (!fs::exists(run.progress_csv())) {
+    throw std::runtime_error("--resume: " + run.progress_csv() +
+                             " is missing, so the run's training curve would restart in the "
+                             "middle; restore it, or start again with --force");
+  }
+  std::string errors;
+  for (const std::string& path : candidates) {
+    try {
+      trainer.load_checkpoint(path);
+      if (trainer.steps() > config.train.total_steps) {
+        log << "sinav train: the run in " << run.dir << " has " << trainer.steps()
+            << " steps already, more than --steps / train.total_steps "
+            << config.train.total_steps << "; it ends here, at step " << trainer.steps() << "\n";
+      }
+      truncate_progress_csv(run.progress_csv(), trainer.steps());
+      log << "sinav train: resumed from " << path << " at step " << trainer.steps() << "\n";
+      return path;
+    } catch (const std::runtime_error& e) {
+      // Another configuration is not damage: the older checkpoints have the same one.
+      if (std::string(e.what()).find("another configuration") != std::string::npos) throw;
+      log << "sinav train: " << e.what() << "; trying an older checkpoint\n";
+      errors += std::string("\n  ") + e.what();
+    }
+  }
+  throw std::runtime_error("--resume: no checkpoint in " + run.checkpoints() + " loads:" + errors);
+}
+
+// The early stop's streak of updates at or above train.converge_success_rate, rebuilt from
+// progress.csv so that a resumed run stops where an uninterrupted one would.
+int convergence_streak(const ExperimentConfig& config, const RunDir& run) {
+  int streak = 0;
+  const double converge = config.train.converge_success_rate;
+  if (converge <= 0.0) return 0;
+  for (double s : read_progress_csv(run.progress_csv()).success_rate) {
+    streak = s >= converge ? streak + 1 : 0;
+  }
+  return streak;
+}
+
+bool converged(const ExperimentConfig& config, int streak) {
+  return config.train.converge_success_rate > 0.0 && streak >= config.train.converge_updates;
+}
+
+std::string progress_log_line(const ProgressRow& row, int64_t total, int64_t start_step,
+                              double elapsed) {
+  char buf[256];
+  std::snprintf(buf, sizeof(buf),
+                "step %lld/%lld  %.0f steps/s  episodes %lld  success %.2f  collision %.2f  "
+                "timeout %.2f  return %.2f",
+                static_cast<long long>(row.step), static_cast<long long>(total),
+                (row.step - start_step) / std::max(elapsed, 1e-9),
+                static_cast<long long>(row.episodes), row.success_rate, row.collision_rate,
+                row.timeout_rate, row.ep_return_mean);
+  return buf;
+}
+
+// The last row of progress.csv as far as a summary needs it (a run finished in an earlier
+// process: its statistics are those of its last update).
+ProgressRow last_progress_row(const RunDir& run) {
+  ProgressRow r;
+  const ProgressColumns c = read_progress_csv(run.progress_csv());
+  if (c.rows() == 0) return r;
+  auto last = [](const std::vector<double>& v) { return v.empty() ? 0.0 : v.back(); };
+  r.step = static_cast<int64_t>(last(c.step));
+  r.episodes = static_cast<int64_t>(last(c.episodes));
+  r.success_rate = last(c.success_rate);
+  r.collision_rate = last(c.collision_rate);
+  r.timeout_rate = last(c.timeout_rate);
+  r.ep_return_mean = last(c.ep_return_mean);
+  r.ep_length_mean = last(c.ep_length_mean);
+  return r;
+}
+
+// A run whose model and summary are there, intact, and say what the run now is (a resume of a
+// finished run, whose summary must not be rewritten with this process's empty statistics).
+bool finished_intact(const RunDir& run, int64_t steps, bool is_converged) {
+  if (!fs::exists(run.model())) return false;
+  try {
+    const RunSummary s = read_run_summary(run.summary());
+    return s.steps == steps && s.converged == is_converged;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& opt) {
+  std::ostream& log = opt.log ? *opt.log : std::cerr;
+  const RunDir run{opt.out_dir};
+  const RunDirLock lock(opt.out_dir);  // held until this function returns
+  prepare_run_dir(run, opt);
 
   configure_torch_threads(1);
   const BlasInfo blas = detect_blas();
@@ -103,54 +202,38 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
            "libblas.so.3-x86_64-linux-gnu) for full speed.\n";
   }
 
+  // Start or resume.
   Trainer trainer(config);
   std::string last_ckpt;
   if (opt.resume) {
-    // The newest checkpoint that loads; a damaged newer one is reported and skipped.
-    const std::vector<std::string> candidates = checkpoints_newest_first(ckdir.string());
-    if (candidates.empty()) {
-      throw std::runtime_error("--resume: no checkpoint in " + ckdir.string());
-    }
-    std::string errors;
-    for (const std::string& path : candidates) {
-      try {
-        trainer.load_checkpoint(path);
-        last_ckpt = path;
-        break;
-      } catch (const std::runtime_error& e) {
-        // Another configuration is not damage: the older checkpoints have the same one.
-        if (std::string(e.what()).find("another configuration") != std::string::npos) throw;
-        log << "sinav train: " << e.what() << "; trying an older checkpoint\n";
-        errors += std::string("\n  ") + e.what();
-      }
-    }
-    if (last_ckpt.empty()) {
-      throw std::runtime_error("--resume: no checkpoint in " + ckdir.string() + " loads:" + errors);
-    }
-    truncate_progress_csv(csv.string(), trainer.steps());
-    log << "sinav train: resumed from " << last_ckpt << " at step " << trainer.steps() << "\n";
+    last_ckpt = resume_from_checkpoint(trainer, config, run, log);
   } else {
-    write_file_atomic(csv.string(), std::string(kProgressColumns) + "\n");
+    write_file_atomic(run.progress_csv(), std::string(kProgressColumns) + "\n");
   }
-  write_file_atomic((out / "config.yaml").string(), config_to_yaml(config));
-
   const int64_t total = config.train.total_steps;
   const int64_t start_step = trainer.steps();
+  int streak = convergence_streak(config, run);
+  TrainOutcome outcome;
+  if (opt.resume && (start_step >= total || converged(config, streak)) &&
+      finished_intact(run, start_step, converged(config, streak))) {
+    // Nothing to do: the summary of the run that finished stays as it was.
+    log << "sinav train: " << run.dir << " finished at step " << start_step
+        << " already; nothing to do\n";
+    outcome.steps = start_step;
+    outcome.updates = trainer.updates();
+    outcome.last = last_progress_row(run);
+    outcome.model_path = run.model();
+    return outcome;
+  }
+  write_file_atomic(run.config(), config_to_yaml(config));
+
+  // Train until done: total_steps, the early stop, a stop signal or the test hook.
   int64_t last_ckpt_step = trainer.steps();
   const auto t0 = Clock::now();
   auto last_log = t0;
-  TrainOutcome outcome;
   int local_updates = 0;
-  // Early stop (train.converge_*): the streak of updates at or above the threshold, rebuilt from
-  // progress.csv on resume so that a resumed run stops where an uninterrupted one would.
-  const double converge = config.train.converge_success_rate;
-  int streak = 0;
-  if (converge > 0.0) {
-    for (double s : read_progress_csv(csv.string()).success_rate) {
-      streak = s >= converge ? streak + 1 : 0;
-    }
-  }
-  while (trainer.steps() < total && !(converge > 0.0 && streak >= config.train.converge_updates)) {
+  outcome.last = last_progress_row(run);
+  while (trainer.steps() < total && !converged(config, streak)) {
     ProgressRow row;
     try {
       row = trainer.iterate();
@@ -160,34 +243,30 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
     }
     outcome.last = row;
     ++local_updates;
-    streak = converge > 0.0 && row.success_rate >= converge ? streak + 1 : 0;
-    append_line(csv.string(), format_progress_row(row));
+    streak = config.train.converge_success_rate > 0.0 &&
+                     row.success_rate >= config.train.converge_success_rate
+                 ? streak + 1
+                 : 0;
+    append_line(run.progress_csv(), format_progress_row(row));
     const double elapsed = seconds_since(t0);
-    if (opt.progress_bar) {
+    if (opt.quiet) {
+      // nothing per update
+    } else if (opt.progress_bar) {
       log << "\r" << progress_bar_line(row, total, elapsed, start_step) << "\x1b[K" << std::flush;
     } else if (seconds_since(last_log) >= 10.0 || trainer.steps() >= total) {
       last_log = Clock::now();
-      char buf[256];
-      std::snprintf(buf, sizeof(buf),
-                    "step %lld/%lld  %.0f steps/s  episodes %lld  success %.2f  collision %.2f  "
-                    "timeout %.2f  return %.2f",
-                    static_cast<long long>(row.step), static_cast<long long>(total),
-                    (row.step - start_step) / std::max(elapsed, 1e-9),
-                    static_cast<long long>(row.episodes), row.success_rate, row.collision_rate,
-                    row.timeout_rate, row.ep_return_mean);
-      log << buf << "\n" << std::flush;
+      log << progress_log_line(row, total, start_step, elapsed) << "\n" << std::flush;
     }
     if (opt.stop_after_updates >= 0 && local_updates >= opt.stop_after_updates) {
       outcome.killed = true;
       break;
     }
     const bool stop = opt.stop && opt.stop->load();
-    const bool converged = converge > 0.0 && streak >= config.train.converge_updates;
     if (stop || trainer.steps() - last_ckpt_step >= config.train.checkpoint_every ||
-        trainer.steps() >= total || converged) {
-      last_ckpt = checkpoint_name(ckdir.string(), trainer.steps());
+        trainer.steps() >= total || converged(config, streak)) {
+      last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
       trainer.save_checkpoint(last_ckpt);
-      prune_checkpoints(ckdir.string());
+      prune_checkpoints(run.checkpoints());
       last_ckpt_step = trainer.steps();
     }
     if (stop) {
@@ -195,40 +274,41 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
       break;
     }
   }
-  if (opt.progress_bar) log << "\n";
+  if (opt.progress_bar && !opt.quiet) log << "\n";
   outcome.steps = trainer.steps();
   outcome.updates = trainer.updates();
   outcome.wall_seconds = seconds_since(t0);
   if (outcome.killed || outcome.interrupted) return outcome;
 
-  if (last_ckpt_step != trainer.steps()) {  // e.g. total_steps already reached on resume
-    last_ckpt = checkpoint_name(ckdir.string(), trainer.steps());
+  // Finish: the last checkpoint, the model, then the summary (its presence means "finished").
+  if (last_ckpt_step != trainer.steps() || last_ckpt.empty()) {
+    last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
     trainer.save_checkpoint(last_ckpt);
-    prune_checkpoints(ckdir.string());
+    prune_checkpoints(run.checkpoints());
   }
-  outcome.model_path = (out / "model.pt").string();
+  outcome.model_path = run.model();
   trainer.export_model(outcome.model_path);
   const ProgressRow& r = outcome.last;
-  nlohmann::json j = {
-      {"steps", outcome.steps},
-      {"updates", outcome.updates},
-      {"episodes", r.episodes},
-      {"wall_seconds_this_process", outcome.wall_seconds},
-      {"steps_per_second", (outcome.steps - start_step) / std::max(outcome.wall_seconds, 1e-9)},
-      {"success_rate", r.success_rate},
-      {"collision_rate", r.collision_rate},
-      {"timeout_rate", r.timeout_rate},
-      {"ep_return_mean", r.ep_return_mean},
-      {"ep_length_mean", r.ep_length_mean},
-      {"window_episodes", 100},
-      {"seed", config.train.seed},
-      {"num_envs", config.train.num_envs},
-      {"threads", config.train.threads},
-      {"blas", blas.library},
-      {"model", "model.pt"},
-      {"checkpoint", fs::path(last_ckpt).filename().string()},
-      {"converged", converge > 0.0 && streak >= config.train.converge_updates}};
-  write_file_atomic((out / "summary.json").string(), j.dump(2) + "\n");
+  RunSummary s;
+  s.steps = outcome.steps;
+  s.updates = outcome.updates;
+  s.episodes = r.episodes;
+  s.wall_seconds_this_process = outcome.wall_seconds;
+  s.steps_per_second = (outcome.steps - start_step) / std::max(outcome.wall_seconds, 1e-9);
+  s.success_rate = r.success_rate;
+  s.collision_rate = r.collision_rate;
+  s.timeout_rate = r.timeout_rate;
+  s.ep_return_mean = r.ep_return_mean;
+  s.ep_length_mean = r.ep_length_mean;
+  s.window_episodes = 100;
+  s.seed = config.train.seed;
+  s.num_envs = config.train.num_envs;
+  s.threads = config.train.threads;
+  s.blas = blas.library;
+  s.model = fs::path(run.model()).filename().string();
+  s.checkpoint = fs::path(last_ckpt).filename().string();
+  s.converged = converged(config, streak);
+  write_file_atomic(run.summary(), run_summary_json(s));
   return outcome;
 }
 

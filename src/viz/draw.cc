@@ -3,8 +3,6 @@
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -12,6 +10,8 @@
 #include <fstream>
 #include <memory>
 #include <stdexcept>
+
+#include "sinav/base/files.h"
 
 namespace sinav::viz {
 
@@ -105,17 +105,9 @@ void write_figure(const std::string& path, double width, double height, double p
   const Format format = format_from_path(path);
   // Written beside the target and renamed onto it: a failure (a full disk, a figure too large
   // for cairo) leaves no truncated file, and an earlier figure of that name stays intact.
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  try {
-    write_figure_to(tmp, path, format, width, height, png_scale, draw);
-  } catch (...) {
-    std::remove(tmp.c_str());
-    throw;
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    write_error(path, "cannot rename the finished figure onto it");
-  }
+  AtomicFile file(path);
+  write_figure_to(file.temp_path(), path, format, width, height, png_scale, draw);
+  file.commit();
 }
 
 Rgb human_color(int human_index) {

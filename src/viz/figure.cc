@@ -22,6 +22,10 @@ constexpr double kTitleH = 22.0;     // pt, title line
 constexpr double kCaptionH = 17.0;   // pt, caption line
 constexpr double kPanelGap = 20.0;   // pt, between side-by-side panels
 constexpr double kMinWidth = 420.0;  // pt, room for a two-row legend
+// pt: a panel's larger side at most (at the default 50 pt/m, an 80 m scene). Larger scenes are
+// drawn at a smaller scale: cairo cannot hold a page of millions of points (a 200 km scene at
+// 50 pt/m aborted inside cairo).
+constexpr double kMaxPanel = 4000.0;
 
 Bounds padded_bounds(Bounds b, double margin) {
   b.xmin -= margin;
@@ -69,7 +73,8 @@ void render_panels(const std::vector<EpisodeRecord>& recs, const std::vector<std
   Bounds b = viz::record_bounds(recs[0], opt.draw_after_robot_end);
   for (const EpisodeRecord& r : recs) b.grow(viz::record_bounds(r, opt.draw_after_robot_end));
   b = padded_bounds(b, opt.margin);
-  const double panel_w = b.width() * opt.scale, panel_h = b.height() * opt.scale;
+  const double scale = std::min(opt.scale, kMaxPanel / std::max(b.width(), b.height()));
+  const double panel_w = b.width() * scale, panel_h = b.height() * scale;
   const int k = static_cast<int>(recs.size());
   const bool any_title =
       std::any_of(titles.begin(), titles.end(), [](const std::string& t) { return !t.empty(); });
@@ -104,7 +109,7 @@ void render_panels(const std::vector<EpisodeRecord>& recs, const std::vector<std
       viz::set_font(cr, 10.5);
       viz::draw_text(cr, panel_caption(recs[i]), cx, py + 11.0, Align::kCenter);
       py += kCaptionH;
-      View v{b.xmin, b.ymax, opt.scale, px, py};
+      View v{b.xmin, b.ymax, scale, px, py};
       viz::draw_scene(cr, recs[i], b, v, figure_style(opt));
     }
     if (opt.legend) viz::draw_legend(cr, kPad, kPad + head + panel_h + 8.0, width - 2 * kPad, true);

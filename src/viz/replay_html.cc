@@ -1,4 +1,5 @@
 #include "sinav/viz/replay_html.h"
+#include "sinav/base/files.h"
 
 #include <algorithm>
 #include <cmath>
@@ -77,6 +78,7 @@ json episode_json(const EpisodeRecord& rec, const std::string& title) {
           {"caption", viz::episode_caption(rec)},
           {"dt", rec.scene.config.dt},
           {"bounds", {mm(b.xmin), mm(b.xmax), mm(b.ymin), mm(b.ymax)}},
+          {"grid", viz::grid_spacing(b)},
           {"agents", std::move(agents)},
           {"t", std::move(t)},
           {"heading", std::move(heading)},
@@ -156,12 +158,7 @@ std::string replay_html(const std::vector<EpisodeRecord>& recs,
 
 void write_replay_html(const std::vector<EpisodeRecord>& recs,
                        const std::vector<std::string>& titles, const std::string& path) {
-  const std::string page = replay_html(recs, titles);
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) throw std::runtime_error("cannot write replay page '" + path + "'");
-  out << page;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write replay page '" + path + "'");
+  write_file_atomic(path, replay_html(recs, titles));
 }
 
 void write_replay_html(const EpisodeRecord& rec, const std::string& path) {

@@ -181,11 +181,12 @@ void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
 void grid_lines(cairo_t* cr, const Bounds& b, const View& v) {
   cairo_set_line_width(cr, 0.5);
   cairo_set_source_rgb(cr, 0.91, 0.91, 0.92);
-  for (double gx = std::ceil(b.xmin); gx <= b.xmax; gx += 1.0) {
+  const double step = grid_spacing(b);
+  for (double gx = std::ceil(b.xmin / step) * step; gx <= b.xmax; gx += step) {
     cairo_move_to(cr, v.x(gx), v.y(b.ymin));
     cairo_line_to(cr, v.x(gx), v.y(b.ymax));
   }
-  for (double gy = std::ceil(b.ymin); gy <= b.ymax; gy += 1.0) {
+  for (double gy = std::ceil(b.ymin / step) * step; gy <= b.ymax; gy += step) {
     cairo_move_to(cr, v.x(b.xmin), v.y(gy));
     cairo_line_to(cr, v.x(b.xmax), v.y(gy));
   }
@@ -199,6 +200,19 @@ struct DiscItem {
 };
 
 }  // namespace
+
+double grid_spacing(const Bounds& b) {
+  constexpr double kMaxLines = 60.0;
+  const double extent = std::max(b.width(), b.ymax - b.ymin);
+  double step = 1.0;
+  for (double decade = 1.0; extent / step > kMaxLines; decade *= 10.0) {
+    for (double m : {1.0, 2.0, 5.0}) {
+      step = m * decade;
+      if (extent / step <= kMaxLines) break;
+    }
+  }
+  return step;
+}
 
 void Bounds::grow(const Bounds& o) {
   xmin = std::min(xmin, o.xmin);

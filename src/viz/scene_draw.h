@@ -58,7 +58,14 @@ Rgb agent_color(int agent);
 // Where the robot touches human i's personal space: midway between the two surfaces.
 Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i);
 // The scale bar shows the longest of these that fits.
-constexpr double kScaleBarLengths[] = {0.5, 1.0, 2.0, 5.0, 10.0, 20.0, 50.0};  // m
+constexpr double kScaleBarLengths[] = {0.5,  1.0,    2.0,    5.0,    10.0,    20.0,   50.0,
+                                       100,  200,    500,    1000,   2000,    5000,   10000,
+                                       20000, 50000, 100000, 200000, 500000}; // m
+
+// The grid's spacing for a scene: 1 m up to 60 m across, else the smallest of 1, 2, 5 x 10^k m
+// that keeps at most 60 lines per axis (a 1 m grid over a 200 km scene was 400,000 lines, more
+// than cairo can record).
+double grid_spacing(const Bounds& bounds);
 
 // Draws the scene clipped to the rectangle of `bounds` under `view`.
 void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& bounds, const View& view,

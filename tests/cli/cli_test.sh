@@ -147,7 +147,7 @@ run "simulate default world" 0 simulate --episodes 3 --json --set sim.human_robo
   cp "$TMP/out" "$TMP/full.json"
 if ! cmp -s "$TMP/col.json" "$TMP/full.json"; then ok "--set changes the world"; else
   bad "--set changes the world" "same output with human_robot_space 0 and 1"; fi
-run "simulate --set bad key" 1 simulate --episodes 1 --set sim.human_robot_spaec=0 &&
+run "simulate --set bad key" 2 simulate --episodes 1 --set sim.human_robot_spaec=0 &&
   expect_in "simulate --set bad key" "$TMP/err" "human_robot_spaec"
 run "eval --set" 0 eval --policy straight --scenario passing_prox --episodes 1 \
   --set sim.human_robot_space=0.5 && expect_in "eval --set" "$TMP/out" passing_prox
@@ -212,9 +212,17 @@ done
 printf 'robot: {start: [90000, 0], goal: [-90000, 0], v_pref: 0.001}\n' >"$TMP/slow.yaml"
 run "episode cap" 0 simulate --scenario "$TMP/slow.yaml" --episodes 1 --json &&
   expect_in "episode cap" "$TMP/out" '"timeouts": 1'
-# A figure that cannot be drawn leaves no file behind (written to a temp file, then renamed).
-run "render too large" 1 render --scenario "$TMP/slow.yaml" --out "$TMP/big.png"
-if ls "$TMP"/big.png* >/dev/null 2>&1; then bad "failed render leaves no file" "$(ls "$TMP"/big.png*)"
+# A 180 km scene is drawn at a smaller scale (a panel stays within 4,000 pt; at 50 pt/m cairo
+# aborted, leaving a temp file behind).
+for ext in png svg pdf; do
+  run "render 180 km ($ext)" 0 render --scenario "$TMP/slow.yaml" --out "$TMP/big.$ext" &&
+    [ -s "$TMP/big.$ext" ] && ok "render 180 km ($ext)"
+done
+if ls "$TMP"/big.*.tmp.* >/dev/null 2>&1; then bad "renders leave no temp file" "$(ls "$TMP"/big.*)"
+else ok "renders leave no temp file"; fi
+# A figure that cannot be written leaves no file behind (written to a temp file, then renamed).
+run "render into a missing directory" 1 render --scenario passing_prox --out "$TMP/nodir/f.png"
+if ls "$TMP"/nodir* >/dev/null 2>&1; then bad "failed render leaves no file" "$(ls "$TMP"/nodir*)"
 else ok "failed render leaves no file"; fi
 
 # Training runs: a lock per run directory, SIGTERM like Ctrl-C (exit 143, resumable), and a lock

@@ -78,7 +78,7 @@ code=$?
 check "SIGTERM: exit 143" test "$code" -eq 143
 check "SIGTERM: cell partial" grep -q "partial" <("$SINAV" sweep long_plan.yaml --list)
 sed -i 's/total_steps: 4000000/total_steps: 8192/' long.yaml
-# total_steps is not part of the fingerprint: the cell resumes with the shorter budget.
+# The budget is not part of what makes a cell stale: the cell resumes with the shorter budget.
 "$SINAV" sweep long_plan.yaml --task 0 >resume.log 2>&1
 check "resumed cell finishes" test -s runs/long/long/base/seed0/summary.json
 check "resumed from a checkpoint" grep -q "(resuming)" resume.log
@@ -91,7 +91,7 @@ printf 'configs: [tiny.yaml]\nseeds: 2\nvariants: [{name: x, set: [reward.R_vv=1
 "$SINAV" sweep bad2.yaml --list >/dev/null 2>bad2.err
 check "bad override names the cell" grep -q "cell 0 (tiny, x, seed 0).*R_vv" bad2.err
 "$SINAV" sweep plan.yaml --task 9 >/dev/null 2>task.err
-check "task out of range" grep -q "cells 0 to 3" task.err
+check "task out of range" grep -q "cell index 0 to 3" task.err
 
 echo "$PASS passed, $FAIL failed"
 [ "$FAIL" -eq 0 ]

@@ -41,15 +41,18 @@ TEST(Calibration, RobotRulesChangeTheRobotsRowsNotTheCrowdAlone) {
   EXPECT_NE(md.find("ignore"), std::string::npos);
 }
 
-TEST(Calibration, AnInvalidWorldIsNamed) {
-  const CalibrationPlan plan = parse_calibration_plan(
-      "episodes: 1\nworlds:\n  - {name: bad, set: [sim.human_robot_space=3]}\n", "plan.yaml");
+// A bad override in any world fails when the plan is read, naming its line and the world (it
+// used to wait until the worlds before it had run their episodes).
+TEST(Calibration, AnInvalidWorldIsNamedWhenThePlanIsRead) {
   try {
-    run_calibration(plan);
+    parse_calibration_plan(
+        "episodes: 1\nworlds:\n  - {name: fine}\n  - {name: bad, set: [sim.human_robot_space=3]}\n",
+        "plan.yaml");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("calibration world 'bad'"), std::string::npos)
-        << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("plan.yaml:4"), std::string::npos) << what;
+    EXPECT_NE(what.find("calibration world 'bad'"), std::string::npos) << what;
   }
 }
 

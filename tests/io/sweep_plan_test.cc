@@ -43,14 +43,14 @@ TEST_F(SweepPlanFile, CellsAreConfigThenVariantThenSeed) {
            "set: [train.threads=1]\nvariants:\n  - {name: rv}\n  - {name: no_rv, set: "
            "[reward.R_v=0]}\n"));
   EXPECT_EQ(p.name, "demo");
-  ASSERT_EQ(p.cells.size(), 2u * 2u * 2u);
-  const SweepCell& c5 = p.cells[5];  // config 1, variant 0, seed index 1
+  ASSERT_EQ(p.num_cells(), 2 * 2 * 2);
+  const SweepCell c5 = p.cell(5);  // config 1, variant 0, seed index 1
   EXPECT_EQ(c5.index, 5);
   EXPECT_EQ(c5.config_name, "b");
   EXPECT_EQ(c5.variant, "rv");
   EXPECT_EQ(c5.seed, 7u);
   EXPECT_EQ(c5.run_dir, "out/demo/b/rv/seed7");
-  const SweepCell& c2 = p.cells[2];  // config 0, variant 1, seed index 0
+  const SweepCell c2 = p.cell(2);  // config 0, variant 1, seed index 0
   EXPECT_EQ(c2.variant, "no_rv");
   EXPECT_EQ(c2.overrides,
             std::vector<std::string>({"train.threads=1", "reward.R_v=0", "train.seed=3"}));
@@ -87,11 +87,45 @@ TEST_F(SweepPlanFile, MistakesNameTheLineOrTheCell) {
             }).find("'x' appears twice"),
             std::string::npos);
   const std::string bad_cell = error_of([&] {
-    load_sweep_plan(
+    check_sweep_plan(load_sweep_plan(
         plan("configs: [configs/a.yaml]\nseeds: 1\nvariants:\n"
-             "  - {name: x, set: [reward.R_vv=1]}\n"));
+             "  - {name: x, set: [reward.R_vv=1]}\n")));
   });
   EXPECT_NE(bad_cell.find("cell 0 (a, x, seed 0)"), std::string::npos) << bad_cell;
+  EXPECT_THROW(load_sweep_plan(plan("configs: [configs/a.yaml]\nseeds: 1\n")).cell(1),
+               std::out_of_range);
+}
+
+// Cell directories are one plain name per level: a variant named ".." (which mapped two cells
+// to one directory) or with a slash is refused, and so is a config whose file stem is not a
+// plain name.
+TEST_F(SweepPlanFile, NamesThatAreNotPlainDirectoriesAreRefused) {
+  for (const char* name : {"..", ".", "a/b", "a b", "x*y"}) {
+    const std::string e = error_of([&] {
+      load_sweep_plan(plan(std::string("configs: [configs/a.yaml]\nseeds: 1\nvariants:\n"
+                                       "  - {name: \"") +
+                           name + "\"}\n"));
+    });
+    EXPECT_NE(e.find("names a run directory"), std::string::npos) << name << ": " << e;
+  }
+  std::ofstream(dir_ / "configs" / "..yaml") << "";
+  EXPECT_NE(error_of([&] { load_sweep_plan(plan("configs: [configs/..yaml]\nseeds: 1\n")); })
+                .find("names the run directories"),
+            std::string::npos);
+}
+
+// A million cells cost nothing to read: cells are made on demand, and a cell's config is loaded
+// only when that cell is asked for.
+TEST_F(SweepPlanFile, AHugePlanIsReadWithoutItsCells) {
+  const SweepPlan p = load_sweep_plan(
+      plan("configs: [configs/a.yaml, configs/b.yaml]\nseeds: 100000\nvariants:\n"
+           "  - {name: v0}\n  - {name: v1}\n  - {name: v2}\n  - {name: v3}\n  - {name: v4}\n"));
+  EXPECT_EQ(p.num_cells(), 1000000);
+  const SweepCell last = p.cell(999999);
+  EXPECT_EQ(last.config_name, "b");
+  EXPECT_EQ(last.variant, "v4");
+  EXPECT_EQ(last.seed, 99999u);
+  EXPECT_EQ(sweep_cell_config(last).train.seed, 99999u);
 }
 
 }  // namespace

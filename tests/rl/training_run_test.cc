@@ -11,6 +11,7 @@
 
 #include "rl/rl_fixtures.h"
 #include "rl/trainer.h"
+#include "sinav/io/run_dir.h"
 #include "sinav/policy_runner.h"
 
 namespace sinav::rl {
@@ -154,6 +155,61 @@ TEST(TrainingRun, ConvergedRunStopsAndAResumeKeepsTheStreak) {
   EXPECT_EQ(again.steps, first.steps);  // no update: the streak was already 2
   const std::string summary = read_bytes(o.out_dir + "/summary.json");
   EXPECT_NE(summary.find("\"converged\": true"), std::string::npos) << summary;
+}
+
+// Resuming a run that already finished leaves its summary as it was (it used to be rewritten
+// with this process's empty statistics: episodes 0, return 0); a damaged summary is rebuilt from
+// progress.csv's last row.
+TEST(TrainingRun, ResumingAFinishedRunKeepsItsSummary) {
+  const ExperimentConfig c = tiny_config();
+  std::ostringstream quiet;
+  TrainOptions o;
+  o.out_dir = fresh_dir("finished");
+  o.log = &quiet;
+  run_training(c, o);
+  const std::string before = read_bytes(o.out_dir + "/summary.json");
+  const RunSummary finished = read_run_summary(o.out_dir + "/summary.json");
+  ASSERT_GT(finished.episodes, 0);
+  TrainOptions again = o;
+  again.resume = true;
+  const TrainOutcome r = run_training(c, again);
+  EXPECT_EQ(r.steps, finished.steps);
+  EXPECT_EQ(read_bytes(o.out_dir + "/summary.json"), before);
+
+  std::ofstream(o.out_dir + "/summary.json") << "{}";
+  run_training(c, again);
+  const RunSummary rebuilt = read_run_summary(o.out_dir + "/summary.json");
+  EXPECT_EQ(rebuilt.steps, finished.steps);
+  EXPECT_EQ(rebuilt.episodes, finished.episodes);
+  EXPECT_NEAR(rebuilt.success_rate, finished.success_rate, 1e-4);  // the CSV keeps 4 digits
+}
+
+// A resume that would lose history is refused (progress.csv deleted); one asking for fewer steps
+// than the run has ends the run where it is, and says so.
+TEST(TrainingRun, AResumeThatWouldLoseHistoryIsRefusedAndFewerStepsEndTheRun) {
+  ExperimentConfig c = tiny_config();
+  std::ostringstream log;
+  TrainOptions o;
+  o.out_dir = fresh_dir("lose_history");
+  o.log = &log;
+  const TrainOutcome first = run_training(c, o);
+  TrainOptions again = o;
+  again.resume = true;
+  ExperimentConfig fewer = c;
+  fewer.train.total_steps = c.train.total_steps / 2;
+  fs::remove(o.out_dir + "/summary.json");
+  const TrainOutcome ended = run_training(fewer, again);
+  EXPECT_EQ(ended.steps, first.steps);
+  EXPECT_NE(log.str().find("steps already"), std::string::npos) << log.str();
+  EXPECT_TRUE(fs::exists(o.out_dir + "/summary.json"));
+  fs::remove(o.out_dir + "/progress.csv");
+  try {
+    run_training(c, again);
+    FAIL() << "a resume without progress.csv was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("progress.csv is missing"), std::string::npos)
+        << e.what();
+  }
 }
 
 }  // namespace

@@ -25,6 +25,14 @@ struct FlagOverride {
   std::string assignment;  // "train.total_steps=2048"
 };
 
+// A config error in what the user typed, an override or a flag, not in a file: its message starts
+// with that override ("--set reward.r_si: ...") or flag ("--steps: ..."), or, for a rule across
+// keys, names the override or flag that set one of them. The CLI exits 2 for it (a usage error).
+class OverrideError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 // An empty path reads no file: the defaults, then the overrides.
 ExperimentConfig load_experiment_config(const std::string& path,
                                         const std::vector<std::string>& overrides = {},
@@ -32,6 +40,8 @@ ExperimentConfig load_experiment_config(const std::string& path,
 
 // `source_name` names the text in errors; a relative scene-file path in scenario.name is resolved
 // against its directory (against the working directory when the name comes from an override).
+// Throws OverrideError for an error in an override or flag, std::invalid_argument for one in the
+// text.
 ExperimentConfig parse_experiment_config(const std::string& text, const std::string& source_name,
                                          const std::vector<std::string>& overrides = {},
                                          const std::vector<FlagOverride>& flags = {});

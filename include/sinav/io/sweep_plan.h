@@ -27,7 +27,7 @@
 namespace sinav {
 
 struct SweepCell {
-  int index = 0;
+  int64_t index = 0;
   std::string config_path;  // as resolved (relative to the plan's directory)
   std::string config_name;  // its file stem
   std::string variant;
@@ -45,24 +45,53 @@ struct SweepEval {
   bool enabled() const { return !scenarios.empty(); }
 };
 
+// A plan as read: its cells are computed on demand (a plan of 10^6 cells holds no list of them).
 struct SweepPlan {
+  std::string path;
   std::string name;
   std::string out;
-  std::vector<std::string> configs;
-  std::vector<std::string> variants;
+  std::vector<std::string> configs;   // resolved paths
+  std::vector<std::string> variants;  // names
+  std::vector<std::vector<std::string>> variant_sets;
+  std::vector<std::string> set;       // for every cell
   std::vector<uint64_t> seeds;
   SweepEval eval;
-  std::vector<SweepCell> cells;
+
+  int64_t num_cells() const;
+  // Cell `index` in [0, num_cells()); throws std::out_of_range otherwise.
+  SweepCell cell(int64_t index) const;
 };
 
-// Strict reading (unknown keys, wrong types, duplicate variant names are errors naming
-// file:line); every cell's config is loaded once, so a bad override fails here, naming the cell.
+// Strict reading of the plan itself (unknown keys, wrong types, duplicate variant names, names
+// that are not plain directory names are errors naming file:line). No config is loaded here.
 SweepPlan load_sweep_plan(const std::string& path);
 
-// The experiment config of one cell.
+// Loads the config of every (config, variant) once, so a bad override fails here naming a cell;
+// `sinav sweep --task` checks only its own cell.
+void check_sweep_plan(const SweepPlan& plan);
+
+// The experiment config of one cell. Errors name the plan and the cell.
 ExperimentConfig sweep_cell_config(const SweepCell& cell);
 
 // Where a cell's evaluation goes (RUN_DIR/eval.json).
 std::string sweep_eval_path(const SweepCell& cell);
+
+// A cell's run directory:
+//   pending  nothing trained yet
+//   partial  training started (progress.csv), not finished
+//   trained  finished (summary.json intact), the plan evaluates and eval.json is not there yet
+//   done     finished (and evaluated when the plan evaluates)
+//   stale    it holds a run of another config than the cell's (the plan was changed since)
+//   damaged  summary.json, progress.csv, config.yaml or eval.json cannot be read
+enum class SweepCellState { kPending, kPartial, kTrained, kDone, kStale, kDamaged };
+struct SweepCellStatus {
+  SweepCellState state = SweepCellState::kPending;
+  std::string why;  // for stale and damaged: what differs or what is unreadable
+};
+SweepCellStatus sweep_cell_status(const SweepPlan& plan, const SweepCell& cell);
+inline SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& cell) {
+  return sweep_cell_status(plan, cell).state;
+}
+const char* sweep_cell_state_name(SweepCellState state);
 
 }  // namespace sinav

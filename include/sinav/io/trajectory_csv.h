@@ -5,19 +5,22 @@
 #include <fstream>
 #include <string>
 
+#include "sinav/base/files.h"
 #include "sinav/world.h"
 
 namespace sinav {
 
+// Written beside the target and renamed onto it by close(): a run that fails (a full disk) or is
+// stopped before close() leaves an earlier file of that name intact and no partial one.
 class TrajectoryWriter {
  public:
   // Throws std::runtime_error naming the path if it cannot be opened.
   explicit TrajectoryWriter(const std::string& path);
   void write(const Scene& scene, const World& world, int episode);
-  void close();  // flushes; throws if the disk write failed
+  void close();  // flushes and renames onto the path; throws if the disk write failed
 
  private:
-  std::string path_;
+  AtomicFile file_;
   std::ofstream out_;
 };
 

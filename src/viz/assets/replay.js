@@ -36,10 +36,11 @@
     var color = function (a) { return e.agents[a].color; };
     var a, p, s;
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, canvas.width, canvas.height);
-    // 1 m grid.
+    // The grid (1 m, coarser for large scenes: scene_draw.cc's grid_spacing).
     ctx.strokeStyle = "#e8e8ea"; ctx.lineWidth = 1; ctx.beginPath();
-    for (var gx = Math.ceil(v.xmin); gx <= v.xmax; gx++) { ctx.moveTo(X(gx), Y(v.ymin)); ctx.lineTo(X(gx), Y(v.ymax)); }
-    for (var gy = Math.ceil(v.ymin); gy <= v.ymax; gy++) { ctx.moveTo(X(v.xmin), Y(gy)); ctx.lineTo(X(v.xmax), Y(gy)); }
+    var gs = e.grid;
+    for (var gx = Math.ceil(v.xmin / gs) * gs; gx <= v.xmax; gx += gs) { ctx.moveTo(X(gx), Y(v.ymin)); ctx.lineTo(X(gx), Y(v.ymax)); }
+    for (var gy = Math.ceil(v.ymin / gs) * gs; gy <= v.ymax; gy += gs) { ctx.moveTo(X(v.xmin), Y(gy)); ctx.lineTo(X(v.xmax), Y(gy)); }
     ctx.stroke();
     // Trajectories so far.
     for (a = 0; a < n; a++) {
