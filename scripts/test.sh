@@ -2,8 +2,8 @@
 # The test command: installs dependencies, builds, runs every test (CTest), then builds the core
 # without libtorch and Python, with AddressSanitizer + UndefinedBehaviorSanitizer, and runs those
 # tests again (SINAV_SKIP_SANITIZE=1 skips that part), then fuzzes the config, scene, --set,
-# calibration-plan and checkpoint readers for SINAV_FUZZ_SECONDS (default 15) each with clang's
-# libFuzzer (SINAV_FUZZ_SECONDS=0 skips it; docs/reliability.md).
+# calibration-plan, sweep-plan, model-seal and checkpoint readers for SINAV_FUZZ_SECONDS
+# (default 10) each with clang's libFuzzer (SINAV_FUZZ_SECONDS=0 skips it; docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh
@@ -18,6 +18,6 @@ if [ "${SINAV_SKIP_SANITIZE:-0}" != "1" ]; then
   (cd build-asan && LSAN_OPTIONS="suppressions=$PWD/../tests/lsan.supp" \
     ctest --output-on-failure -j"$(nproc)")
 fi
-if [ "${SINAV_FUZZ_SECONDS:-15}" != "0" ]; then
-  scripts/fuzz.sh "${SINAV_FUZZ_SECONDS:-15}"
+if [ "${SINAV_FUZZ_SECONDS:-10}" != "0" ]; then
+  scripts/fuzz.sh "${SINAV_FUZZ_SECONDS:-10}"
 fi

@@ -275,6 +275,80 @@ def test_damaged_model_is_refused(model_path, tmp_path):
     damaged = tmp_path / "damaged.pt"
     damaged.write_bytes(bytes(data))
     torch.jit.load(str(damaged))  # libtorch alone does not notice
-    with pytest.raises(RuntimeError, match="is damaged: its content hash"):
+    with pytest.raises(RuntimeError, match="is damaged"):
         sinav._sinav.PolicyRunner(str(damaged))
     sinav._sinav.PolicyRunner(path)  # the intact file loads
+
+
+def test_damaged_code_is_refused_before_libtorch_parses_it(model_path, tmp_path):
+    """One flipped bit in the compressed TorchScript code of model.pt used to load (the content
+    hash covered tensors and attributes, not code) or crash libtorch's parser; the seal over the
+    whole file refuses every such file by name, and torch.jit.load still reads intact ones."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    path, source = model_path
+    if source != "sinav train":
+        pytest.skip("the seal is written by sinav's exporter")
+    import zipfile
+    data = open(path, "rb").read()
+    with zipfile.ZipFile(path) as z:
+        assert z.comment.startswith(b"sinav-seal-1")
+        code = z.getinfo("archive/code/__torch__.py")
+    start = code.header_offset
+    name_len = int.from_bytes(data[start + 26:start + 28], "little")
+    extra_len = int.from_bytes(data[start + 28:start + 30], "little")
+    body = start + 30 + name_len + extra_len
+    for k in range(0, code.compress_size, max(1, code.compress_size // 16)):
+        damaged = bytearray(data)
+        damaged[body + k] ^= 0x04
+        p = tmp_path / f"code_{k}.pt"
+        p.write_bytes(bytes(damaged))
+        with pytest.raises(RuntimeError, match="is damaged"):
+            sinav._sinav.PolicyRunner(str(p))
+    torch.jit.load(path)
+
+
+def stand_in_with(tmp_path, name, **attributes):
+    """The scripted stand-in with some attributes replaced, saved as NAME.pt."""
+    good = torch.jit.load(scripted_stand_in(str(tmp_path / "good.pt"), 1, HUMANS))
+
+    class Variant(torch.nn.Module):
+        def __init__(self):
+            super().__init__()
+            for key in ("format", "history", "max_humans", "row_size", "ego_frame",
+                        "lstm_hidden", "kinematics", "reward_model", "sinav_version"):
+                setattr(self, key, attributes.get(key, getattr(good, key)))
+            self.raise_on_batch = attributes.get("raise_on_batch", -1)
+
+        def forward(self, obs: torch.Tensor, mask: torch.Tensor) -> torch.Tensor:
+            if obs.shape[0] == self.raise_on_batch:
+                raise RuntimeError("stand-in refuses this batch")
+            return torch.zeros(obs.shape[0], 2)
+
+    path = str(tmp_path / f"{name}.pt")
+    torch.jit.script(Variant()).save(path)
+    return path
+
+
+def test_out_of_range_attribute_is_refused(tmp_path):
+    """history 2**32 + 15 used to load as history 15 (an int cast)."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    with pytest.raises(RuntimeError, match="history = 4294967311 is out of range"):
+        sinav._sinav.PolicyRunner(stand_in_with(tmp_path, "huge", history=2**32 + 15))
+
+
+def test_forward_errors_and_nan_observations_name_the_problem(tmp_path):
+    """An exception inside a model's forward is one line naming the file (it was a 20-line
+    TorchScript traceback), and NaN observations are refused (they gave NaN actions)."""
+    if not sinav.features().get("policy_runner"):
+        pytest.skip("this module has no PolicyRunner (built without libtorch)")
+    path = stand_in_with(tmp_path, "picky", raise_on_batch=3)
+    runner = sinav._sinav.PolicyRunner(path)
+    row = runner.info["row_size"]
+    with pytest.raises(RuntimeError, match="picky.pt failed in forward"):
+        runner.act(np.zeros((3, HUMANS, row), np.float32), np.ones((3, HUMANS), np.float32))
+    obs = np.zeros((1, HUMANS, row), np.float32)
+    obs[0, 2, 5] = np.nan
+    with pytest.raises(ValueError, match="non-finite"):
+        runner.act(obs, np.ones((1, HUMANS), np.float32))

@@ -78,7 +78,7 @@ def run_single_envs(config, n, seed, actions):
 
 
 @pytest.mark.parametrize("threads", [1, 2])
-def test_rows_equal_single_envs_with_seed_plus_i(threads):
+def test_rows_equal_single_envs_with_their_env_seeds(threads):
     n, seed, steps = 4, 100, 250
     config = sinav.load_config("circle_crossing", history=2)
     actions = actions_for(steps, n, seed=3)
@@ -237,3 +237,17 @@ def test_reset_with_new_seed_rebuilds():
     c = vec.reset(seed=0)[0]["obs"].copy()
     assert not np.array_equal(a, b)
     np.testing.assert_array_equal(a, c)
+
+
+def test_bad_seeds_indices_and_overrides_say_what_is_wrong():
+    """VecEnv(seed=-1), reset(seed=2**64) and world(2**40) raised pybind's "incompatible
+    constructor arguments"; overrides="sim.dt=0.1" (a bare string) was read letter by letter."""
+    with pytest.raises(ValueError, match=r"seed must be an integer in \[0, 2\*\*64\), got -1"):
+        sinav.VecEnv("circle_crossing", num_envs=2, seed=-1)
+    vec = sinav.VecEnv("circle_crossing", num_envs=2, seed=0)
+    with pytest.raises(ValueError, match="got 18446744073709551616"):
+        vec.reset(seed=2**64)
+    with pytest.raises(IndexError, match="out of range"):
+        vec.world(2**40)
+    env = sinav.make("circle_crossing", overrides="sim.dt=0.1")
+    assert env.unwrapped.config.dt == pytest.approx(0.1)

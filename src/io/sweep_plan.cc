@@ -126,7 +126,10 @@ std::string cell_label(const SweepCell& c) {
 }  // namespace
 
 SweepPlan load_sweep_plan(const std::string& path) {
-  const std::string text = io::read_text_file(path);
+  return parse_sweep_plan(io::read_text_file(path), path);
+}
+
+SweepPlan parse_sweep_plan(const std::string& text, const std::string& path) {
   const YAML::Node root = io::parse_yaml(text, path);
   if (!root.IsMap()) {
     throw std::invalid_argument(io::located(

@@ -21,6 +21,15 @@ std::string trim_c10(std::string what) {
   return what;
 }
 
+// The last non-empty line of a message (a TorchScript traceback ends with the error raised).
+std::string last_line(const std::string& what) {
+  const size_t end = what.find_last_not_of(" \n");
+  if (end == std::string::npos) return what;
+  const size_t newline = what.rfind('\n', end);
+  const size_t begin = newline == std::string::npos ? 0 : newline + 1;
+  return what.substr(begin, end + 1 - begin);
+}
+
 class TorchScriptRunner final : public PolicyRunner {
  public:
   TorchScriptRunner(torch::jit::Module module, PolicyModelInfo info, std::string path)
@@ -38,12 +47,10 @@ class TorchScriptRunner final : public PolicyRunner {
     c10::IValue result;
     try {
       result = module_.forward({o, m});
-    } catch (const c10::Error& e) {
-      // TorchScript's own message is a multi-line traceback; its first line says what failed.
-      std::string what = e.what_without_backtrace();
-      const size_t nl = what.find('\n');
-      if (nl != std::string::npos) what.resize(nl);
-      throw std::runtime_error("policy model " + path_ + " failed in forward: " + what);
+    } catch (const std::exception& e) {
+      // TorchScript's message is a multi-line traceback; its last line says what was raised.
+      throw std::runtime_error("policy model " + path_ + " failed in forward: " +
+                               last_line(e.what()));
     }
     if (!result.isTensor()) {
       throw std::runtime_error("policy model " + path_ + ": forward returned " +

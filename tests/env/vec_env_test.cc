@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <set>
 
 #include "sinav/rng.h"
 
@@ -21,6 +22,22 @@ std::vector<float> actions_for(Rng& rng, int n) {
   std::vector<float> a(2 * n);
   for (float& x : a) x = static_cast<float>(rng.uniform(-1.0, 1.0));
   return a;
+}
+
+// Env 0 keeps the seed (a one-env run draws what a single env does); nearby seeds share no env
+// streams (with seed + i, seeds s and s + 1 shared 15 of their 16), and no seed wraps onto
+// another's env 0 (2^64 - 1 + 1 was 0).
+TEST(VecEnv, EnvSeedsAreDistinctAcrossNearbySeeds) {
+  EXPECT_EQ(vec_env_seed(7, 0), 7u);
+  std::set<uint64_t> streams;
+  size_t count = 0;
+  for (uint64_t seed : {uint64_t{0}, uint64_t{1}, uint64_t{2}, ~uint64_t{0}}) {
+    for (int i = 0; i < 16; ++i) {
+      streams.insert(vec_env_seed(seed, i));
+      ++count;
+    }
+  }
+  EXPECT_EQ(streams.size(), count);
 }
 
 TEST(VecEnv, EqualsSingleEnvsWithTheSameSeeds) {

@@ -27,6 +27,17 @@ TEST(CalibrationPlan, ReadsWorldsAndDefaults) {
   EXPECT_TRUE(p.worlds[1].set.empty());
 }
 
+// Seeds are 0 to 2^64 - 1, as everywhere else (they stopped at 2^30).
+TEST(CalibrationPlan, SeedsSpanSixtyFourBits) {
+  EXPECT_EQ(parse_calibration_plan("seed: 18446744073709551615\nworlds: [{name: a}]\n", "p.yaml")
+                .seed,
+            18446744073709551615ull);
+  EXPECT_NE(error_of([] {
+              parse_calibration_plan("seed: -1\nworlds: [{name: a}]\n", "p.yaml");
+            }).find("expected a seed"),
+            std::string::npos);
+}
+
 TEST(CalibrationPlan, MistakesNameTheLine) {
   EXPECT_NE(error_of([] {
               parse_calibration_plan("worlds:\n  - {name: a}\n  - {name: a}\n", "p.yaml");

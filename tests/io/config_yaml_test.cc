@@ -425,6 +425,43 @@ TEST(ConfigErrors, UnknownOverrideKey) {
 // ---------------------------------------------------------------------------------------------
 // Overrides and the round trip.
 
+// An empty file is refused (a wrong path or a truncated copy is likelier than a wish for the
+// defaults); "{}" is the defaults.
+TEST(ConfigFiles, AnEmptyFileIsRefusedAndBracesAreTheDefaults) {
+  const std::string empty = ::testing::TempDir() + "/sinav_empty.yaml";
+  std::ofstream(empty) << "# nothing here\n";
+  try {
+    load_experiment_config(empty);
+    FAIL() << "an empty file was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("is empty"), std::string::npos) << e.what();
+  }
+  const std::string braces = ::testing::TempDir() + "/sinav_braces.yaml";
+  std::ofstream(braces) << "{}\n";
+  EXPECT_TRUE(differences(load_experiment_config(braces), ExperimentConfig{}).empty());
+}
+
+// What the user typed is told apart from the file: an error in a --set or flag is an
+// OverrideError (the CLI's exit 2), and a rule across keys names the flag that took part.
+TEST(ConfigOverrides, ErrorsInWhatWasTypedAreOverrideErrors) {
+  EXPECT_THROW(parse_experiment_config("", "f.yaml", {"reward.r_si=-1"}), OverrideError);
+  EXPECT_THROW(parse_experiment_config("", "f.yaml", {"reward.nope=1"}), OverrideError);
+  try {
+    parse_experiment_config("", "f.yaml", {}, {{"--envs", "train.num_envs=3"}});
+    FAIL() << "n_steps 2048 with 3 envs was accepted";
+  } catch (const OverrideError& e) {
+    EXPECT_NE(std::string(e.what()).find("set by --envs 3"), std::string::npos) << e.what();
+  }
+  try {
+    parse_experiment_config("reward: {r_si: -1}\n", "f.yaml");
+    FAIL() << "r_si -1 was accepted";
+  } catch (const OverrideError&) {
+    FAIL() << "an error in the file was reported as one in the overrides";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("f.yaml:1"), std::string::npos) << e.what();
+  }
+}
+
 TEST(ConfigOverrides, ChangeValuesAndWinOverTheFile) {
   const std::string file = "reward:\n  r_si: 3\nppo:\n  n_steps: 2048\n";
   const ExperimentConfig c = parse_experiment_config(

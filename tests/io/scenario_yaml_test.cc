@@ -70,6 +70,14 @@ TEST(SceneYaml, MalformedFilesNameFileLineAndKey) {
       {"robot: {start: [0, 0], goal: [1, 0]}\nhumans:\n  - {start: [1, 1], goal: [2, 2], "
        "policy: dance}\n",
        3, "humans[0].policy"},
+      // Three humans on one point used to be accepted and then walked in lockstep, colliding.
+      {"robot: {start: [-5, 0], goal: [5, 0]}\nhumans:\n  - {start: [3, 0], goal: [-7, 0]}\n"
+       "  - {start: [3, 0], goal: [-7, 1]}\n  - {start: [3, 0], goal: [-7, 2]}\n",
+       4, "humans[1].start"},
+      {"robot: {start: [0, 0], goal: [5, 0]}\nhumans:\n  - {start: [0.5, 0], goal: [-7, 0]}\n",
+       3, "the robot"},
+      // A NaN coordinate is named as such, not as "expected a list [x, y]".
+      {"robot: {start: [.nan, 0], goal: [1, 0]}\n", 1, "must be finite"},
   };
   int k = 0;
   for (const BadCase& c : cases) {

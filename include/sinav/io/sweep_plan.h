@@ -65,6 +65,8 @@ struct SweepPlan {
 // Strict reading of the plan itself (unknown keys, wrong types, duplicate variant names, names
 // that are not plain directory names are errors naming file:line). No config is loaded here.
 SweepPlan load_sweep_plan(const std::string& path);
+// The same from text; `path` names it in errors and its directory resolves the configs.
+SweepPlan parse_sweep_plan(const std::string& text, const std::string& path);
 
 // Loads the config of every (config, variant) once, so a bad override fails here naming a cell;
 // `sinav sweep --task` checks only its own cell.

@@ -1,0 +1,4 @@
+configs: [a.yaml]
+seeds: 2
+variants:
+  - {name: x}
