@@ -38,7 +38,8 @@ find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
 # The core: simulator, environment, configs and files. No libtorch here.
-file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/base/*.cc src/sim/*.cc src/env/*.cc src/io/*.cc)
+file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/base/*.cc src/sim/*.cc src/env/*.cc src/config/*.cc
+     src/io/*.cc)
 add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
@@ -73,7 +74,7 @@ target_link_libraries(sinav PRIVATE sinav_core nlohmann_json::nlohmann_json CLI1
 target_compile_definitions(sinav PRIVATE SINAV_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")
 if(SINAV_WITH_TORCH)
   target_link_libraries(sinav PRIVATE sinav_rl)
-  target_include_directories(sinav PRIVATE src)  # apps use src/rl/trainer.h (torch-free)
+
 endif()
 
 # Figures and the HTML replay (cairo).

@@ -12,11 +12,11 @@
 #include <vector>
 
 #include "commands.h"
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 #ifdef SINAV_WITH_TORCH
-#include "rl/torch_setup.h"
-#include "rl/trainer.h"
+#include "sinav/rl/torch_setup.h"
+#include "sinav/rl/trainer.h"
 #endif
 
 namespace sinav::cli {

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "commands.h"
-#include "sinav/rng.h"
-#include "sinav/scenario.h"
-#include "sinav/sim.h"
-#include "sinav/vec_env.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/scenario.h"
+#include "sinav/env/vec_env.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav::cli {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "sinav/base/files.h"
-#include "sinav/calibration.h"
+#include "sinav/eval/calibration.h"
 #include "status_line.h"
 
 namespace sinav::cli {

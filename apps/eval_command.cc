@@ -9,8 +9,8 @@
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
-#include "sinav/eval_report.h"
-#include "sinav/evaluate.h"
+#include "sinav/eval/eval_report.h"
+#include "sinav/eval/evaluate.h"
 #include "sinav/io/run_watch.h"
 #include "status_line.h"
 

@@ -1,10 +1,11 @@
 #include "policy_arg.h"
 
+#include <filesystem>
 #include <map>
 #include <memory>
 
 #include "commands.h"
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
 
 namespace sinav::cli {
 namespace {
@@ -21,7 +22,7 @@ bool is_baseline(const std::string& arg) {
 std::shared_ptr<PolicyRunner> runner_for(const std::string& path) {
   static std::map<std::string, std::shared_ptr<PolicyRunner>> cache;
   auto it = cache.find(path);
-  if (it == cache.end()) it = cache.emplace(path, PolicyRunner::load(path)).first;
+  if (it == cache.end()) it = cache.emplace(path, load_policy_runner(path)).first;
   return it->second;
 }
 #endif
@@ -32,6 +33,10 @@ RobotPolicy load_robot_policy(const std::string& arg) {
   if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
     throw UsageError("unknown policy '" + arg + "' (valid: orca, straight, or a MODEL.pt file)");
+  }
+  std::error_code ec;
+  if (std::filesystem::is_directory(arg, ec)) {
+    throw std::runtime_error("policy model " + arg + " is a directory, not a model file");
   }
 #ifdef SINAV_WITH_TORCH
   return model_robot_policy(runner_for(arg), arg);

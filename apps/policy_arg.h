@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "sinav/evaluate.h"
+#include "sinav/eval/evaluate.h"
 
 namespace sinav::cli {
 

@@ -1,13 +1,15 @@
 // `sinav render`: draw one episode (PNG/SVG/PDF figure, or an HTML replay page).
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
-#include "sinav/evaluate.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
+#include "sinav/eval/evaluate.h"
 #include "sinav/viz/figure.h"
+#include "sinav/viz/image.h"
 #include "sinav/viz/replay_html.h"
 
 namespace sinav::cli {
@@ -21,6 +23,7 @@ struct RenderArgs {
   int humans = -1;
   std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   std::string out;
+  int frame = -1;  // >= 0: one replay frame (the HTML replay's view at that step) as a PNG
 };
 
 bool has_extension(const std::string& path, const std::string& ext) {
@@ -39,7 +42,11 @@ int run_render(const RenderArgs& args) {
   EpisodeRecord rec;
   const EpisodeMetrics m = run_eval_episode(
       cfg, policy, mix_seed(args.seed, static_cast<uint64_t>(args.episode)), &rec);
-  if (has_extension(args.out, ".html")) {
+  if (args.frame >= 0) {
+    if (!has_extension(args.out, ".png")) throw UsageError("--frame draws a .png");
+    const int step = std::min<int>(args.frame, static_cast<int>(rec.steps.size()) - 1);
+    write_png({900, 560, render_rgb(rec, step, 900, 560)}, args.out);
+  } else if (has_extension(args.out, ".html")) {
     write_replay_html(rec, args.out);
   } else {
     RenderOptions opt;
@@ -68,6 +75,10 @@ void add_render(CLI::App& app) {
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   add_path_option(sub, "--out", &args->out, "FILE.png, .svg, .pdf or .html")->required();
+  sub->add_option("--frame", args->frame,
+                  "draw the replay's frame at this step (the last one if the episode is shorter) "
+                  "as a PNG, instead of the whole-episode figure")
+      ->check(CLI::Range(0, 1000000));
   register_command(sub, [args] { return run_render(*args); });
 }
 

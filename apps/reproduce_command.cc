@@ -11,7 +11,7 @@
 #include "status_line.h"
 
 #ifdef SINAV_WITH_TORCH
-#include "sinav/reproduce.h"
+#include "sinav/reproduce/reproduce.h"
 #endif
 
 namespace sinav::cli {

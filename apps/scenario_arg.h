@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/scenario.h"
+#include "sinav/env/scenario.h"
 
 namespace sinav::cli {
 

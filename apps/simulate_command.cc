@@ -6,10 +6,10 @@
 
 #include "commands.h"
 #include "scenario_arg.h"
-#include "sinav/episode.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/episode.h"
+#include "sinav/env/scenario.h"
 #include "sinav/io/trajectory_csv.h"
-#include "sinav/rng.h"
-#include "sinav/scenario.h"
 
 namespace sinav::cli {
 namespace {

@@ -20,15 +20,15 @@
 #include <vector>
 
 #include "commands.h"
-#include "status_line.h"
 #include "sinav/base/files.h"
 #include "sinav/io/run_watch.h"
 #include "sinav/io/sweep_plan.h"
-#include "sinav/sweep_report.h"
+#include "sinav/report/sweep_report.h"
+#include "status_line.h"
 
 #ifdef SINAV_WITH_TORCH
-#include "rl/trainer.h"
-#include "sinav/sweep_eval.h"
+#include "sinav/reproduce/sweep_eval.h"
+#include "sinav/rl/trainer.h"
 #endif
 
 namespace sinav::cli {
@@ -154,6 +154,20 @@ pid_t start_cell(const SweepArgs& args, const SweepCell& c) {
   return pid;
 }
 
+// How a local run ends: 1 if a cell failed (each named), 0 otherwise (cells another process
+// trained were skipped, not failed).
+int sweep_exit_code(const std::vector<std::string>& failed, const std::vector<std::string>& in_use) {
+  if (!in_use.empty()) {
+    std::cerr << "sinav sweep: " << in_use.size()
+              << " cell(s) were being trained by another process and were skipped\n";
+  }
+  if (failed.empty()) return 0;
+  std::cerr << "sinav sweep: " << failed.size() << " cell(s) failed:";
+  for (const std::string& f : failed) std::cerr << " " << f << ";";
+  std::cerr << "\n";
+  return 1;
+}
+
 // Every cell not yet done, `jobs` at a time. A cell that fails (or cannot start) is reported and
 // the others go on; this returns only when every child has ended, so none outlives it. A stop
 // signal is passed on to the children, which checkpoint.
@@ -228,17 +242,7 @@ int run_all(const SweepArgs& args, const SweepPlan& plan) {
   }
   restore_stop_signals();
   if (stop->load()) return stop_exit_code();
-  if (!in_use.empty()) {
-    std::cerr << "sinav sweep: " << in_use.size()
-              << " cell(s) were being trained by another process and were skipped\n";
-  }
-  if (!failed.empty()) {
-    std::cerr << "sinav sweep: " << failed.size() << " cell(s) failed:";
-    for (const std::string& f : failed) std::cerr << " " << f << ";";
-    std::cerr << "\n";
-    return 1;
-  }
-  return 0;
+  return sweep_exit_code(failed, in_use);
 }
 
 // The report of the finished cells (src/report/sweep_report.cc), also printed.

@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "commands.h"
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 #ifdef SINAV_WITH_TORCH
-#include "rl/trainer.h"
+#include "sinav/rl/trainer.h"
 #endif
 #include "sinav/io/config_yaml.h"
 

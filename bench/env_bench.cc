@@ -5,9 +5,9 @@
 
 #include <vector>
 
-#include "sinav/env.h"
-#include "sinav/rng.h"
-#include "sinav/vec_env.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/env.h"
+#include "sinav/env/vec_env.h"
 
 namespace sinav {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "nn/actor_critic.h"
 #include "nn/ppo_update.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav::nn {
 namespace {

@@ -13,9 +13,9 @@
 #include <memory>
 #include <vector>
 
-#include "sinav/rng.h"
-#include "sinav/sim.h"
-#include "sinav/thread_pool.h"
+#include "sinav/base/rng.h"
+#include "sinav/base/thread_pool.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav {
 namespace {

@@ -8,8 +8,8 @@
 #include <string>
 
 #include "rl/checkpoint.h"
-#include "sinav/experiment_config.h"
-#include "sinav/vec_env.h"
+#include "sinav/config/experiment_config.h"
+#include "sinav/env/vec_env.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   std::string bytes(reinterpret_cast<const char*>(data), size);

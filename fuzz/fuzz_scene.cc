@@ -6,7 +6,7 @@
 #include <string>
 
 #include "sinav/io/scenario_yaml.h"
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

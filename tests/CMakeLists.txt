@@ -21,6 +21,7 @@ gtest_discover_tests(sinav_nn_tests DISCOVERY_TIMEOUT 60)
 # The CLI, run as a user would.
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 add_test(NAME sweep_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
+add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME reliability_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 
 # Learning tests (libtorch): tests/rl/*_test.cc, and the reproduce pipeline's tests/reproduce/.

@@ -5,12 +5,12 @@
 #include <limits>
 #include <vector>
 
-#include "sinav/events.h"
-#include "sinav/math.h"
-#include "sinav/rng.h"
-#include "sinav/robot.h"
-#include "sinav/sim.h"
-#include "sinav/world.h"
+#include "sinav/base/math.h"
+#include "sinav/base/rng.h"
+#include "sinav/sim/events.h"
+#include "sinav/sim/robot.h"
+#include "sinav/sim/sim.h"
+#include "sinav/sim/world.h"
 
 namespace sinav::test {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sinav/env.h"
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
+#include "sinav/env/env.h"
 
 namespace sinav::py_bind {
 
@@ -24,7 +24,7 @@ ExperimentConfig load_config(const std::string& name_or_path,
 
 // info dict of one step (mirrors StepInfo; StepInfo::episode is info["summary"]).
 py::dict info_to_dict(const StepInfo& info);
-py::dict summary_to_dict(const EpisodeLedger& s);
+py::dict ledger_to_dict(const EpisodeLedger& e);
 py::dict world_to_dict(const World& w);
 py::dict scene_to_dict(const Scene& s);
 

@@ -6,11 +6,11 @@
 #include <stdexcept>
 
 #include "bindings.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/scenario.h"
+#include "sinav/env/vec_env.h"
 #include "sinav/io/config_yaml.h"
 #include "sinav/io/scenario_yaml.h"
-#include "sinav/rng.h"
-#include "sinav/scenario.h"
-#include "sinav/vec_env.h"
 
 namespace sinav::py_bind {
 
@@ -95,19 +95,17 @@ py::array_t<float, py::array::c_style | py::array::forcecast> checked_action(
   return a;
 }
 
-py::dict summary_to_dict(const EpisodeLedger& s) {
+py::object ledger_value(EpisodeEnd end) { return py::cast(episode_end_name(end)); }
+template <typename T>
+py::object ledger_value(const T& v) {
+  return py::cast(v);
+}
+
+py::dict ledger_to_dict(const EpisodeLedger& e) {
   py::dict d;
-  d["end"] = episode_end_name(s.end);
-  d["steps"] = s.steps;
-  d["return"] = s.ep_return;
-  d["human_return"] = s.human_return;
-  d["robot_time"] = s.robot_time;
-  d["robot_path_length"] = s.robot_path_length;
-  d["straight_distance"] = s.straight_distance;
-  d["proxemic_violations"] = s.proxemic_violations;
-  d["proxemic_entries"] = s.proxemic_entries;
-  d["human_human_collisions"] = s.human_human_collisions;
-  d["human_human_violations"] = s.human_human_violations;
+#define SINAV_MEMBER(type, member, name) d[#name] = ledger_value(e.member);
+  SINAV_EPISODE_LEDGER_MEMBERS(SINAV_MEMBER)
+#undef SINAV_MEMBER
   return d;
 }
 
@@ -134,7 +132,8 @@ py::dict info_to_dict(const StepInfo& info) {
   d["end"] = episode_end_name(info.end);
   d["is_success"] = info.end == EpisodeEnd::kSuccess;
   d["invalid_action_components"] = info.invalid_action_components;
-  d["summary"] = summary_to_dict(info.episode);
+  // "summary", not "episode": Gymnasium's RecordEpisodeStatistics owns info["episode"].
+  d["summary"] = ledger_to_dict(info.episode);
   return d;
 }
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "bindings.h"
-#include "sinav/record.h"
+#include "sinav/eval/record.h"
 #ifdef SINAV_PY_HAS_VIZ
 #include "sinav/viz/figure.h"
 #endif
@@ -136,7 +136,7 @@ py::dict rollout_cpp(const ExperimentConfig& config, uint64_t scene_seed,
   d["hashes"] = hashes[obs_part];
   d["steps"] = taken;
   d["end"] = episode_end_name(env.info().end);
-  d["summary"] = summary_to_dict(env.info().episode);
+  d["summary"] = ledger_to_dict(env.info().episode);
   return d;
 }
 

@@ -3,11 +3,11 @@
 #include "bindings.h"
 
 #ifdef SINAV_PY_HAS_EVAL
-#include "sinav/evaluate.h"
-#include "sinav/robot.h"
+#include "sinav/eval/evaluate.h"
+#include "sinav/sim/robot.h"
 #endif
 #if defined(SINAV_PY_HAS_EVAL) && defined(SINAV_PY_HAS_RL)
-#include "sinav/policy_runner.h"
+#include "sinav/env/policy_runner.h"
 #endif
 
 namespace sinav::py_bind {
@@ -23,43 +23,28 @@ py::dict mean_std(const MeanStd& m) {
   return d;
 }
 
+py::object as_py(const MeanStd& m) { return mean_std(m); }
+template <typename T>
+py::object as_py(const T& v) {
+  return py::cast(v);
+}
+
 py::dict scenario_metrics(const ScenarioMetrics& s) {
   py::dict d;
-  d["scenario"] = s.scenario;
-  d["policy"] = s.policy;
-  d["episodes"] = s.episodes;
-  d["success"] = s.success;
-  d["collisions"] = s.collisions;
-  d["timeouts"] = s.timeouts;
-  d["proxemic_violations"] = s.proxemic_violations;
-  d["proxemic_entries"] = s.proxemic_entries;
-  d["distance_ratio_robot"] = mean_std(s.distance_ratio_robot);
-  d["distance_ratio_human"] = mean_std(s.distance_ratio_human);
-  d["time_ratio_robot"] = mean_std(s.time_ratio_robot);
-  d["time_ratio_human"] = mean_std(s.time_ratio_human);
-  d["human_return"] = mean_std(s.human_return);
-  d["human_human_collisions"] = s.human_human_collisions;
-  d["human_human_violations"] = s.human_human_violations;
+#define SINAV_MEMBER(type, name) d[#name] = as_py(s.name);
+  SINAV_SCENARIO_METRICS_MEMBERS(SINAV_MEMBER)
+#undef SINAV_MEMBER
   return d;
 }
 
+// The per-episode outputs (the CSV's columns) and the humans' ratios themselves.
 py::dict episode_metrics(const EpisodeMetrics& e) {
   py::dict d;
-  d["seed"] = e.seed;
-  d["end"] = episode_end_name(e.end);
-  d["steps"] = e.steps;
-  d["robot_time"] = e.robot_time;
-  d["robot_distance_ratio"] = e.robot_distance_ratio;
-  d["robot_time_ratio"] = e.robot_time_ratio;
+#define SINAV_OUTPUT(name, value, decimals) d[#name] = py::cast(value);
+  SINAV_EPISODE_OUTPUTS(SINAV_OUTPUT)
+#undef SINAV_OUTPUT
   d["human_distance_ratios"] = py::cast(e.human_distance_ratios);
   d["human_time_ratios"] = py::cast(e.human_time_ratios);
-  d["humans"] = e.humans;
-  d["humans_arrived"] = e.humans_arrived;
-  d["proxemic_violations"] = e.proxemic_violations;
-  d["proxemic_entries"] = e.proxemic_entries;
-  d["human_return"] = e.human_return;
-  d["human_human_collisions"] = e.human_human_collisions;
-  d["human_human_violations"] = e.human_human_violations;
   return d;
 }
 

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #ifdef SINAV_PY_HAS_RL
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
 #endif
 
 namespace sinav::py_bind {
@@ -16,21 +16,26 @@ void bind_policy(py::module_& m) {
   py::class_<PolicyRunner, std::shared_ptr<PolicyRunner>>(m, "PolicyRunner",
                                                           "A model.pt loaded by the C++ side.")
       .def(py::init([](const std::string& path) {
-             return std::shared_ptr<PolicyRunner>(PolicyRunner::load(path));
+             return std::shared_ptr<PolicyRunner>(load_policy_runner(path));
            }),
            py::arg("path"))
       .def_property_readonly("info", [](const PolicyRunner& r) {
         const PolicyModelInfo& i = r.info();
-        py::dict d;
-        d["history"] = i.history;
-        d["max_humans"] = i.max_humans;
-        d["row_size"] = i.row_size;
-        d["lstm_hidden"] = i.lstm_hidden;
-        d["frame"] = observation_frame_name(i.frame);
-        d["normalize"] = i.normalize;
-        d["kinematics"] = i.kinematics;
-        d["reward_model"] = i.reward_model;
-        d["sinav_version"] = i.sinav_version;
+        py::dict d;  // the model file's attributes, by their names in the file
+        auto value = [](const auto& v) { return py::cast(v); };
+        auto frame = [](ObservationFrame f) { return py::cast(observation_frame_name(f)); };
+#define SINAV_PUT(kind, name, member, hashed, lo, hi) \
+  d[#name] = SINAV_PY_##kind(i.member);
+#define SINAV_PY_int value
+#define SINAV_PY_bool value
+#define SINAV_PY_string value
+#define SINAV_PY_frame frame
+        SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)
+#undef SINAV_PY_int
+#undef SINAV_PY_bool
+#undef SINAV_PY_string
+#undef SINAV_PY_frame
+#undef SINAV_PUT
         return d;
       })
       .def("act",

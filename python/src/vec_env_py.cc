@@ -5,7 +5,7 @@
 #include <mutex>
 
 #include "bindings.h"
-#include "sinav/vec_env.h"
+#include "sinav/env/vec_env.h"
 
 namespace sinav::py_bind {
 namespace {

@@ -1,10 +1,10 @@
-#include "sinav/env.h"
+#include "sinav/env/env.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "sinav/robot.h"
+#include "sinav/sim/robot.h"
 
 namespace sinav {
 

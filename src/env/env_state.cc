@@ -4,17 +4,19 @@
 // load.
 #include <stdexcept>
 
-#include "sinav/env.h"
-#include "sinav/binary.h"
-#include "sinav/vec_env.h"
+#include "sinav/base/binary.h"
+#include "sinav/base/binary_fields.h"
+#include "sinav/env/env.h"
+#include "sinav/env/vec_env.h"
 
 namespace sinav {
 namespace {
 
 constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
-constexpr uint32_t kStateVersion = 4;  // 4: entries and robot-human distances in the events;
-                                       // 3: field by field; 2: World::legs, the human rules
+constexpr uint32_t kStateVersion = 5;  // 5: SimConfig by its field table, the ledger by its
+                                       // member list; 4: entries and robot-human distances in
+                                       // the events; 3: field by field; 2: World::legs
 
 template <typename E>
 void put_enum(BinaryWriter& out, E e) {
@@ -40,29 +42,16 @@ Vec2 get_vec2(BinaryReader& in) {
   return {x, in.get<double>()};
 }
 
-void save_sim_config(const SimConfig& c, BinaryWriter& out) {
-  for (double v : {c.dt, c.time_horizon, c.neighbor_dist, c.safety_margin, c.goal_tolerance,
-                   c.robot_cooperation, c.human_robot_space, c.human_robot_horizon,
-                   c.time_limit_ratio, c.time_limit_extra}) {
-    out.put(v);
-  }
-  out.put<int32_t>(c.grid_threshold);
-  put_enum(out, c.kinematics);
-  put_enum(out, c.human_human_space);
-  put_enum(out, c.human_at_goal);
+// The simulator settings by their field table (sim/world.h): every key, in the table's order.
+void save_sim_config(SimConfig c, BinaryWriter& out) {
+  BinaryFieldWriter w(out);
+  for_each_field(c, w);
 }
 
 SimConfig load_sim_config(BinaryReader& in) {
   SimConfig c;
-  for (double* v : {&c.dt, &c.time_horizon, &c.neighbor_dist, &c.safety_margin, &c.goal_tolerance,
-                    &c.robot_cooperation, &c.human_robot_space, &c.human_robot_horizon,
-                    &c.time_limit_ratio, &c.time_limit_extra}) {
-    *v = in.get<double>();
-  }
-  c.grid_threshold = in.get<int32_t>();
-  c.kinematics = get_enum(in, Kinematics::kHolonomic, "kinematics");
-  c.human_human_space = get_enum(in, HumanHumanSpace::kSum, "human-human space");
-  c.human_at_goal = get_enum(in, HumanAtGoal::kReturn, "human at goal");
+  BinaryFieldReader r(in);
+  for_each_field(c, r);
   return c;
 }
 
@@ -145,29 +134,27 @@ RewardTerms load_reward_terms(BinaryReader& in) {
   return t;
 }
 
-void save_summary(const EpisodeLedger& e, BinaryWriter& out) {
-  put_enum(out, e.end);
-  for (double v : {e.ep_return, e.human_return, e.robot_time, e.robot_path_length,
-                   e.straight_distance}) {
-    out.put(v);
-  }
-  for (int v : {e.steps, e.proxemic_violations, e.proxemic_entries, e.human_human_collisions,
-                e.human_human_violations}) {
-    out.put<int32_t>(v);
-  }
+// The ledger by its member list (env/episode.h).
+void put_member(BinaryWriter& out, EpisodeEnd v) { put_enum(out, v); }
+void put_member(BinaryWriter& out, int v) { out.put<int32_t>(v); }
+void put_member(BinaryWriter& out, double v) { out.put(v); }
+void get_member(BinaryReader& in, EpisodeEnd* v) {
+  *v = get_enum(in, EpisodeEnd::kTimeout, "episode end");
+}
+void get_member(BinaryReader& in, int* v) { *v = in.get<int32_t>(); }
+void get_member(BinaryReader& in, double* v) { *v = in.get<double>(); }
+
+void save_ledger(const EpisodeLedger& e, BinaryWriter& out) {
+#define SINAV_MEMBER(type, member, name) put_member(out, e.member);
+  SINAV_EPISODE_LEDGER_MEMBERS(SINAV_MEMBER)
+#undef SINAV_MEMBER
 }
 
-EpisodeLedger load_summary(BinaryReader& in) {
+EpisodeLedger load_ledger(BinaryReader& in) {
   EpisodeLedger e;
-  e.end = get_enum(in, EpisodeEnd::kTimeout, "episode end");
-  for (double* v : {&e.ep_return, &e.human_return, &e.robot_time, &e.robot_path_length,
-                    &e.straight_distance}) {
-    *v = in.get<double>();
-  }
-  for (int* v : {&e.steps, &e.proxemic_violations, &e.proxemic_entries,
-                 &e.human_human_collisions, &e.human_human_violations}) {
-    *v = in.get<int32_t>();
-  }
+#define SINAV_MEMBER(type, member, name) get_member(in, &e.member);
+  SINAV_EPISODE_LEDGER_MEMBERS(SINAV_MEMBER)
+#undef SINAV_MEMBER
   return e;
 }
 
@@ -184,7 +171,7 @@ void save_info(const StepInfo& info, BinaryWriter& out) {
   out.put(info.events.min_robot_surface);
   put_enum(out, info.end);
   out.put<int32_t>(info.invalid_action_components);
-  save_summary(info.episode, out);
+  save_ledger(info.episode, out);
 }
 
 void load_info(StepInfo* info, BinaryReader& in) {
@@ -200,7 +187,7 @@ void load_info(StepInfo* info, BinaryReader& in) {
   info->events.min_robot_surface = in.get<double>();
   info->end = get_enum(in, EpisodeEnd::kTimeout, "episode end");
   info->invalid_action_components = in.get<int32_t>();
-  info->episode = load_summary(in);
+  info->episode = load_ledger(in);
 }
 
 }  // namespace

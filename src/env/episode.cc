@@ -1,4 +1,4 @@
-#include "sinav/episode.h"
+#include "sinav/env/episode.h"
 
 namespace sinav {
 

@@ -1,4 +1,4 @@
-#include "sinav/observation.h"
+#include "sinav/env/observation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sinav/reward.h"
+#include "sinav/env/reward.h"
 
 #include <algorithm>
 #include <cmath>
@@ -18,20 +18,16 @@ const std::vector<std::string>& proxemic_payment_names() {
 }
 
 RewardModel parse_reward_model(const std::string& name) {
-  if (name == "socially_integrated") return RewardModel::kSociallyIntegrated;
-  if (name == "socially_aware") return RewardModel::kSociallyAware;
-  if (name == "collision_avoidance") return RewardModel::kCollisionAvoidance;
-  throw std::invalid_argument("unknown reward model '" + name +
-                              "' (valid: socially_integrated, socially_aware, collision_avoidance)");
+  const std::vector<std::string>& names = reward_model_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it != names.end()) return static_cast<RewardModel>(it - names.begin());
+  std::string valid;
+  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown reward model '" + name + "' (valid: " + valid + ")");
 }
 
 const char* reward_model_name(RewardModel model) {
-  switch (model) {
-    case RewardModel::kSociallyIntegrated: return "socially_integrated";
-    case RewardModel::kSociallyAware: return "socially_aware";
-    case RewardModel::kCollisionAvoidance: return "collision_avoidance";
-  }
-  return "?";
+  return reward_model_names()[static_cast<int>(model)].c_str();
 }
 
 RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress) {

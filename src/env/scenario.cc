@@ -1,9 +1,9 @@
-#include "sinav/scenario.h"
+#include "sinav/env/scenario.h"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav {
 namespace {

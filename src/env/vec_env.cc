@@ -1,11 +1,11 @@
-#include "sinav/vec_env.h"
+#include "sinav/env/vec_env.h"
 
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
 #include <string>
 
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav {
 

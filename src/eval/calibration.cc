@@ -1,13 +1,13 @@
-#include "sinav/calibration.h"
+#include "sinav/eval/calibration.h"
 
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
-#include "sinav/evaluate.h"
+#include "sinav/base/rng.h"
+#include "sinav/eval/evaluate.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/rng.h"
-#include "sinav/robot.h"
+#include "sinav/sim/robot.h"
 
 #include <cmath>
 
@@ -93,10 +93,7 @@ RewardProbe probe(EnvConfig env, const std::string& behaviour, RewardModel model
 }
 
 std::string pm(const MeanStd& m, const char* format = "%.2f ± %.2f") {
-  if (m.count == 0) return "–";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), format, m.mean, m.std);
-  return buf;
+  return mean_pm_std(m, format, "–");
 }
 
 std::string num(double v, const char* format) {

@@ -1,10 +1,10 @@
-#include "sinav/evaluate.h"
+#include "sinav/eval/evaluate.h"
 
 #include <algorithm>
 #include <stdexcept>
 
-#include "sinav/events.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
+#include "sinav/sim/events.h"
 
 namespace sinav {
 namespace {

@@ -1,6 +1,7 @@
-#include "sinav/metrics.h"
+#include "sinav/eval/metrics.h"
 
 #include <cmath>
+#include <cstdio>
 
 namespace sinav {
 
@@ -25,6 +26,17 @@ MeanStd mean_std(const std::vector<double>& values) {
   for (double v : values) sq += (v - m.mean) * (v - m.mean);
   m.std = values.size() > 1 ? std::sqrt(sq / values.size()) : 0.0;
   return m;
+}
+
+double mean_or(const std::vector<double>& values, double empty) {
+  return values.empty() ? empty : mean_std(values).mean;
+}
+
+std::string mean_pm_std(const MeanStd& m, const char* format, const char* none) {
+  if (m.count == 0) return none;
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), format, m.mean, m.std);
+  return buf;
 }
 
 ScenarioMetrics aggregate(const std::string& scenario, const std::string& policy,

@@ -14,7 +14,7 @@
 #include <stdexcept>
 
 #include "field_yaml.h"
-#include "sinav/config_fields.h"
+#include "sinav/config/config_fields.h"
 #include "sinav/io/scenario_yaml.h"
 #include "yaml_strict.h"
 

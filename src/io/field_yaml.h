@@ -1,4 +1,4 @@
-// The YAML side of the field tables (sinav/fields.h): a visitor that reads every field it is
+// The YAML side of the field tables (sinav/base/fields.h): a visitor that reads every field it is
 // shown from a StrictMap tree (strict: wrong types and out-of-range values are errors naming
 // file:line and the key path), one that writes them as `key: value  # unit`, and one that writes
 // the checkpoint fingerprint. Private to src/io.
@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/fields.h"
+#include "sinav/base/fields.h"
 #include "yaml_strict.h"
 
 namespace sinav::io {

@@ -1,23 +1,24 @@
 #include "sinav/io/scenario_yaml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
 #include "field_yaml.h"
-#include "sim_config_yaml.h"
 #include "yaml_strict.h"
 
 namespace sinav {
-namespace io {
+namespace {
 
-void read_sim_config(StrictMap& m, SimConfig* cfg) {
-  YamlFieldReader reader(m);
+// A scene file's `sim:` section, through SimConfig's field table.
+void read_sim_config(io::StrictMap& m, SimConfig* cfg) {
+  io::YamlFieldReader reader(m);
   for_each_field(*cfg, reader);
   m.finish();
 }
 
-}  // namespace io
+}  // namespace
 
 Scene parse_scene_yaml(const std::string& text, const std::string& file) {
   using io::StrictMap;
@@ -30,7 +31,7 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
   scene.name = file;
   if (top.has("sim")) {
     StrictMap sim = top.child("sim");
-    io::read_sim_config(sim, &scene.config);
+    read_sim_config(sim, &scene.config);
   }
   scene.time_limit =
       top.number("time_limit", 0.0, 0.0, 1e6, "[0, 1e6] s (0: the default; at most 100000 steps)");
@@ -65,8 +66,10 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
       a.v_pref = h.number("v_pref", 1.0, 1e-3, 100.0, "(0, 100] m/s");
       a.r_prox = h.number("r_prox", 0.0, 0.0, 10.0, "[0, 10] m");
       a.cooperation = h.number("c", 0.5, 0.0, 1.0, "[0, 1]");
-      const std::string policy = h.text("policy", "orca", {"orca", "static"});
-      a.policy = policy == "orca" ? HumanPolicy::kOrca : HumanPolicy::kStatic;
+      const std::string policy = h.text("policy", "orca", human_policy_names());
+      a.policy = static_cast<HumanPolicy>(std::find(human_policy_names().begin(),
+                                                    human_policy_names().end(), policy) -
+                                          human_policy_names().begin());
       const Vec2 dh = a.goal - a.start;
       a.start_heading = std::atan2(dh.y, dh.x);
       h.finish();

@@ -2,10 +2,11 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "sinav/base/files.h"
 
 namespace sinav::io {
 
@@ -109,24 +110,19 @@ YAML::Node parse_yaml(const std::string& text, const std::string& file) {
 }
 
 std::string read_text_file(const std::string& path) {
+  // The one whole-file reader (base/files.h); a config's errors are invalid_argument.
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw std::invalid_argument(path + ": is a directory, not a file");
+  if (std::filesystem::is_regular_file(path, ec) &&
+      std::filesystem::file_size(path, ec) > kMaxTextFileBytes) {
+    throw std::invalid_argument(path + ": larger than " +
+                                std::to_string(kMaxTextFileBytes >> 20) +
+                                " MiB; not a sinav config or scene file");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::invalid_argument(path + ": cannot open file");
-  std::string text;
-  char buf[1 << 16];
-  while (in.read(buf, sizeof buf) || in.gcount() > 0) {
-    text.append(buf, static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxTextFileBytes) {
-      throw std::invalid_argument(path + ": larger than " +
-                                  std::to_string(kMaxTextFileBytes >> 20) +
-                                  " MiB; not a sinav config or scene file");
-    }
+  try {
+    return read_file(path, kMaxTextFileBytes);
+  } catch (const std::runtime_error& e) {
+    throw std::invalid_argument(e.what());
   }
-  if (in.bad()) throw std::invalid_argument(path + ": read error");
-  return text;
 }
 
 StrictMap::StrictMap(const YAML::Node& node, std::string file, std::string path,

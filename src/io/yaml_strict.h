@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/math.h"
+#include "sinav/base/math.h"
 
 namespace sinav::io {
 

@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "nn/kernels.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 // The element-wise loops are compiled three times and chosen when the program starts.
 #define SINAV_NN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))

@@ -14,9 +14,11 @@
 #include <string>
 #include <vector>
 
+#include "sinav/env/observation.h"
+
 namespace sinav::nn {
 
-constexpr int kRobotPart = 6;   // o_0: the first values of every row
+constexpr int kRobotPart = kRobotFeatures;  // o_0: the first values of every row (observation.h)
 constexpr int kActionSize = 2;
 
 struct NetShape {

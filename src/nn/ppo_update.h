@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "nn/actor_critic.h"
-#include "sinav/experiment_config.h"
-#include "sinav/rng.h"
-#include "sinav/thread_pool.h"
+#include "sinav/base/rng.h"
+#include "sinav/base/thread_pool.h"
+#include "sinav/config/learning.h"
 
 namespace sinav::nn {
 

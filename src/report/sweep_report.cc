@@ -1,4 +1,4 @@
-#include "sinav/sweep_report.h"
+#include "sinav/report/sweep_report.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "sinav/base/files.h"
-#include "sinav/eval_report.h"
+#include "sinav/eval/eval_report.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "sinav/viz/plot.h"
@@ -106,6 +106,74 @@ ReportTable evaluation_table(const SweepPlan& plan, const std::vector<SweepBasel
 
 }  // namespace
 
+namespace {
+
+// The training table: one row per (config, variant) over its trained cells, and every seed's
+// success curve into *curves.
+ReportTable training_table(const SweepPlan& plan, std::vector<Curve>* curves) {
+  ReportTable table;
+  table.title = "Results";
+  table.header = {"config", "variant", "finished", "success (last 100)", "converged",
+                  "steps to converge (M)", "env steps (M)", "train minutes"};
+  std::vector<std::string> unfinished;  // partial, stale, damaged: named one by one
+  int64_t pending = 0;
+  for (size_t group = 0; group < plan.configs.size() * plan.variants.size(); ++group) {
+    const std::string& config = plan.configs[group / plan.variants.size()];
+    const std::string& variant = plan.variants[group % plan.variants.size()];
+    std::vector<double> success, converge_steps, steps, minutes;
+    int finished = 0, converged = 0, total = 0;
+    for (const SweepCell& c : group_cells(plan, group)) {
+      ++total;
+      const ProgressColumns p = read_progress_csv(RunDir{c.run_dir}.progress_csv());
+      if (!p.step.empty()) {
+        curves->push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
+                           p.step, p.success_rate});
+      }
+      const SweepCellStatus status = sweep_cell_status(plan, c);
+      if (status.state == SweepCellState::kPending) {
+        ++pending;
+        continue;
+      }
+      if (status.state != SweepCellState::kDone && status.state != SweepCellState::kTrained) {
+        unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " + c.variant +
+                             ", seed " + std::to_string(c.seed) + ", " +
+                             sweep_cell_state_name(status.state) +
+                             (status.why.empty() ? "" : ": " + status.why) + ")");
+        continue;
+      }
+      ++finished;
+      const RunSummary summary = read_run_summary(RunDir{c.run_dir}.summary());
+      const ExperimentConfig cfg = sweep_cell_config(c);
+      const bool has_criterion = cfg.train.converge_success_rate > 0.0;
+      const double threshold = has_criterion ? cfg.train.converge_success_rate : 0.95;
+      const int window = has_criterion ? cfg.train.converge_updates : 20;
+      success.push_back(p.success_rate.empty() ? 0.0 : p.success_rate.back());
+      steps.push_back((p.step.empty() ? 0.0 : p.step.back()) / 1e6);
+      minutes.push_back(summary.wall_seconds_this_process / 60.0);
+      const double at = converged_step(p, threshold, window);
+      if (at >= 0.0) {
+        ++converged;
+        converge_steps.push_back(at / 1e6);
+      }
+    }
+    table.rows.push_back({fs::path(config).stem().string(), variant,
+                          std::to_string(finished) + "/" + std::to_string(total),
+                          mean_ci(success, 3),
+                          std::to_string(converged) + "/" + std::to_string(finished),
+                          mean_ci(converge_steps, 2), mean_ci(steps, 2), mean_ci(minutes, 1)});
+  }
+  if (pending > 0) table.note = std::to_string(pending) + " cells not started.";
+  if (!unfinished.empty()) {
+    table.note += std::string(table.note.empty() ? "" : " ") +
+                  "Unfinished, stale or damaged cells (not in the statistics):";
+    for (const std::string& u : unfinished) table.note += " " + u + ";";
+    table.note.back() = '.';
+  }
+  return table;
+}
+
+}  // namespace
+
 ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBaseline>& baselines) {
   ReportPage page;
   page.title = "sinav sweep: " + plan.name;
@@ -120,68 +188,8 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
                        std::to_string(plan.variants.size()) + " variants x " +
                        std::to_string(plan.seeds.size()) + " seeds)");
   page.facts.push_back("Run directories: " + plan.out);
-  ReportTable table;
-  table.title = "Results";
-  table.header = {"config", "variant", "finished", "success (last 100)", "converged",
-                  "steps to converge (M)", "env steps (M)", "train minutes"};
   std::vector<Curve> curves;
-  std::vector<std::string> unfinished;  // partial, stale, damaged: named one by one
-  int64_t pending = 0;
-  for (size_t group = 0; group < plan.configs.size() * plan.variants.size(); ++group) {
-    {  // one row per (config, variant)
-      const std::string& config = plan.configs[group / plan.variants.size()];
-      const std::string& variant = plan.variants[group % plan.variants.size()];
-      std::vector<double> success, converge_steps, steps, minutes;
-      int finished = 0, converged = 0, total = 0;
-      for (const SweepCell& c : group_cells(plan, group)) {
-        ++total;
-        const ProgressColumns p = read_progress_csv(RunDir{c.run_dir}.progress_csv());
-        if (!p.step.empty()) {
-          curves.push_back({c.config_name + "/" + c.variant + " seed " + std::to_string(c.seed),
-                            p.step, p.success_rate});
-        }
-        const SweepCellStatus status = sweep_cell_status(plan, c);
-        if (status.state == SweepCellState::kPending) {
-          ++pending;
-          continue;
-        }
-        if (status.state != SweepCellState::kDone && status.state != SweepCellState::kTrained) {
-          unfinished.push_back(std::to_string(c.index) + " (" + c.config_name + ", " +
-                               c.variant + ", seed " + std::to_string(c.seed) + ", " +
-                               sweep_cell_state_name(status.state) +
-                               (status.why.empty() ? "" : ": " + status.why) + ")");
-          continue;
-        }
-        ++finished;
-        const RunSummary summary = read_run_summary(RunDir{c.run_dir}.summary());
-        const ExperimentConfig cfg = sweep_cell_config(c);
-        const bool has_criterion = cfg.train.converge_success_rate > 0.0;
-        const double threshold = has_criterion ? cfg.train.converge_success_rate : 0.95;
-        const int window = has_criterion ? cfg.train.converge_updates : 20;
-        success.push_back(p.success_rate.empty() ? 0.0 : p.success_rate.back());
-        steps.push_back((p.step.empty() ? 0.0 : p.step.back()) / 1e6);
-        minutes.push_back(summary.wall_seconds_this_process / 60.0);
-        const double at = converged_step(p, threshold, window);
-        if (at >= 0.0) {
-          ++converged;
-          converge_steps.push_back(at / 1e6);
-        }
-      }
-      table.rows.push_back({fs::path(config).stem().string(), variant,
-                            std::to_string(finished) + "/" + std::to_string(total),
-                            mean_ci(success, 3),
-                            std::to_string(converged) + "/" + std::to_string(finished),
-                            mean_ci(converge_steps, 2), mean_ci(steps, 2), mean_ci(minutes, 1)});
-    }
-  }
-  if (pending > 0) table.note = std::to_string(pending) + " cells not started.";
-  if (!unfinished.empty()) {
-    table.note += std::string(table.note.empty() ? "" : " ") +
-                  "Unfinished, stale or damaged cells (not in the statistics):";
-    for (const std::string& u : unfinished) table.note += " " + u + ";";
-    table.note.back() = '.';
-  }
-  page.tables.push_back(table);
+  page.tables.push_back(training_table(plan, &curves));
   if (plan.eval.enabled()) page.tables.push_back(evaluation_table(plan, baselines));
   fs::create_directories(plan.out);
   if (!curves.empty()) {

@@ -1,6 +1,6 @@
 // The pipeline of `sinav reproduce`: train every planned run (reusing finished ones, resuming
 // killed ones), evaluate the models and the robots without learning, draw, write the report.
-#include "sinav/reproduce.h"
+#include "sinav/reproduce/reproduce.h"
 
 #include <algorithm>
 #include <chrono>
@@ -15,14 +15,15 @@
 #include <ostream>
 #include <thread>
 
-#include "rl/trainer.h"
 #include "sinav/base/files.h"
-#include "sinav/eval_report.h"
-#include "sinav/evaluate.h"
+#include "sinav/eval/eval_report.h"
+#include "sinav/eval/evaluate.h"
 #include "sinav/io/progress_csv.h"
+#include "sinav/io/run_dir.h"
 #include "sinav/io/run_watch.h"
-#include "sinav/policy_runner.h"
-#include "sinav/report.h"
+#include "sinav/reproduce/reproduce_report.h"
+#include "sinav/rl/policy_file.h"
+#include "sinav/rl/trainer.h"
 #include "sinav/viz/figure.h"
 #include "sinav/viz/plot.h"
 #include "sinav/viz/replay_html.h"
@@ -67,13 +68,16 @@ class Log {
 // checkpoint that the next call resumes.
 double train_or_reuse(const ExperimentConfig& cfg, const std::string& dir,
                       const std::atomic<bool>* stop, Log& log) {
-  const nlohmann::json summary = read_json(dir + "/summary.json");
-  if (json_number(summary, "steps", 0.0) >= static_cast<double>(cfg.train.total_steps) &&
-      fs::exists(dir + "/model.pt")) {
-    log.line("reusing " + dir);
-    const nlohmann::json timing = read_json(dir + "/reproduce_timing.json");
-    return json_number(timing, "train_seconds",
-                       json_number(summary, "wall_seconds_this_process", 0.0));
+  const RunDir run{dir};
+  try {
+    const RunSummary summary = read_run_summary(run.summary());
+    if (summary.steps >= cfg.train.total_steps && fs::exists(run.model())) {
+      log.line("reusing " + dir);
+      const nlohmann::json timing = read_json(dir + "/reproduce_timing.json");
+      return json_number(timing, "train_seconds", summary.wall_seconds_this_process);
+    }
+  } catch (const std::runtime_error&) {
+    // No finished run here (or a damaged summary): train or resume it.
   }
   rl::TrainOptions opt = rl::continue_or_start(dir);
   log.line(std::string(opt.resume ? "resuming " : "training ") + dir + " (" +
@@ -181,11 +185,11 @@ MethodResults evaluate_method(size_t m, const std::vector<ReproduceRun>& runs,
     const std::string seed = std::to_string(run.seed);
     mr.train_seconds.push_back(train_seconds[i]);
     mr.run_dirs.push_back(run.dir);
-    const ProgressColumns c = read_progress_csv(run.dir + "/progress.csv");
+    const ProgressColumns c = read_progress_csv(RunDir{run.dir}.progress_csv());
     mr.final_success_rate.push_back(c.success_rate.empty() ? 0.0 : c.success_rate.back());
     curves->push_back({mr.label + " seed " + seed, c.step, c.success_rate});
 
-    std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(run.dir + "/model.pt");
+    std::shared_ptr<PolicyRunner> runner = load_policy_runner(RunDir{run.dir}.model());
     const RobotPolicy policy = model_robot_policy(runner, method.label);
     const std::string prefix = options.out_dir + "/eval/" + method.key + "_seed" + seed;
     std::map<std::string, ScenarioMetrics> per_scenario;

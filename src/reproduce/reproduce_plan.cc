@@ -4,9 +4,9 @@
 #include <stdexcept>
 #include <variant>
 
-#include "sinav/config_fields.h"
+#include "sinav/config/config_fields.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/reproduce.h"
+#include "sinav/reproduce/reproduce.h"
 
 namespace sinav {
 

@@ -1,13 +1,14 @@
-#include "sinav/sweep_eval.h"
+#include "sinav/reproduce/sweep_eval.h"
 
 #include <filesystem>
 #include <memory>
 
 #include "sinav/base/files.h"
-#include "sinav/eval_report.h"
-#include "sinav/evaluate.h"
-#include "sinav/policy_runner.h"
-#include "sinav/reproduce.h"
+#include "sinav/eval/eval_report.h"
+#include "sinav/eval/evaluate.h"
+#include "sinav/io/run_dir.h"
+#include "sinav/reproduce/reproduce.h"
+#include "sinav/rl/policy_file.h"
 
 namespace sinav {
 namespace {
@@ -33,7 +34,7 @@ std::vector<ScenarioMetrics> evaluate_on_plan(const SweepEval& plan_eval,
 
 void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell) {
   const ExperimentConfig config = sweep_cell_config(cell);
-  std::shared_ptr<PolicyRunner> runner = PolicyRunner::load(cell.run_dir + "/model.pt");
+  std::shared_ptr<PolicyRunner> runner = load_policy_runner(RunDir{cell.run_dir}.model());
   const RobotPolicy policy = model_robot_policy(runner, cell.config_name + "/" + cell.variant);
   const std::vector<ScenarioMetrics> metrics = evaluate_on_plan(plan.eval, config, policy);
   write_file_atomic(sweep_eval_path(cell), scenario_metrics_json_array(metrics) + "\n");

@@ -2,14 +2,14 @@
 
 #include <stdexcept>
 
-#include "sinav/binary.h"
+#include "sinav/base/binary.h"
 
 namespace sinav::rl {
 namespace {
 
 constexpr char kMagic[8] = {'S', 'I', 'N', 'A', 'V', 'C', 'K', 'P'};
 // 1 was a libtorch archive ("sinav-checkpoint-1"); 2 stored the config fingerprint of the
-// hand-written writer that the field tables (include/sinav/fields.h) replaced.
+// hand-written writer that the field tables (include/sinav/base/fields.h) replaced.
 constexpr uint32_t kVersion = 3;
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "rl/learner.h"
-#include "rl/progress.h"
+#include "sinav/rl/progress.h"
 
 namespace sinav::rl {
 

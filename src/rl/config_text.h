@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav::rl {
 

@@ -12,9 +12,9 @@
 
 #include "nn/actor_critic.h"
 #include "nn/ppo_update.h"
-#include "sinav/experiment_config.h"
-#include "sinav/rng.h"
-#include "sinav/thread_pool.h"
+#include "sinav/base/rng.h"
+#include "sinav/base/thread_pool.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav::rl {
 

@@ -49,17 +49,14 @@ ActorCritic seeded_model(const ExperimentConfig& config) {
   return ActorCritic(config.policy, config.env.observation.row_size());
 }
 
-PolicyModelInfo layout_of(const ExperimentConfig& c) {
-  PolicyModelInfo l;
-  l.history = c.env.observation.history;
-  l.max_humans = c.env.observation.max_humans;
-  l.row_size = c.env.observation.row_size();
-  l.frame = c.env.observation.frame;
-  l.normalize = c.env.observation.normalize;
-  l.kinematics = kinematics_name(c.env.scenario.sim.kinematics);
-  l.reward_model = reward_model_name(c.env.reward_model);
-  l.lstm_hidden = c.policy.lstm_hidden;
-  return l;
+PolicyModelInfo model_info_of(const ExperimentConfig& c) {
+  PolicyModelInfo info;
+  info.observation = c.env.observation;
+  info.row_size = c.env.observation.row_size();
+  info.kinematics = kinematics_name(c.env.scenario.sim.kinematics);
+  info.reward_model = reward_model_name(c.env.reward_model);
+  info.lstm_hidden = c.policy.lstm_hidden;
+  return info;
 }
 
 class TorchLearner : public Learner {
@@ -157,7 +154,7 @@ void export_policy(const ExperimentConfig& config, const std::vector<float>& par
                    const std::string& path) {
   ActorCritic model(config.policy, config.env.observation.row_size());
   from_flat(params, nn::param_layout(net_shape(config)), model);
-  export_torchscript(model, layout_of(config), path);
+  export_torchscript(model, model_info_of(config), path);
 }
 
 }  // namespace sinav::rl

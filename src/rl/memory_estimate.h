@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <string>
 
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav::rl {
 

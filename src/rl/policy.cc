@@ -37,7 +37,7 @@ ActorCriticImpl::ActorCriticImpl(const PolicyConfig& config, int row_size)
   const int hidden = config.lstm_hidden;
   lstm = register_module(
       "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(row_size, hidden).batch_first(true)));
-  const int feat = hidden + 6;
+  const int feat = hidden + kRobotFeatures;
   const double gain = std::sqrt(2.0);
   int in = feat;
   for (size_t i = 0; i < config.policy_layers.size(); ++i) {
@@ -97,7 +97,7 @@ torch::Tensor ActorCriticImpl::lstm_masked(const torch::Tensor& obs, const torch
 torch::Tensor ActorCriticImpl::features(const torch::Tensor& obs, const torch::Tensor& mask,
                                         bool all_rows_real) {
   const torch::Tensor h = all_rows_real ? lstm_fused(obs) : lstm_masked(obs, mask);
-  const torch::Tensor robot = obs.select(1, obs.size(1) - 1).narrow(1, 0, 6);
+  const torch::Tensor robot = obs.select(1, obs.size(1) - 1).narrow(1, 0, kRobotFeatures);
   return torch::cat({h, robot}, 1);
 }
 
@@ -148,31 +148,57 @@ std::string policy_content_hash(const torch::jit::Module& m) {
     mix(name.data(), name.size());
     mix(c.data_ptr<float>(), sizeof(float) * static_cast<size_t>(c.numel()));
   }
-  for (const char* key : {"history", "max_humans", "row_size", "lstm_hidden"}) {
+  // The hashed attributes (SINAV_POLICY_MODEL_ATTRIBUTES) by kind: the integers, the flags (the
+  // legacy ego_frame first, false where absent), the strings (the frame among them, where
+  // present: older models have ego_frame only, so their hash is what it was), the format.
+  auto mix_int = [&](const char* key) {
     const int64_t v = m.attr(key).toInt();
     mix(&v, sizeof v);
-  }
-  for (const char* key : {"ego_frame", "normalize"}) {
+  };
+  auto mix_bool = [&](const char* key) {
     const bool v = m.hasattr(key) && m.attr(key).toBool();
     mix(&v, sizeof v);
-  }
-  // Models written before observation.frame existed have ego_frame only (their hash is unchanged).
-  if (m.hasattr("frame")) {
-    const std::string& v = m.attr("frame").toStringRef();
-    mix(v.data(), v.size());
-  }
-  for (const char* key : {"kinematics", "reward_model", "format"}) {
+  };
+  auto mix_string = [&](const char* key) {
+    if (!m.hasattr(key)) return;
     const std::string& v = m.attr(key).toStringRef();
     mix(v.data(), v.size());
-  }
+  };
+  auto if_kind = [](const char* kind, const char* want, bool hashed) {
+    return hashed && std::string(kind) == want;
+  };
+#define SINAV_MIX(kind, name, member, hashed, lo, hi) \
+  if (if_kind(#kind, KIND, hashed)) MIXER(#name);
+#define KIND "int"
+#define MIXER mix_int
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
+#undef KIND
+#undef MIXER
+  mix_bool("ego_frame");
+#define KIND "bool"
+#define MIXER mix_bool
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
+#undef KIND
+#undef MIXER
+#define KIND "frame"
+#define MIXER mix_string
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
+#undef KIND
+#define KIND "string"
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
+#undef KIND
+#undef MIXER
+#undef SINAV_MIX
+  mix_string("format");
   char hex[17];
   std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(h));
   return hex;
 }
 
-torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& layout) {
-  torch::NoGradGuard no_grad;
-  torch::jit::Module m("SinavPolicy");
+namespace {
+
+// The network's parameters under the names the script reads (the LSTM's two biases summed).
+void register_parameters(ActorCritic& model, torch::jit::Module& m) {
   auto param = [&](const std::string& name, const torch::Tensor& t) {
     m.register_parameter(name, t.detach().clone().contiguous(), /*is_buffer=*/false);
   };
@@ -193,20 +219,31 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& l
   param("v_out_w", model->v_out->weight);
   param("v_out_b", model->v_out->bias);
   param("log_std", model->log_std());
+}
 
-  m.register_attribute("history", c10::IntType::get(), layout.history);
-  m.register_attribute("max_humans", c10::IntType::get(), layout.max_humans);
-  m.register_attribute("row_size", c10::IntType::get(), layout.row_size);
-  m.register_attribute("frame", c10::StringType::get(),
-                       std::string(observation_frame_name(layout.frame)));
-  m.register_attribute("normalize", c10::BoolType::get(), layout.normalize);
-  m.register_attribute("lstm_hidden", c10::IntType::get(), model->config().lstm_hidden);
-  m.register_attribute("kinematics", c10::StringType::get(), layout.kinematics);
-  m.register_attribute("reward_model", c10::StringType::get(), layout.reward_model);
-  m.register_attribute("sinav_version", c10::StringType::get(), layout.sinav_version);
+// The model file's attributes (SINAV_POLICY_MODEL_ATTRIBUTES), its format and content hash.
+void register_attributes(const PolicyModelInfo& info, torch::jit::Module& m) {
+  // The attributes in the order of SINAV_POLICY_MODEL_ATTRIBUTES (the file's bytes follow it).
+  auto put_int = [&](const char* key, int v) { m.register_attribute(key, c10::IntType::get(), v); };
+  auto put_bool = [&](const char* key, bool v) {
+    m.register_attribute(key, c10::BoolType::get(), v);
+  };
+  auto put_string = [&](const char* key, const std::string& v) {
+    m.register_attribute(key, c10::StringType::get(), v);
+  };
+  auto put_frame = [&](const char* key, ObservationFrame v) {
+    put_string(key, observation_frame_name(v));
+  };
+#define SINAV_PUT(kind, name, member, hashed, lo, hi) put_##kind(#name, info.member);
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)
+#undef SINAV_PUT
   m.register_attribute("format", c10::StringType::get(), std::string("sinav-policy-1"));
   m.register_attribute("content_hash", c10::StringType::get(), policy_content_hash(m));
+}
 
+// The TorchScript of the network: features (the LSTM over the rows, then o_0), the actor's mean,
+// the critic's value, forward and evaluate.
+std::string policy_script(ActorCritic& model) {
   const int hidden = model->config().lstm_hidden;
   const std::string act = model->config().activation == "tanh" ? "torch.tanh" : "torch.relu";
   std::ostringstream s;
@@ -228,7 +265,7 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& l
     << "        k = keep[:, t]\n"
     << "        c = torch.where(k, c_new, c)\n"
     << "        h = torch.where(k, h_new, h)\n"
-    << "    return torch.cat([h, obs[:, T - 1, 0:6]], 1)\n\n";
+    << "    return torch.cat([h, obs[:, T - 1, 0:" << kRobotFeatures << "]], 1)\n\n";
   s << "def mean_of(self, f: Tensor) -> Tensor:\n    x = f\n";
   for (size_t i = 0; i < model->pi_layers.size(); ++i) {
     s << "    x = " << act << "(torch.addmm(self.pi_b" << i << ", x, self.pi_w" << i << ".t()))\n";
@@ -244,13 +281,25 @@ torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& l
     << "def evaluate(self, obs: Tensor, mask: Tensor) -> Tuple[Tensor, Tensor, Tensor]:\n"
     << "    f = self.features(obs, mask)\n"
     << "    return self.mean_of(f), self.log_std, self.value_of(f)\n";
-  m.define(s.str());
+  return s.str();
+}
+
+}  // namespace
+
+torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& given) {
+  torch::NoGradGuard no_grad;
+  PolicyModelInfo info = given;
+  info.lstm_hidden = model->config().lstm_hidden;  // the network's, whatever the caller said
+  torch::jit::Module m("SinavPolicy");
+  register_parameters(model, m);
+  register_attributes(info, m);  // after the parameters: the content hash covers them
+  m.define(policy_script(model));
   m.eval();
   return m;
 }
 
-void export_torchscript(ActorCritic& model, const PolicyModelInfo& layout, const std::string& path) {
-  torch::jit::Module m = make_torchscript(model, layout);
+void export_torchscript(ActorCritic& model, const PolicyModelInfo& info, const std::string& path) {
+  torch::jit::Module m = make_torchscript(model, info);
   std::ostringstream zip;
   m.save(zip);
   write_file_atomic(path, seal_model_file(zip.str()));

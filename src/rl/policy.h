@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "sinav/experiment_config.h"
-#include "sinav/policy_runner.h"
+#include "sinav/config/experiment_config.h"
+#include "sinav/env/policy_runner.h"
 
 namespace sinav::rl {
 
@@ -67,11 +67,11 @@ torch::Tensor gaussian_entropy(const torch::Tensor& log_std, int64_t batch);
 // A self-contained TorchScript module: forward(obs, mask) -> deterministic action mean (B, 2)
 // (unclipped), evaluate(obs, mask) -> (mean, log_std, value), and the layout as attributes.
 // Loads with torch::jit::load and Python's torch.jit.load.
-torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& layout);
+torch::jit::Module make_torchscript(ActorCritic& model, const PolicyModelInfo& info);
 // A 64-bit FNV-1a hash (hex) of a policy module's parameters and layout attributes: written into
-// model.pt as `content_hash` and checked by PolicyRunner::load, so damaged tensor data is
+// model.pt as `content_hash` and checked by load_policy_runner, so damaged tensor data is
 // refused instead of acting with changed weights.
 std::string policy_content_hash(const torch::jit::Module& module);
-void export_torchscript(ActorCritic& model, const PolicyModelInfo& layout, const std::string& path);
+void export_torchscript(ActorCritic& model, const PolicyModelInfo& info, const std::string& path);
 
 }  // namespace sinav::rl

@@ -1,4 +1,4 @@
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
 
 #include <torch/script.h>
 
@@ -8,9 +8,9 @@
 #include <stdexcept>
 
 #include "rl/policy.h"
-#include "rl/torch_setup.h"
 #include "sinav/base/files.h"
 #include "sinav/io/model_seal.h"
+#include "sinav/rl/torch_setup.h"
 
 namespace sinav {
 namespace {
@@ -84,15 +84,28 @@ ObservationFrame model_frame(const torch::jit::Module& m) {
   return static_cast<ObservationFrame>(it - names.begin());
 }
 
-// An integer attribute, refused outside [lo, hi] (a cast would wrap 2^32 + 15 to 15).
-int int_attr(const torch::jit::Module& m, const char* key, int64_t lo, int64_t hi) {
+// The readers of the attribute kinds of SINAV_POLICY_MODEL_ATTRIBUTES.
+// An integer, refused outside [lo, hi] (a cast would wrap 2^32 + 15 to 15).
+void read_int(const torch::jit::Module& m, const char* key, int64_t lo, int64_t hi, int* out) {
   const int64_t v = m.attr(key).toInt();
   if (v < lo || v > hi) {
     throw std::runtime_error(std::string("attribute ") + key + " = " + std::to_string(v) +
                              " is out of range [" + std::to_string(lo) + ", " +
                              std::to_string(hi) + "]");
   }
-  return static_cast<int>(v);
+  *out = static_cast<int>(v);
+}
+// Models written before a flag existed (normalize) have it false.
+void read_bool(const torch::jit::Module& m, const char* key, int64_t, int64_t, bool* out) {
+  *out = m.hasattr(key) && m.attr(key).toBool();
+}
+void read_string(const torch::jit::Module& m, const char* key, int64_t, int64_t,
+                 std::string* out) {
+  *out = m.attr(key).toStringRef();
+}
+void read_frame(const torch::jit::Module& m, const char*, int64_t, int64_t,
+                ObservationFrame* out) {
+  *out = model_frame(m);
 }
 
 // Larger than any policy sinav writes (the paper's network is 0.8 MB): refused unread.
@@ -100,7 +113,7 @@ constexpr size_t kMaxModelBytes = size_t{1} << 30;
 
 }  // namespace
 
-std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
+std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("policy model " + path + " does not exist");
   }
@@ -124,16 +137,9 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     if (!m.hasattr("format") || m.attr("format").toStringRef() != "sinav-policy-1") {
       throw std::runtime_error("no format attribute sinav-policy-1");
     }
-    info.history = int_attr(m, "history", 0, 1000);
-    info.max_humans = int_attr(m, "max_humans", 1, 4096);
-    info.row_size = int_attr(m, "row_size", 1, 1 << 20);
-    info.frame = model_frame(m);
-    // Models written before observation.normalize existed saw unscaled observations.
-    info.normalize = m.hasattr("normalize") && m.attr("normalize").toBool();
-    info.lstm_hidden = int_attr(m, "lstm_hidden", 1, 65536);
-    info.kinematics = m.attr("kinematics").toStringRef();
-    info.reward_model = m.attr("reward_model").toStringRef();
-    info.sinav_version = m.attr("sinav_version").toStringRef();
+#define SINAV_READ(kind, name, member, hashed, lo, hi) read_##kind(m, #name, lo, hi, &info.member);
+    SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_READ)
+#undef SINAV_READ
   } catch (const std::exception& e) {
     throw std::runtime_error(
         "policy model " + path +
@@ -145,11 +151,10 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
     throw std::runtime_error("policy model " + path +
                              " is damaged: its content hash does not match its parameters");
   }
-  if (info.history < 0 || info.history > 1000 || info.max_humans < 1 || info.max_humans > 4096 ||
-      info.row_size != info.observation().row_size() ||
+  if (info.row_size != info.observation.row_size() ||
       (info.kinematics != "unicycle" && info.kinematics != "holonomic")) {
     throw std::runtime_error("policy model " + path + " has inconsistent attributes (history " +
-                             std::to_string(info.history) + ", row size " +
+                             std::to_string(info.observation.history) + ", row size " +
                              std::to_string(info.row_size) + ", kinematics '" + info.kinematics +
                              "')");
   }
@@ -163,38 +168,11 @@ std::unique_ptr<PolicyRunner> PolicyRunner::load(const std::string& path) {
   float action[2];
   try {
     runner->act(obs.data(), mask.data(), 1, rows, action);
-  } catch (const c10::Error& e) {
+  } catch (const std::exception& e) {
     throw std::runtime_error("policy model " + path + " fails on a zero observation: " +
                              trim_c10(e.what()));
   }
   return runner;
-}
-
-void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kinematics) const {
-  std::string diff;
-  if (obs.history != info_.history) {
-    diff += " history k: expected " + std::to_string(info_.history) + ", got " +
-            std::to_string(obs.history) + ";";
-  }
-  if (obs.row_size() != info_.row_size) {
-    diff += " row size: expected " + std::to_string(info_.row_size) + ", got " +
-            std::to_string(obs.row_size()) + ";";
-  }
-  if (obs.frame != info_.frame) {
-    diff += std::string(" observation.frame: expected ") + observation_frame_name(info_.frame) +
-            ", got " + observation_frame_name(obs.frame) + ";";
-  }
-  if (obs.normalize != info_.normalize) {
-    diff += std::string(" observation.normalize: expected ") + (info_.normalize ? "true" : "false") +
-            ", got " + (obs.normalize ? "true" : "false") + ";";
-  }
-  const std::string k = kinematics_name(kinematics);
-  if (k != info_.kinematics)
-    diff += " kinematics: expected " + info_.kinematics + ", got " + k + ";";
-  if (!diff.empty()) {
-    diff.pop_back();
-    throw std::runtime_error("policy model " + path_ + " does not fit these observations:" + diff);
-  }
 }
 
 }  // namespace sinav

@@ -8,10 +8,10 @@
 #include <memory>
 #include <vector>
 
-#include "rl/policy.h"
 #include "nn/ppo_update.h"
-#include "sinav/experiment_config.h"
-#include "sinav/rng.h"
+#include "rl/policy.h"
+#include "sinav/base/rng.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav::rl {
 
@@ -27,6 +27,12 @@ LossTerms ppo_loss(const torch::Tensor& log_prob, const torch::Tensor& old_log_p
                    const torch::Tensor& advantages, const torch::Tensor& values,
                    const torch::Tensor& returns, const torch::Tensor& entropy,
                    const PpoConfig& config);
+
+// The rollout as tensors (views, no copies), what one PPO update reads.
+struct RolloutTensors {
+  torch::Tensor obs, mask, actions, old_log_prob, advantages, returns;
+  bool all_real = true;  // every row a human (no padding): the LSTM needs no mask
+};
 
 class Ppo {
  public:
@@ -50,6 +56,12 @@ class Ppo {
   ActorCritic model_;
   PpoConfig config_;
   PpoConfig no_norm_config_;  // advantages are normalised once per minibatch, before the split
+  // One minibatch (`index` into the rollout): the loss split over the threads, the gradients
+  // summed in a fixed order, clipped and applied. Returns the minibatch's (policy, value,
+  // entropy, kl, clip) and adds its gradient norm to *grad_norm_sum.
+  torch::Tensor minibatch_step(const RolloutTensors& r, const torch::Tensor& index,
+                               double* grad_norm_sum);
+
   int threads_ = 1;
   std::vector<torch::Tensor> params_;
   std::unique_ptr<torch::optim::Adam> optimizer_;

@@ -1,4 +1,4 @@
-#include "rl/progress.h"
+#include "sinav/rl/progress.h"
 
 #include <cmath>
 #include <cstdio>

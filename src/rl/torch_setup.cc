@@ -1,4 +1,4 @@
-#include "rl/torch_setup.h"
+#include "sinav/rl/torch_setup.h"
 
 #include <dlfcn.h>
 #include <torch/torch.h>

@@ -1,4 +1,4 @@
-#include "rl/trainer.h"
+#include "sinav/rl/trainer.h"
 
 #include <chrono>
 #include <cmath>
@@ -8,14 +8,14 @@
 #include "nn/gaussian.h"
 #include "rl/checkpoint.h"
 #include "rl/config_text.h"
-#include "rl/memory_estimate.h"
-#include "sinav/base/files.h"
 #include "rl/gae.h"
 #include "rl/learner.h"
+#include "rl/memory_estimate.h"
 #include "rl/rollout.h"
-#include "rl/torch_setup.h"
-#include "sinav/rng.h"
-#include "sinav/vec_env.h"
+#include "sinav/base/files.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/vec_env.h"
+#include "sinav/rl/torch_setup.h"
 
 namespace sinav::rl {
 namespace {

@@ -7,11 +7,11 @@
 #include <iostream>
 
 #include "rl/config_text.h"
-#include "rl/torch_setup.h"
-#include "rl/trainer.h"
 #include "sinav/base/files.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
+#include "sinav/rl/torch_setup.h"
+#include "sinav/rl/trainer.h"
 
 namespace sinav::rl {
 namespace fs = std::filesystem;
@@ -187,114 +187,100 @@ bool finished_intact(const RunDir& run, int64_t steps, bool is_converged) {
 
 }  // namespace
 
-TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& opt) {
-  std::ostream& log = opt.log ? *opt.log : std::cerr;
-  const RunDir run{opt.out_dir};
-  const RunDirLock lock(opt.out_dir);  // held until this function returns
-  prepare_run_dir(run, opt);
+namespace {
 
-  configure_torch_threads(1);
-  const BlasInfo blas = detect_blas();
+void log_blas(std::ostream& log, const BlasInfo& blas) {
   log << "sinav train: " << blas.describe() << "\n";
   if (blas.reference) {
     log << "WARNING: libtorch is using the REFERENCE BLAS, about 7x slower than OpenBLAS.\n"
         << "WARNING: install libopenblas0-pthread (update-alternatives --config "
            "libblas.so.3-x86_64-linux-gnu) for full speed.\n";
   }
+}
 
-  // Start or resume.
-  Trainer trainer(config);
-  std::string last_ckpt;
-  if (opt.resume) {
-    last_ckpt = resume_from_checkpoint(trainer, config, run, log);
-  } else {
-    write_file_atomic(run.progress_csv(), std::string(kProgressColumns) + "\n");
-  }
+// Where a run stands while it trains.
+struct RunState {
+  std::string last_ckpt;       // the newest checkpoint written or resumed from
+  int64_t last_ckpt_step = 0;  // its step
+  int64_t start_step = 0;      // where this process started
+  int streak = 0;              // updates in a row at or above the early stop's threshold
+};
+
+// Trains until total_steps, the early stop, a stop signal or the test hook; a checkpoint every
+// checkpoint_every steps, at the end and at a stop.
+void train_until_done(Trainer& trainer, const ExperimentConfig& config, const RunDir& run,
+                      const TrainOptions& opt, std::ostream& log, RunState* st,
+                      TrainOutcome* outcome) {
   const int64_t total = config.train.total_steps;
-  const int64_t start_step = trainer.steps();
-  int streak = convergence_streak(config, run);
-  TrainOutcome outcome;
-  if (opt.resume && (start_step >= total || converged(config, streak)) &&
-      finished_intact(run, start_step, converged(config, streak))) {
-    // Nothing to do: the summary of the run that finished stays as it was.
-    log << "sinav train: " << run.dir << " finished at step " << start_step
-        << " already; nothing to do\n";
-    outcome.steps = start_step;
-    outcome.updates = trainer.updates();
-    outcome.last = last_progress_row(run);
-    outcome.model_path = run.model();
-    return outcome;
-  }
-  write_file_atomic(run.config(), config_to_yaml(config));
-
-  // Train until done: total_steps, the early stop, a stop signal or the test hook.
-  int64_t last_ckpt_step = trainer.steps();
   const auto t0 = Clock::now();
   auto last_log = t0;
   int local_updates = 0;
-  outcome.last = last_progress_row(run);
-  while (trainer.steps() < total && !converged(config, streak)) {
+  while (trainer.steps() < total && !converged(config, st->streak)) {
     ProgressRow row;
     try {
       row = trainer.iterate();
     } catch (const TrainingDiverged& e) {
       throw TrainingDiverged(std::string(e.what()) + "; stopped. The last good checkpoint is " +
-                             (last_ckpt.empty() ? std::string("(none)") : last_ckpt));
+                             (st->last_ckpt.empty() ? std::string("(none)") : st->last_ckpt));
     }
-    outcome.last = row;
+    outcome->last = row;
     ++local_updates;
-    streak = config.train.converge_success_rate > 0.0 &&
-                     row.success_rate >= config.train.converge_success_rate
-                 ? streak + 1
-                 : 0;
+    st->streak = config.train.converge_success_rate > 0.0 &&
+                         row.success_rate >= config.train.converge_success_rate
+                     ? st->streak + 1
+                     : 0;
     append_line(run.progress_csv(), format_progress_row(row));
     const double elapsed = seconds_since(t0);
     if (opt.quiet) {
       // nothing per update
     } else if (opt.progress_bar) {
-      log << "\r" << progress_bar_line(row, total, elapsed, start_step) << "\x1b[K" << std::flush;
+      log << "\r" << progress_bar_line(row, total, elapsed, st->start_step) << "\x1b[K"
+          << std::flush;
     } else if (seconds_since(last_log) >= 10.0 || trainer.steps() >= total) {
       last_log = Clock::now();
-      log << progress_log_line(row, total, start_step, elapsed) << "\n" << std::flush;
+      log << progress_log_line(row, total, st->start_step, elapsed) << "\n" << std::flush;
     }
     if (opt.stop_after_updates >= 0 && local_updates >= opt.stop_after_updates) {
-      outcome.killed = true;
+      outcome->killed = true;
       break;
     }
     const bool stop = opt.stop && opt.stop->load();
-    if (stop || trainer.steps() - last_ckpt_step >= config.train.checkpoint_every ||
-        trainer.steps() >= total || converged(config, streak)) {
-      last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
-      trainer.save_checkpoint(last_ckpt);
+    if (stop || trainer.steps() - st->last_ckpt_step >= config.train.checkpoint_every ||
+        trainer.steps() >= total || converged(config, st->streak)) {
+      st->last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
+      trainer.save_checkpoint(st->last_ckpt);
       prune_checkpoints(run.checkpoints());
-      last_ckpt_step = trainer.steps();
+      st->last_ckpt_step = trainer.steps();
     }
     if (stop) {
-      outcome.interrupted = true;
+      outcome->interrupted = true;
       break;
     }
   }
   if (opt.progress_bar && !opt.quiet) log << "\n";
-  outcome.steps = trainer.steps();
-  outcome.updates = trainer.updates();
-  outcome.wall_seconds = seconds_since(t0);
-  if (outcome.killed || outcome.interrupted) return outcome;
+  outcome->steps = trainer.steps();
+  outcome->updates = trainer.updates();
+  outcome->wall_seconds = seconds_since(t0);
+}
 
-  // Finish: the last checkpoint, the model, then the summary (its presence means "finished").
-  if (last_ckpt_step != trainer.steps() || last_ckpt.empty()) {
-    last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
-    trainer.save_checkpoint(last_ckpt);
+// The last checkpoint, the model, then the summary (its presence means "finished").
+void finish_run(const Trainer& trainer, const ExperimentConfig& config, const RunDir& run,
+                const BlasInfo& blas, RunState* st, TrainOutcome* outcome) {
+  if (st->last_ckpt_step != trainer.steps() || st->last_ckpt.empty()) {
+    st->last_ckpt = checkpoint_name(run.checkpoints(), trainer.steps());
+    trainer.save_checkpoint(st->last_ckpt);
     prune_checkpoints(run.checkpoints());
   }
-  outcome.model_path = run.model();
-  trainer.export_model(outcome.model_path);
-  const ProgressRow& r = outcome.last;
+  outcome->model_path = run.model();
+  trainer.export_model(outcome->model_path);
+  const ProgressRow& r = outcome->last;
   RunSummary s;
-  s.steps = outcome.steps;
-  s.updates = outcome.updates;
+  s.steps = outcome->steps;
+  s.updates = outcome->updates;
   s.episodes = r.episodes;
-  s.wall_seconds_this_process = outcome.wall_seconds;
-  s.steps_per_second = (outcome.steps - start_step) / std::max(outcome.wall_seconds, 1e-9);
+  s.wall_seconds_this_process = outcome->wall_seconds;
+  s.steps_per_second =
+      (outcome->steps - st->start_step) / std::max(outcome->wall_seconds, 1e-9);
   s.success_rate = r.success_rate;
   s.collision_rate = r.collision_rate;
   s.timeout_rate = r.timeout_rate;
@@ -306,9 +292,49 @@ TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& op
   s.threads = config.train.threads;
   s.blas = blas.library;
   s.model = fs::path(run.model()).filename().string();
-  s.checkpoint = fs::path(last_ckpt).filename().string();
-  s.converged = converged(config, streak);
+  s.checkpoint = fs::path(st->last_ckpt).filename().string();
+  s.converged = converged(config, st->streak);
   write_file_atomic(run.summary(), run_summary_json(s));
+}
+
+}  // namespace
+
+TrainOutcome run_training(const ExperimentConfig& config, const TrainOptions& opt) {
+  std::ostream& log = opt.log ? *opt.log : std::cerr;
+  const RunDir run{opt.out_dir};
+  const RunDirLock lock(opt.out_dir);  // held until this function returns
+  prepare_run_dir(run, opt);
+  configure_torch_threads(1);
+  const BlasInfo blas = detect_blas();
+  log_blas(log, blas);
+
+  // Start or resume.
+  Trainer trainer(config);
+  RunState st;
+  if (opt.resume) {
+    st.last_ckpt = resume_from_checkpoint(trainer, config, run, log);
+  } else {
+    write_file_atomic(run.progress_csv(), std::string(kProgressColumns) + "\n");
+  }
+  st.start_step = st.last_ckpt_step = trainer.steps();
+  st.streak = convergence_streak(config, run);
+  TrainOutcome outcome;
+  outcome.last = last_progress_row(run);
+  const bool done = st.start_step >= config.train.total_steps || converged(config, st.streak);
+  if (opt.resume && done && finished_intact(run, st.start_step, converged(config, st.streak))) {
+    // Nothing to do: the summary of the run that finished stays as it was.
+    log << "sinav train: " << run.dir << " finished at step " << st.start_step
+        << " already; nothing to do\n";
+    outcome.steps = st.start_step;
+    outcome.updates = trainer.updates();
+    outcome.model_path = run.model();
+    return outcome;
+  }
+  write_file_atomic(run.config(), config_to_yaml(config));
+
+  train_until_done(trainer, config, run, opt, log, &st, &outcome);
+  if (outcome.killed || outcome.interrupted) return outcome;
+  finish_run(trainer, config, run, blas, &st, &outcome);
   return outcome;
 }
 

@@ -1,4 +1,4 @@
-#include "sinav/events.h"
+#include "sinav/sim/events.h"
 
 #include <limits>
 

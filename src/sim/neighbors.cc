@@ -1,4 +1,4 @@
-#include "sinav/neighbors.h"
+#include "sinav/sim/neighbors.h"
 
 #include <algorithm>
 #include <cmath>

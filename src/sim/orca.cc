@@ -1,4 +1,4 @@
-#include "sinav/orca.h"
+#include "sinav/sim/orca.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "sinav/robot.h"
+#include "sinav/sim/robot.h"
 
 #include <algorithm>
 #include <cmath>

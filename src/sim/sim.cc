@@ -1,9 +1,9 @@
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "sinav/thread_pool.h"
+#include "sinav/base/thread_pool.h"
 
 namespace sinav {
 

@@ -1,4 +1,4 @@
-#include "sinav/world.h"
+#include "sinav/sim/world.h"
 
 #include <cstring>
 #include <sstream>
@@ -27,6 +27,11 @@ class Fnv1a {
 
 const std::vector<std::string>& kinematics_names() {
   static const std::vector<std::string> names = {"unicycle", "holonomic"};
+  return names;
+}
+
+const std::vector<std::string>& human_policy_names() {
+  static const std::vector<std::string> names = {"orca", "static"};
   return names;
 }
 

@@ -1,5 +1,5 @@
-#include "sinav/viz/replay_html.h"
 #include "sinav/base/files.h"
+#include "sinav/viz/replay_html.h"
 
 #include <algorithm>
 #include <cmath>
@@ -97,10 +97,15 @@ json style_json() {
   for (int h = 0; h < 2; ++h) humans.push_back(rgb_json(viz::human_color(h)));
   json bars = json::array();
   for (double len : viz::kScaleBarLengths) bars.push_back(len);
+  json scene;
+#define SINAV_STYLE(name, value, what) scene[#name] = viz::kSceneStyle.name;
+  SINAV_SCENE_STYLE(SINAV_STYLE)
+#undef SINAV_STYLE
   return {{"robot", rgb_json(viz::kRobotColor)},
           {"violation", rgb_json(viz::kViolationColor)},
           {"humans", std::move(humans)},
-          {"scale_bars", std::move(bars)}};
+          {"scale_bars", std::move(bars)},
+          {"scene", std::move(scene)}};
 }
 
 // JSON that is safe inside <script>: no "</" (closing tag) and no "<!--".

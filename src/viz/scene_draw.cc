@@ -76,15 +76,16 @@ void agent_disc(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a, int
   circle(cr, x, y, r);
   set_color(cr, c, alpha);
   cairo_fill_preserve(cr);
-  set_color(cr, c, solid_outline ? 1.0 : std::min(1.0, alpha + 0.2));
-  cairo_set_line_width(cr, solid_outline ? 1.4 : 0.9);
+  set_color(cr, c, solid_outline ? 1.0 : std::min(1.0, alpha + kSceneStyle.trail_outline_extra));
+  cairo_set_line_width(cr, solid_outline ? 1.4 : kSceneStyle.trail_outline_width);
   cairo_stroke(cr);
   if (a == 0) {
     const double th = robot_heading(rec, w);
     cairo_move_to(cr, x, y);
-    cairo_line_to(cr, x + 0.92 * r * std::cos(th), y - 0.92 * r * std::sin(th));
+    const double tick = kSceneStyle.heading_tick * r;
+    cairo_line_to(cr, x + tick * std::cos(th), y - tick * std::sin(th));
     cairo_set_source_rgba(cr, 1, 1, 1, std::min(1.0, 0.35 + alpha));
-    cairo_set_line_width(cr, std::max(1.0, 0.18 * r));
+    cairo_set_line_width(cr, std::max(1.0, kSceneStyle.heading_width * r));
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_stroke(cr);
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
@@ -101,7 +102,7 @@ void personal_space(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a,
   if (outline_alpha > 0.0) {
     cairo_fill_preserve(cr);
     set_color(cr, violated ? kViolationColor : agent_color(a), outline_alpha);
-    const double dash[] = {3.0, 2.5};
+    const double dash[] = {kSceneStyle.space_dash_on, kSceneStyle.space_dash_off};
     cairo_set_dash(cr, dash, 2, 0);
     cairo_set_line_width(cr, violated ? 1.4 : 0.9);
     cairo_stroke(cr);
@@ -155,7 +156,7 @@ void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
   const double plot_w = b.width() * v.scale;
   double len = 1.0;
   for (double cand : kScaleBarLengths) {
-    if (cand * v.scale <= 0.3 * plot_w) len = cand;
+    if (cand * v.scale <= kSceneStyle.scale_bar_fit * plot_w) len = cand;
   }
   const double px = len * v.scale;
   const double x0 = v.x(b.xmin) + 12, y0 = v.y(b.ymin) - 12;
@@ -267,85 +268,97 @@ std::string episode_caption(const EpisodeRecord& rec) {
   return buf;
 }
 
-void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& b, const View& v,
-                const SceneStyle& style) {
-  if (rec.steps.empty()) return;
-  const int n = std::min(rec.scene.num_agents(), rec.steps[0].world.num_agents());
-  const int last = last_drawn_step(rec, style);
-  const int robot_last = robot_last_step(rec, last);
-  const bool frame = style.mode == SceneMode::kFrame;
+namespace {
 
-  cairo_save(cr);
-  cairo_rectangle(cr, v.x(b.xmin), v.y(b.ymax), b.width() * v.scale, b.height() * v.scale);
-  cairo_clip(cr);
-  if (style.grid) grid_lines(cr, b, v);
+// What every layer of a scene needs: the episode, the view, which steps are drawn and how faded.
+struct SceneLayers {
+  cairo_t* cr;
+  const EpisodeRecord& rec;
+  const View& v;
+  int n;           // agents drawn
+  int last;        // last step drawn
+  int robot_last;  // the robot's last active step up to `last`
+  bool frame;      // a replay frame (else the whole-episode figure)
+  std::vector<int> instants;  // the disc instants
+  double t0, t_end;
 
-  const std::vector<int> instants = disc_steps(rec, style.disc_interval, last);
-  const double t0 = rec.steps[0].world.time;
-  const double t_end = std::max(1e-9, rec.steps[last].world.time - t0);
-  auto fade = [&](int s) { return (rec.steps[s].world.time - t0) / t_end; };
-  auto agent_last = [&](int a) { return a == 0 ? robot_last : last; };
+  double fade(int s) const { return (rec.steps[s].world.time - t0) / t_end; }
+  int agent_last(int a) const { return a == 0 ? robot_last : last; }
+};
 
-  // 1. Personal spaces at the disc instants (lowest layer, light fills).
-  for (int s : instants) {
-    for (int a = 1; a < n; ++a) {
-      if (frame && s == last) continue;
-      const double f = fade(s);
-      personal_space(cr, rec, v, a, s, frame ? 0.03 + 0.05 * f : 0.04 + 0.10 * f,
-                     !frame && s == last ? 0.55 : 0.0, false);
+// 1. Personal spaces at the disc instants (lowest layer, light fills), in a frame the current
+// ones with their outline.
+void draw_spaces(const SceneLayers& l) {
+  for (int s : l.instants) {
+    for (int a = 1; a < l.n; ++a) {
+      if (l.frame && s == l.last) continue;
+      const double f = l.fade(s);
+      personal_space(l.cr, l.rec, l.v, a, s,
+                     l.frame ? kSceneStyle.trail_space_alpha_base +
+                                   kSceneStyle.trail_space_alpha_gain * f
+                             : 0.04 + 0.10 * f,
+                     !l.frame && s == l.last ? 0.55 : 0.0, false);
     }
   }
-  if (frame) {
-    const auto& viol = rec.steps[last].robot_violations;
-    for (int a = 1; a < n; ++a) {
-      const bool violated =
-          rec.steps[last].robot_active && std::find(viol.begin(), viol.end(), a) != viol.end();
-      personal_space(cr, rec, v, a, last, violated ? 0.22 : 0.16, 0.8, violated);
-    }
+  if (!l.frame) return;
+  const RecordedStep& now = l.rec.steps[l.last];
+  for (int a = 1; a < l.n; ++a) {
+    const bool violated = now.robot_active && std::find(now.robot_violations.begin(),
+                                                        now.robot_violations.end(),
+                                                        a) != now.robot_violations.end();
+    personal_space(l.cr, l.rec, l.v, a, l.last,
+                   violated ? kSceneStyle.space_alpha_violated : kSceneStyle.space_alpha,
+                   kSceneStyle.space_outline_alpha, violated);
   }
+}
 
-  // 2. Trajectory polylines.
-  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
-  for (int a = 0; a < n; ++a) {
-    for (int s = 0; s <= agent_last(a); ++s) {
-      const Vec2 p = rec.steps[s].world.pos[a];
+// 2. Trajectory polylines.
+void draw_paths(const SceneLayers& l) {
+  cairo_set_line_join(l.cr, CAIRO_LINE_JOIN_ROUND);
+  for (int a = 0; a < l.n; ++a) {
+    for (int s = 0; s <= l.agent_last(a); ++s) {
+      const Vec2 p = l.rec.steps[s].world.pos[a];
       if (s == 0) {
-        cairo_move_to(cr, v.x(p.x), v.y(p.y));
+        cairo_move_to(l.cr, l.v.x(p.x), l.v.y(p.y));
       } else {
-        cairo_line_to(cr, v.x(p.x), v.y(p.y));
+        cairo_line_to(l.cr, l.v.x(p.x), l.v.y(p.y));
       }
     }
-    set_color(cr, agent_color(a), a == 0 ? 0.75 : 0.6);
-    cairo_set_line_width(cr, a == 0 ? 1.4 : 1.1);
-    cairo_stroke(cr);
+    set_color(l.cr, agent_color(a),
+              a == 0 ? kSceneStyle.path_alpha_robot : kSceneStyle.path_alpha_human);
+    cairo_set_line_width(l.cr,
+                         a == 0 ? kSceneStyle.path_width_robot : kSceneStyle.path_width_human);
+    cairo_stroke(l.cr);
   }
+}
 
-  // 3. Start and goal markers.
-  const double mark = std::clamp(0.09 * v.scale, 3.0, 6.0);
-  for (int a = n - 1; a >= 0; --a) {
-    const AgentParams& p = rec.scene.agents[a];
+double marker_size(const View& v) { return std::clamp(0.09 * v.scale, 3.0, 6.0); }
+
+// 3. Goal markers.
+void draw_goals(const SceneLayers& l) {
+  for (int a = l.n - 1; a >= 0; --a) {
+    const AgentParams& p = l.rec.scene.agents[a];
     if (a == 0) {
-      robot_goal(cr, v.x(p.goal.x), v.y(p.goal.y), std::clamp(0.16 * v.scale, 5.0, 9.0));
+      robot_goal(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), std::clamp(0.16 * l.v.scale, 5.0, 9.0));
     } else {
-      goal_cross(cr, v.x(p.goal.x), v.y(p.goal.y), mark, agent_color(a), 1.6);
+      goal_cross(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), marker_size(l.v), agent_color(a), 1.6);
     }
   }
+}
 
-  // 4. Time-faded discs, earlier below later across all agents.
+// 4. Time-faded discs, earlier below later across all agents, the robot on top.
+void draw_discs(const SceneLayers& l) {
   std::vector<DiscItem> discs;
-  for (int s : instants) {
-    for (int a = 0; a < n; ++a) {
-      if (s > agent_last(a)) continue;
-      if (frame && s == agent_last(a)) continue;
-      discs.push_back({rec.steps[s].world.time, a, s});
+  for (int s : l.instants) {
+    for (int a = 0; a < l.n; ++a) {
+      if (s > l.agent_last(a)) continue;
+      if (l.frame && s == l.agent_last(a)) continue;
+      discs.push_back({l.rec.steps[s].world.time, a, s});
     }
   }
-  for (int a = 0; a < n; ++a) {
-    // The robot's final position is a disc even when it falls between two instants.
-    if (a == 0 && !frame &&
-        std::find(instants.begin(), instants.end(), robot_last) == instants.end()) {
-      discs.push_back({rec.steps[robot_last].world.time, 0, robot_last});
-    }
+  // The robot's final position is a disc even when it falls between two instants.
+  if (!l.frame && std::find(l.instants.begin(), l.instants.end(), l.robot_last) == l.instants.end()) {
+    discs.push_back({l.rec.steps[l.robot_last].world.time, 0, l.robot_last});
   }
   // Humans in time order, the robot (the figure's subject) on top of them.
   std::stable_sort(discs.begin(), discs.end(), [](const DiscItem& x, const DiscItem& y) {
@@ -353,31 +366,68 @@ void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& b, const Vi
     return x.time < y.time;
   });
   for (const DiscItem& d : discs) {
-    const double f = fade(d.step);
-    const double alpha = frame ? 0.08 + 0.30 * f : 0.12 + 0.78 * f;
-    agent_disc(cr, rec, v, d.agent, d.step, alpha, !frame && d.step == agent_last(d.agent));
+    const double f = l.fade(d.step);
+    const double alpha = l.frame ? kSceneStyle.trail_alpha_base + kSceneStyle.trail_alpha_gain * f
+                                 : 0.12 + 0.78 * f;  // a figure: earlier discs lighter, all shown
+    agent_disc(l.cr, l.rec, l.v, d.agent, d.step, alpha,
+               !l.frame && d.step == l.agent_last(d.agent));
   }
-  for (int a = 0; a < n; ++a) {
-    if (frame) agent_disc(cr, rec, v, a, agent_last(a), 0.92, true);
+  if (!l.frame) return;
+  for (int a = 0; a < l.n; ++a) {
+    agent_disc(l.cr, l.rec, l.v, a, l.agent_last(a), kSceneStyle.agent_alpha, true);
   }
+}
 
-  // 5. Start squares on top of the first disc.
-  for (int a = 0; a < n; ++a) {
-    const Vec2 p = rec.scene.agents[a].start;
-    start_square(cr, v.x(p.x), v.y(p.y), 0.6 * mark, agent_color(a));
+// 5. Start squares on top of the first disc.
+void draw_starts(const SceneLayers& l) {
+  for (int a = 0; a < l.n; ++a) {
+    const Vec2 p = l.rec.scene.agents[a].start;
+    start_square(l.cr, l.v.x(p.x), l.v.y(p.y), 0.6 * marker_size(l.v), agent_color(a));
   }
+}
 
-  // 6. A red spark at every (step, human) violation while the robot was active.
-  const double spark = std::clamp(0.13 * v.scale, 4.0, 9.0);
-  for (int s = 0; s <= robot_last; ++s) {
-    const RecordedStep& st = rec.steps[s];
+// 6. A red spark at every (step, human) violation while the robot was active.
+void draw_sparks(const SceneLayers& l) {
+  const double spark = std::clamp(kSceneStyle.spark_per_metre * l.v.scale, kSceneStyle.spark_min,
+                                  kSceneStyle.spark_max);
+  for (int s = 0; s <= l.robot_last; ++s) {
+    const RecordedStep& st = l.rec.steps[s];
     if (!st.robot_active) continue;
     for (int i : st.robot_violations) {
-      if (i <= 0 || i >= n) continue;
-      const Vec2 c = contact_point(rec, st.world, i);
-      violation_spark(cr, v.x(c.x), v.y(c.y), spark);
+      if (i <= 0 || i >= l.n) continue;
+      const Vec2 c = contact_point(l.rec, st.world, i);
+      violation_spark(l.cr, l.v.x(c.x), l.v.y(c.y), spark);
     }
   }
+}
+
+}  // namespace
+
+void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& b, const View& v,
+                const SceneStyle& style) {
+  if (rec.steps.empty()) return;
+  const int last = last_drawn_step(rec, style);
+  SceneLayers l{cr,
+                rec,
+                v,
+                std::min(rec.scene.num_agents(), rec.steps[0].world.num_agents()),
+                last,
+                robot_last_step(rec, last),
+                style.mode == SceneMode::kFrame,
+                disc_steps(rec, style.disc_interval, last),
+                rec.steps[0].world.time,
+                std::max(1e-9, rec.steps[last].world.time - rec.steps[0].world.time)};
+
+  cairo_save(cr);
+  cairo_rectangle(cr, v.x(b.xmin), v.y(b.ymax), b.width() * v.scale, b.height() * v.scale);
+  cairo_clip(cr);
+  if (style.grid) grid_lines(cr, b, v);
+  draw_spaces(l);
+  draw_paths(l);
+  draw_goals(l);
+  draw_discs(l);
+  draw_starts(l);
+  draw_sparks(l);
   cairo_restore(cr);
 
   // Frame and scale bar.

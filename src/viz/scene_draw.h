@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "draw.h"
-#include "sinav/record.h"
+#include "sinav/eval/record.h"
 
 namespace sinav::viz {
 
@@ -58,6 +58,41 @@ Rgb agent_color(int agent);
 // Where the robot touches human i's personal space: midway between the two surfaces.
 Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i);
 // The scale bar shows the longest of these that fits.
+// The style numbers of a scene, each once: (name, value, what). The figures and replay frames
+// drawn with cairo read them from here; the HTML replay's canvas receives them as JSON (its
+// "style.scene"), so both painters draw one picture. Alphas in [0, 1], widths in points (the
+// canvas: CSS pixels), the rest as said.
+#define SINAV_SCENE_STYLE(X)                                                                 \
+  X(trail_alpha_base, 0.08, "a replay frame's faded past disc: alpha at the first instant")  \
+  X(trail_alpha_gain, 0.30, "... plus this times the disc's share of the time so far")       \
+  X(trail_outline_extra, 0.2, "a past disc's outline: its fill's alpha plus this")            \
+  X(trail_outline_width, 0.9, "")                                                             \
+  X(trail_space_alpha_base, 0.03, "a past personal space, as the past discs")                 \
+  X(trail_space_alpha_gain, 0.05, "")                                                         \
+  X(agent_alpha, 0.92, "a replay frame's current disc")                                       \
+  X(heading_tick, 0.92, "the robot's heading tick, in radii")                                 \
+  X(heading_width, 0.18, "its width, in radii")                                               \
+  X(space_alpha, 0.16, "a personal space now")                                               \
+  X(space_alpha_violated, 0.22, "a personal space the robot is inside now")                  \
+  X(space_outline_alpha, 0.8, "its dashed outline")                                           \
+  X(space_dash_on, 3.0, "the outline's dash")                                                 \
+  X(space_dash_off, 2.5, "the outline's gap")                                                 \
+  X(path_alpha_robot, 0.75, "the robot's trajectory")                                         \
+  X(path_alpha_human, 0.6, "a human's trajectory")                                            \
+  X(path_width_robot, 1.4, "")                                                                \
+  X(path_width_human, 1.1, "")                                                                \
+  X(spark_per_metre, 0.13, "a violation spark's radius per metre of scale ...")              \
+  X(spark_min, 4.0, "... at least")                                                           \
+  X(spark_max, 9.0, "... at most")                                                            \
+  X(scale_bar_fit, 0.3, "the scale bar: the longest offered length within this share of the width")
+
+struct SceneStyleNumbers {
+#define SINAV_STYLE(name, value, what) double name = value;
+  SINAV_SCENE_STYLE(SINAV_STYLE)
+#undef SINAV_STYLE
+};
+inline constexpr SceneStyleNumbers kSceneStyle{};
+
 constexpr double kScaleBarLengths[] = {0.5,  1.0,    2.0,    5.0,    10.0,    20.0,   50.0,
                                        100,  200,    500,    1000,   2000,    5000,   10000,
                                        20000, 50000, 100000, 200000, 500000}; // m

@@ -51,8 +51,6 @@ for flags in "--steps 0" "--steps -5" "--seeds 0" "--seeds 1000000" "--jobs 0" "
   # shellcheck disable=SC2086
   code "reproduce $flags" 2 reproduce $flags --out "$TMP/rp"
 done
-code "reproduce --steps 100 names --steps" 2 reproduce --steps 100 --out "$TMP/rp"
-has "$TMP/err" "--steps:" && ok "--steps message" || bad "--steps message" "$(cat "$TMP/err")"
 code "config check default" 0 config check default
 code "an empty config file" 1 config check /dev/null
 code "a directory as --policy" 2 eval --policy "$TMP" --episodes 1
@@ -105,6 +103,9 @@ if ! "$SINAV" train default --out "$TMP/probe" --steps 2048 --quiet >/dev/null 2
   [ "$FAIL" -eq 0 ]
   exit
 fi
+# Steps below one rollout are refused by the configs' field tables (read only when training is built).
+code "reproduce --steps 100 names --steps" 2 reproduce --steps 100 --out "$TMP/rp"
+has "$TMP/err" "--steps:" && ok "--steps message" || bad "--steps message" "$(cat "$TMP/err")"
 check "train --quiet prints no progress" test "$("$SINAV" train default --out "$TMP/q" --steps 2048 --quiet 2>&1 | grep -c '^step ')" -eq 0
 
 # Damaged models are refused by name before libtorch reads them (one flipped bit in the code).

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "error_of.h"
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav {
 namespace {

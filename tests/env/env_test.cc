@@ -1,4 +1,4 @@
-#include "sinav/env.h"
+#include "sinav/env/env.h"
 
 #include <gtest/gtest.h>
 
@@ -6,8 +6,8 @@
 #include <limits>
 
 #include "fixtures.h"
-#include "sinav/rng.h"
-#include "sinav/vec_env.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/vec_env.h"
 
 namespace sinav {
 namespace {

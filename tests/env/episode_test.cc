@@ -1,11 +1,11 @@
 // The episode ledger and the baseline runner (src/env/episode.cc): the ledger sums exactly what
 // the events report, the end rules keep their order, and a baseline episode's ledger agrees with
 // the events it observed step by step.
-#include "sinav/episode.h"
+#include "sinav/env/episode.h"
 
 #include <gtest/gtest.h>
 
-#include "sinav/scenario.h"
+#include "sinav/env/scenario.h"
 
 namespace sinav {
 namespace {

@@ -1,5 +1,5 @@
 // Golden reward tests on hand-built worlds: one per term and per model (SPEC §6).
-#include "sinav/reward.h"
+#include "sinav/env/reward.h"
 
 #include <gtest/gtest.h>
 

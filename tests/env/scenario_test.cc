@@ -1,6 +1,6 @@
 // Every built-in scenario draws valid scenes, deterministically per seed, within the SPEC's
 // time limits.
-#include "sinav/scenario.h"
+#include "sinav/env/scenario.h"
 
 #include <gtest/gtest.h>
 

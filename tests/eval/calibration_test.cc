@@ -1,7 +1,7 @@
 // Calibration (src/eval/calibration.cc): each world is measured with the crowd alone and with the
 // robots that ignore personal space; a rule about the robot leaves the crowd alone unchanged and
 // changes what the robots meet.
-#include "sinav/calibration.h"
+#include "sinav/eval/calibration.h"
 
 #include <gtest/gtest.h>
 

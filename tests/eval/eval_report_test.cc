@@ -1,6 +1,6 @@
 // The evaluation's outputs (src/eval/eval_report.cc): the JSON carries every Table II number of
 // the evaluation it came from, the per-episode CSV one row per episode with its own counts.
-#include "sinav/eval_report.h"
+#include "sinav/eval/eval_report.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/evaluate.h"
+#include "sinav/eval/evaluate.h"
 
 namespace sinav {
 namespace {
@@ -64,13 +64,14 @@ TEST(EvalReport, EpisodeCsvHasARowPerEpisodeWithItsCounts) {
   std::string header, line;
   std::getline(in, header);
   EXPECT_EQ(header.rfind("episode,seed,end,steps,", 0), 0u);
+  EXPECT_NE(header.find(",closest_approach"), std::string::npos) << header;
   long long violations = 0, entries = 0;
   int rows = 0;
   while (std::getline(in, line)) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 16u) << line;
+    ASSERT_EQ(cells.size(), 17u) << line;  // episode + SINAV_EPISODE_OUTPUTS
     EXPECT_EQ(cells[0], std::to_string(rows));
     EXPECT_EQ(cells[3], std::to_string(r.episodes[rows].steps));
     violations += std::stoll(cells[11]);

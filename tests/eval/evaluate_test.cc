@@ -1,5 +1,5 @@
 // Metrics on hand-written episodes (SPEC §8).
-#include "sinav/evaluate.h"
+#include "sinav/eval/evaluate.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // Table II's metrics (src/eval/metrics.cc): the ratios and their aggregation over episodes.
-#include "sinav/metrics.h"
+#include "sinav/eval/metrics.h"
 
 #include <gtest/gtest.h>
 

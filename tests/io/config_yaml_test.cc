@@ -16,7 +16,7 @@
 #include <vector>
 
 #include "error_of.h"
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 #include "sinav/io/config_yaml.h"
 #include "sinav/io/scenario_yaml.h"
 

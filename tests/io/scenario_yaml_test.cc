@@ -9,7 +9,7 @@
 #include <string>
 
 #include "fixtures.h"
-#include "sinav/scenario.h"
+#include "sinav/env/scenario.h"
 
 namespace sinav {
 namespace {

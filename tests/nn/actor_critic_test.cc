@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "nn/nn_fixtures.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav::nn {
 namespace {

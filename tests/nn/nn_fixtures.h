@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "nn/actor_critic.h"
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav::nn::test {
 

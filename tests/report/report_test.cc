@@ -1,6 +1,6 @@
 // The report library (src/report/report.cc): statistics across seeds and the page writers that
 // `sinav reproduce` and `sinav sweep --report` share.
-#include "sinav/report.h"
+#include "sinav/report/report.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The sweep report (src/report/sweep_report.cc) over run directories in every state: finished
 // cells enter the statistics, unfinished ones are named, convergence follows the run's criterion.
-#include "sinav/sweep_report.h"
+#include "sinav/report/sweep_report.h"
 
 #include "sinav/io/config_yaml.h"
 #include "sinav/io/run_dir.h"

@@ -5,7 +5,7 @@
 #include <variant>
 
 #include "sinav/io/config_yaml.h"
-#include "sinav/reproduce.h"
+#include "sinav/reproduce/reproduce.h"
 
 namespace sinav {
 namespace {

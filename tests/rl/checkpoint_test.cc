@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "rl/rl_fixtures.h"
-#include "rl/trainer.h"
+#include "sinav/rl/trainer.h"
 
 namespace sinav::rl {
 namespace {

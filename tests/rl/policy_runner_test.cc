@@ -1,7 +1,7 @@
 // Loading a model for inference (src/rl/policy_runner.cc): a model trained on another layout or
 // kinematics is refused naming each difference; a missing, corrupt or foreign file is a clear
 // error naming it.
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
 
 #include <gtest/gtest.h>
 #include <torch/script.h>
@@ -22,7 +22,7 @@ TEST(TorchScript, RunnerRejectsOtherLayouts) {
   ActorCritic model = make_model();
   const std::string path = temp_path("policy_layout.pt");
   export_torchscript(model, PolicyModelInfo{}, path);
-  std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(path);
+  std::unique_ptr<PolicyRunner> runner = load_policy_runner(path);
   ObservationConfig ok;
   EXPECT_NO_THROW(runner->check_compatible(ok, Kinematics::kUnicycle));
   ObservationConfig k0;
@@ -41,7 +41,7 @@ TEST(TorchScript, RunnerRejectsOtherLayouts) {
 TEST(TorchScript, MissingOrCorruptModelIsAClearError) {
   const std::string missing = temp_path("does_not_exist.pt");
   try {
-    PolicyRunner::load(missing);
+    load_policy_runner(missing);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(missing), std::string::npos);
@@ -49,7 +49,7 @@ TEST(TorchScript, MissingOrCorruptModelIsAClearError) {
   const std::string corrupt = temp_path("corrupt.pt");
   std::ofstream(corrupt) << "this is not a model";
   try {
-    PolicyRunner::load(corrupt);
+    load_policy_runner(corrupt);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(corrupt), std::string::npos) << e.what();
@@ -60,7 +60,7 @@ TEST(TorchScript, MissingOrCorruptModelIsAClearError) {
   const std::string foreign = temp_path("foreign.pt");
   other.save(foreign);
   try {
-    PolicyRunner::load(foreign);
+    load_policy_runner(foreign);
     FAIL();
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("not a sinav policy"), std::string::npos) << e.what();

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "rl/policy_fixtures.h"
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
 
 namespace sinav::rl {
 namespace {
@@ -77,9 +77,8 @@ TEST(TorchScript, ExportedModuleGivesTheLiveActions) {
     model->pi_out->weight.normal_(0.0, 0.3);
     model->log_std().fill_(-0.5);
   }
-  PolicyModelInfo layout;
   const std::string path = temp_path("policy.pt");
-  export_torchscript(model, layout, path);
+  export_torchscript(model, PolicyModelInfo{}, path);
   torch::jit::Module loaded = torch::jit::load(path);
   torch::NoGradGuard g;
   for (int n : {7, 3}) {
@@ -93,7 +92,7 @@ TEST(TorchScript, ExportedModuleGivesTheLiveActions) {
     EXPECT_TRUE(torch::equal(all->elements()[1].toTensor(), model->log_std()));
 
     // The torch-free runner: the same means, clipped to [-1, 1].
-    std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(path);
+    std::unique_ptr<PolicyRunner> runner = load_policy_runner(path);
     EXPECT_EQ(runner->history(), 15);
     EXPECT_EQ(runner->max_humans(), 7);
     EXPECT_EQ(runner->row_size(), kRow);

@@ -1,7 +1,7 @@
 // Training progress (src/rl/progress.cc): the episode window's rates, progress.csv written by
 // this side and read by the reports' reader (io/progress_csv.h), truncation on resume, and the
 // terminal line.
-#include "rl/progress.h"
+#include "sinav/rl/progress.h"
 
 #include <gtest/gtest.h>
 

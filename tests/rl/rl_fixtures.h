@@ -8,7 +8,7 @@
 #include <iterator>
 #include <string>
 
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav::rl::test {
 

@@ -1,4 +1,4 @@
-#include "rl/trainer.h"
+#include "sinav/rl/trainer.h"
 
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "rl/rl_fixtures.h"
-#include "sinav/policy_runner.h"
+#include "sinav/env/policy_runner.h"
 
 namespace sinav::rl {
 namespace {

@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "rl/rl_fixtures.h"
-#include "rl/trainer.h"
 #include "sinav/io/run_dir.h"
-#include "sinav/policy_runner.h"
+#include "sinav/rl/policy_file.h"
+#include "sinav/rl/trainer.h"
 
 namespace sinav::rl {
 namespace {
@@ -76,7 +76,7 @@ TEST(TrainingRun, ResumeAfterKillReachesTheSameParameters) {
   EXPECT_TRUE(fs::exists(killed.out_dir + "/config.yaml"));
 
   // The exported model acts like the trained one.
-  std::unique_ptr<PolicyRunner> runner = PolicyRunner::load(full.out_dir + "/model.pt");
+  std::unique_ptr<PolicyRunner> runner = load_policy_runner(full.out_dir + "/model.pt");
   std::vector<float> obs(c.env.observation.obs_size(), 0.5f), mask(1, 1.0f), act(2);
   runner->act(obs.data(), mask.data(), 1, act.data());
   const std::vector<float> live = ta.act_deterministic(obs, mask, 1);

@@ -5,8 +5,8 @@
 #include <cstdio>
 
 #include "fixtures.h"
-#include "sinav/episode.h"
-#include "sinav/scenario.h"
+#include "sinav/env/episode.h"
+#include "sinav/env/scenario.h"
 
 namespace sinav {
 namespace {

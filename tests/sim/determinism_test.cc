@@ -6,9 +6,9 @@
 #include <variant>
 
 #include "fixtures.h"
-#include "sinav/episode.h"
-#include "sinav/scenario.h"
-#include "sinav/thread_pool.h"
+#include "sinav/base/thread_pool.h"
+#include "sinav/env/episode.h"
+#include "sinav/env/scenario.h"
 
 namespace sinav {
 namespace {

@@ -1,7 +1,7 @@
 // The events of a step (src/sim/events.cc), the one computation rewards, termination and metrics
 // share: a collision is also a violation, human-human violations count ordered pairs by the
 // owner's personal space, the goal is reached within its tolerance.
-#include "sinav/events.h"
+#include "sinav/sim/events.h"
 
 #include <gtest/gtest.h>
 

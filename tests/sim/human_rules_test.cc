@@ -7,7 +7,7 @@
 #include <cmath>
 
 #include "fixtures.h"
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav {
 namespace {

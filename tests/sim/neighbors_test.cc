@@ -1,6 +1,6 @@
 // The neighbour grid (src/sim/neighbors.cc) returns exactly the brute-force lists, survives
 // non-finite and far-away agents, and whole-world steps with and without it are bit-identical.
-#include "sinav/neighbors.h"
+#include "sinav/sim/neighbors.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "fixtures.h"
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav {
 namespace {

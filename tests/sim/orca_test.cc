@@ -1,6 +1,6 @@
 // The linear programs and the ORCA half-plane on hand-made cases (tests/sim/sim_test.cc has the
 // dynamics).
-#include "sinav/orca.h"
+#include "sinav/sim/orca.h"
 
 #include <gtest/gtest.h>
 
@@ -8,7 +8,7 @@
 #include <cmath>
 #include <vector>
 
-#include "sinav/rng.h"
+#include "sinav/base/rng.h"
 
 namespace sinav {
 namespace {

@@ -8,7 +8,7 @@
 #include <numeric>
 
 #include "fixtures.h"
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav {
 namespace {

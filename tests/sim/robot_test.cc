@@ -1,6 +1,6 @@
 // The robot's actions (src/sim/robot.cc): the unicycle and holonomic mappings of SPEC §3, their
 // clipping, and action_toward as their inverse (what the baseline robots send).
-#include "sinav/robot.h"
+#include "sinav/sim/robot.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The world step on analytic cases: a lone agent's arrival time, head-on passing, cooperation and
 // personal space.
-#include "sinav/sim.h"
+#include "sinav/sim/sim.h"
 
 #include <gtest/gtest.h>
 

@@ -1,6 +1,6 @@
 // The world's state and configuration (src/sim/world.cc): the initial state, the hash every
 // determinism test relies on, the time limit of SPEC §4 and SimConfig's own checks.
-#include "sinav/world.h"
+#include "sinav/sim/world.h"
 
 #include <gtest/gtest.h>
 

@@ -84,6 +84,19 @@ TEST(ReplayHtml, DataIsWhatTheFiguresDraw) {
   }
   EXPECT_EQ(e["discs"].get<std::vector<int>>(), viz::disc_steps(rec, 1.0, n - 1));
   EXPECT_EQ(data["style"]["scale_bars"].size(), std::size(viz::kScaleBarLengths));
+  // The style numbers too: the page paints with the figures' own table, every entry of it.
+  const nlohmann::json& scene = data["style"]["scene"];
+  size_t entries = 0;
+#define SINAV_STYLE(name, value, what)                                     \
+  EXPECT_DOUBLE_EQ(scene.at(#name).get<double>(), viz::kSceneStyle.name); \
+  ++entries;
+  SINAV_SCENE_STYLE(SINAV_STYLE)
+#undef SINAV_STYLE
+  EXPECT_EQ(scene.size(), entries);
+  // ... and reads them: no style number of its own is left in the script.
+  for (const char* old : {"0.06 + 0.3", "0.9 * r", "[4, 3]", "0.25 * canvas"}) {
+    EXPECT_EQ(page.find(old), std::string::npos) << old;
+  }
   // The script is the asset, whole: it reads the data, it does not compute it.
   EXPECT_NE(page.find("e.sparks[s]"), std::string::npos);
   EXPECT_EQ(page.find("PALETTE"), std::string::npos);

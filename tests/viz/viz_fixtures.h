@@ -5,11 +5,11 @@
 #include <cstdint>
 #include <string>
 
-#include "sinav/episode.h"
-#include "sinav/record.h"
-#include "sinav/robot.h"
-#include "sinav/scenario.h"
-#include "sinav/sim.h"
+#include "sinav/env/episode.h"
+#include "sinav/env/scenario.h"
+#include "sinav/eval/record.h"
+#include "sinav/sim/robot.h"
+#include "sinav/sim/sim.h"
 
 namespace sinav::test {
 

@@ -11,8 +11,8 @@
 
 #include <string>
 
-#include "sinav/scenario.h"
-#include "sinav/world.h"
+#include "sinav/env/scenario.h"
+#include "sinav/sim/world.h"
 
 namespace sinav {
 

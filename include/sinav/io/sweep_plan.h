@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/experiment_config.h"
+#include "sinav/config/experiment_config.h"
 
 namespace sinav {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "sinav/base/files.h"
-#include "sinav/world.h"
+#include "sinav/sim/world.h"
 
 namespace sinav {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/record.h"
+#include "sinav/eval/record.h"
 
 namespace sinav {
 

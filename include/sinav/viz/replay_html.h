@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "sinav/record.h"
+#include "sinav/eval/record.h"
 
 namespace sinav {
 

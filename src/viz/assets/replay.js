@@ -5,7 +5,7 @@
 (function () {
   "use strict";
   var DATA = JSON.parse(document.getElementById("sinav-data").textContent);
-  var STYLE = DATA.style;
+  var STYLE = DATA.style, SC = STYLE.scene;  // SC: scene_draw.h's SINAV_SCENE_STYLE
   var canvas = document.getElementById("stage"), ctx = canvas.getContext("2d");
   var el = function (id) { return document.getElementById(id); };
   var ep = 0, k = 0, playing = false, speed = 1, acc = 0, lastTs = null;
@@ -46,7 +46,8 @@
     for (a = 0; a < n; a++) {
       ctx.beginPath();
       for (s = 0; s <= last(a); s++) { p = P(s, a); if (s === 0) ctx.moveTo(X(p[0]), Y(p[1])); else ctx.lineTo(X(p[0]), Y(p[1])); }
-      ctx.strokeStyle = rgba(color(a), a === 0 ? 0.75 : 0.55); ctx.lineWidth = a === 0 ? 1.6 : 1.2; ctx.stroke();
+      ctx.strokeStyle = rgba(color(a), a === 0 ? SC.path_alpha_robot : SC.path_alpha_human);
+      ctx.lineWidth = a === 0 ? SC.path_width_robot : SC.path_width_human; ctx.stroke();
     }
     // Goals and starts.
     for (a = 0; a < n; a++) {
@@ -61,14 +62,27 @@
     }
     // Faded past discs at the disc instants up to now, older ones lighter.
     var tEnd = Math.max(1e-9, e.t[k] - e.t[0]);
-    for (var q = 0; q < e.discs.length && e.discs[q] <= k; q++) {
+    var q;
+    for (q = 0; q < e.discs.length && e.discs[q] < k; q++) {  // past personal spaces first
       s = e.discs[q];
-      var alpha = 0.06 + 0.3 * (e.t[s] - e.t[0]) / tEnd;
+      var spaceAlpha = SC.trail_space_alpha_base + SC.trail_space_alpha_gain * (e.t[s] - e.t[0]) / tEnd;
+      for (a = 1; a < n; a++) {
+        if (e.agents[a].rp <= 0) continue;
+        p = P(s, a);
+        ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), (e.agents[a].r + e.agents[a].rp) * v.s, 0, 2 * Math.PI);
+        ctx.fillStyle = rgba(color(a), spaceAlpha); ctx.fill();
+      }
+    }
+    for (q = 0; q < e.discs.length && e.discs[q] <= k; q++) {
+      s = e.discs[q];
+      var alpha = SC.trail_alpha_base + SC.trail_alpha_gain * (e.t[s] - e.t[0]) / tEnd;
       for (a = 0; a < n; a++) {
         if (s >= last(a)) continue;
         p = P(s, a);
         ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), e.agents[a].r * v.s, 0, 2 * Math.PI);
         ctx.fillStyle = rgba(color(a), alpha); ctx.fill();
+        ctx.strokeStyle = rgba(color(a), Math.min(1, alpha + SC.trail_outline_extra));
+        ctx.lineWidth = SC.trail_outline_width; ctx.stroke();
       }
     }
     // Personal spaces now; red outline when the robot is inside.
@@ -77,9 +91,10 @@
       var rp = e.agents[a].rp; if (rp <= 0) continue;
       p = P(k, a); var hit = now.indexOf(a) >= 0;
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), (e.agents[a].r + rp) * v.s, 0, 2 * Math.PI);
-      ctx.fillStyle = rgba(hit ? STYLE.violation : color(a), hit ? 0.2 : 0.14); ctx.fill();
-      ctx.setLineDash([4, 3]); ctx.strokeStyle = rgba(hit ? STYLE.violation : color(a), hit ? 1 : 0.7);
-      ctx.lineWidth = hit ? 2 : 1; ctx.stroke(); ctx.setLineDash([]);
+      ctx.fillStyle = rgba(color(a), hit ? SC.space_alpha_violated : SC.space_alpha); ctx.fill();
+      ctx.setLineDash([SC.space_dash_on, SC.space_dash_off]);
+      ctx.strokeStyle = rgba(hit ? STYLE.violation : color(a), SC.space_outline_alpha);
+      ctx.lineWidth = hit ? 1.4 : 0.9; ctx.stroke(); ctx.setLineDash([]);
     }
     // Current discs, the robot on top with its heading.
     var order = []; for (a = 1; a < n; a++) order.push(a); order.push(0);
@@ -87,25 +102,25 @@
       a = order[o];
       var sa = last(a); p = P(sa, a); var r = e.agents[a].r * v.s;
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), r, 0, 2 * Math.PI);
-      ctx.fillStyle = rgba(color(a), 0.92); ctx.fill();
+      ctx.fillStyle = rgba(color(a), SC.agent_alpha); ctx.fill();
       ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = 1.2; ctx.stroke();
       if (a === 0) {
         var th = e.heading[sa];
         ctx.beginPath(); ctx.moveTo(X(p[0]), Y(p[1]));
-        ctx.lineTo(X(p[0]) + 0.9 * r * Math.cos(th), Y(p[1]) - 0.9 * r * Math.sin(th));
-        ctx.strokeStyle = "#fff"; ctx.lineWidth = Math.max(1.5, 0.18 * r); ctx.lineCap = "round"; ctx.stroke(); ctx.lineCap = "butt";
+        ctx.lineTo(X(p[0]) + SC.heading_tick * r * Math.cos(th), Y(p[1]) - SC.heading_tick * r * Math.sin(th));
+        ctx.strokeStyle = "#fff"; ctx.lineWidth = Math.max(1, SC.heading_width * r); ctx.lineCap = "round"; ctx.stroke(); ctx.lineCap = "butt";
       }
     }
     // Every violation so far: a red spark at its contact point.
-    var sparkR = Math.max(4, Math.min(9, 0.13 * v.s));
+    var sparkR = Math.max(SC.spark_min, Math.min(SC.spark_max, SC.spark_per_metre * v.s));
     for (s = 0; s <= robotStep; s++) {
       for (var j = 0; j < e.sparks[s].length; j++) {
         spark(X(e.sparks[s][j][0]), Y(e.sparks[s][j][1]), sparkR, s === k);
       }
     }
-    // Scale bar: the longest of the offered lengths that fits a quarter of the canvas.
+    // Scale bar: the longest of the offered lengths that fits its share of the canvas.
     var len = STYLE.scale_bars[0];
-    STYLE.scale_bars.forEach(function (c) { if (c * v.s <= 0.25 * canvas.width) len = c; });
+    STYLE.scale_bars.forEach(function (c) { if (c * v.s <= SC.scale_bar_fit * canvas.width) len = c; });
     var bx = 12, by = canvas.height - 14;
     ctx.fillStyle = "rgba(255,255,255,.8)"; ctx.fillRect(bx - 5, by - 22, len * v.s + 10, 28);
     ctx.fillStyle = "#1f1f1f"; ctx.fillRect(bx, by - 3, len * v.s, 3);

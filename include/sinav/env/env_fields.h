@@ -1,0 +1,44 @@
+// The field tables of the environment's config structs (base/fields.h): one `for_each_field`
+// per struct, the only place an env config key is declared with its unit, range and meaning.
+// The YAML reader and writer (io/config_yaml.h), validate(), the checkpoint fingerprint and the
+// tables of docs/configs.md (`sinav config keys`) all visit these. The learning settings'
+// tables are in config/config_fields.h.
+//
+// The scenario section is the one special case: `scenario.name` (and `scenario.humans`) choose
+// which scenario kind the spec holds, so they are read before its fields, and each kind has its
+// own fields (for_each_field(ScenarioSpec&) visits those of the kind it holds).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sinav/base/fields.h"
+#include "sinav/env/env.h"
+
+namespace sinav {
+
+// Name tables, by enum value (one per enum; the CLI, the configs and Python use them).
+const std::vector<std::string>& circle_goals_names();       // antipodal, uniform
+const std::vector<std::string>& social_weighting_names();   // uniform, inverse_distance
+const std::vector<std::string>& invalid_action_names();     // reject, zero
+
+void for_each_field(HumanDistribution& h, FieldVisitor& v);
+void for_each_field(RobotSpec& r, FieldVisitor& v);
+void for_each_field(CircleCrossing& c, FieldVisitor& v);  // the keys of circle_crossing*
+void for_each_field(SquareCrossing& s, FieldVisitor& v);  // the keys of square_crossing
+// The scenario's fields after name and humans: the human distribution and the robot (random
+// scenarios) and the kind's own keys.
+void for_each_field(ScenarioSpec& s, FieldVisitor& v);
+void for_each_field(ObservationConfig& o, FieldVisitor& v);
+// The reward section: model, weighting and the weights.
+void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v);
+
+// The keys every scenario kind can have, and the kinds each belongs to ("circle_crossing*",
+// "square_crossing"), so that a key of another kind is an error saying which kinds it applies to.
+struct ScenarioKey {
+  std::string key;
+  std::string kinds;
+};
+const std::vector<ScenarioKey>& scenario_kind_keys();
+
+}  // namespace sinav

@@ -1,0 +1,103 @@
+// Scenarios (SPEC §4): how an episode's agents are placed and parameterised. A closed set of
+// generators held in a std::variant, plus scenes read from YAML files. One seed fixes a scene.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "sinav/sim/world.h"
+
+namespace sinav {
+
+// The human parameter distribution of the random scenarios (SPEC §2).
+struct HumanDistribution {
+  double v_pref_min = 0.5, v_pref_max = 1.0;          // m/s
+  double cooperation_min = 0.3, cooperation_max = 0.7;  // c
+  double r_prox_min = 0.0, r_prox_max = 0.8;          // m
+  double radius = 0.3;                                // m
+};
+
+struct RobotSpec {
+  double radius = 0.3;  // m
+  double v_pref = 1.0;  // m/s
+};
+
+enum class ProxemicMode {
+  kHomogeneous,    // one r_prox for every human (HO)
+  kHeterogeneous,  // one r_prox per human (HE)
+  kMixed,          // HO or HE with probability 1/2 each (the training distribution)
+};
+
+// Where the circle crossing's goals lie (SPEC §4; the paper: "uniformly sampled start and end
+// positions").
+enum class CircleGoals {
+  kAntipodal,  // the start's antipode plus uniform noise (CrowdNav's)
+  kUniform,    // a uniform point on the circle, at least min_goal_distance from the start
+};
+
+struct CircleCrossing {
+  int num_humans = 7;
+  double radius = 4.0;                // m; grows when the agents do not fit (see docs/scenarios.md)
+  CircleGoals goals = CircleGoals::kUniform;  // calibrated (docs/calibration.md)
+  double goal_noise = 0.5;            // m, antipodal: goal = antipode + U[-noise, noise] per axis
+  double min_goal_distance = 4.0;     // m, uniform: |goal - start| >= this (<= 2 radius)
+  double min_separation = 1.0;        // m, between any two starts and any two goals
+  ProxemicMode proxemics = ProxemicMode::kMixed;
+};
+
+// A pedestrian zone: the robot walks 10 m along the x axis; two humans come the other way, one
+// after the other, slightly off the axis. Deterministic.
+struct Passing {
+  double r_prox = 0.8;  // m, both humans
+};
+
+// CrowdNav's square crossing: humans start and end on opposite halves of a square.
+struct SquareCrossing {
+  int num_humans = 7;
+  double width = 10.0;          // m
+  double min_separation = 1.0;  // m
+};
+
+// A fixed scene from a YAML file (io/scenario_yaml.h reads it): its agents and time limit. Its
+// `sim` section became the spec's SimConfig (ScenarioSpec::sim, the one a scene is made with).
+struct FileScenario {
+  std::string path;
+  std::vector<AgentParams> agents;  // agents[0] is the robot
+  double time_limit = 0.0;          // s, 0: the default (agent_time_limit)
+};
+
+using ScenarioKind = std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario>;
+
+struct ScenarioSpec {
+  std::string name;
+  ScenarioKind kind;
+  HumanDistribution humans;
+  RobotSpec robot;
+  SimConfig sim;
+};
+
+// The built-in names: circle_crossing (HO/HE mix), circle_crossing_ho, circle_crossing_he,
+// passing_prox, passing_noprox, square_crossing.
+const std::vector<std::string>& scenario_names();
+
+// A built-in scenario by name (scene files: io/scenario_yaml.h's resolve_scenario). num_humans < 0
+// keeps the default. Throws std::invalid_argument listing the valid names.
+ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
+
+// The number of humans the scenario makes.
+int scenario_num_humans(const ScenarioSpec& spec);
+
+// Draws one scene. Every random draw comes from `seed`.
+// The largest crowd of a scenario or a scene file.
+constexpr int kMaxHumans = 4096;
+
+Scene make_scene(const ScenarioSpec& spec, uint64_t seed);
+
+// The robot's time limit in `scene`: its own `time_limit` if set, else agent_time_limit; never
+// more than kMaxEpisodeSteps steps.
+double episode_time_limit(const Scene& scene);
+
+}  // namespace sinav

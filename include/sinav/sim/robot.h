@@ -1,0 +1,38 @@
+// Robot kinematics (SPEC §3) and the robot policies that need no learning.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sinav/sim/sim.h"
+
+namespace sinav {
+
+// Maps the policy's normalised action in [-1, 1]^2 to the robot's motion. The action is clipped to
+// the box first; it must be finite (callers reject NaN/inf before this).
+//   unicycle:  v = v_pref (a0 + 1) / 2,  dtheta = (pi/3) a1,  theta += dtheta, v along theta.
+//   holonomic: velocity = v_pref * a, shortened to |velocity| <= v_pref.
+RobotMotion robot_motion_from_action(const Scene& scene, const World& world, Vec2 action);
+
+// The normalised action whose motion best follows `desired` (m/s) under the scene's kinematics:
+// the unicycle turns as far as it may toward it and drives at the desired velocity's projection
+// on its new heading.
+Vec2 action_toward(const Scene& scene, const World& world, Vec2 desired);
+
+// Largest heading change per step of the unicycle robot.
+constexpr double kMaxTurnPerStep = kPi / 3.0;
+
+enum class BaselinePolicy {
+  kOrca,      // the robot avoids like a human, with no personal space
+  kStraight,  // full speed straight at the goal
+};
+
+const std::vector<std::string>& baseline_policy_names();
+// Throws std::invalid_argument listing the valid names.
+BaselinePolicy parse_baseline_policy(const std::string& name);
+
+// The velocity the baseline wants for the robot in this state.
+Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
+                               AgentScratch& scratch);
+
+}  // namespace sinav

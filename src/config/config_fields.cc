@@ -1,0 +1,256 @@
+#include "sinav/config/config_fields.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <sstream>
+#include <variant>
+
+namespace sinav {
+namespace {
+
+constexpr IntRange kSteps{1, int64_t{1} << 50};
+constexpr IntRange kWarmup{0, int64_t{1} << 50};
+constexpr IntRange kLayerCount{1, 16};
+constexpr IntRange kLayerWidth{1, 65536};
+
+// A field stored as a string that must be one of `names`.
+void string_choice(FieldVisitor& v, const Field& f, std::string& value,
+                   const std::vector<std::string>& names) {
+  const auto it = std::find(names.begin(), names.end(), value);
+  int index = it == names.end() ? -1 : static_cast<int>(it - names.begin());
+  v.choice(f, index, names);
+  if (index >= 0 && index < static_cast<int>(names.size())) value = names[index];
+}
+
+}  // namespace
+
+const std::vector<std::string>& activation_names() {
+  static const std::vector<std::string> n = {"relu", "tanh"};
+  return n;
+}
+
+const std::vector<std::string>& train_backend_names() {
+  static const std::vector<std::string> n = {"fused", "torch"};
+  return n;
+}
+
+void for_each_field(PolicyConfig& p, FieldVisitor& v) {
+  int_field(v, {"lstm_hidden", "", "LSTM hidden size over the human rows"}, p.lstm_hidden,
+            kLayerWidth);
+  v.widths({"policy_layers", "", "actor MLP"}, p.policy_layers, kLayerCount, kLayerWidth);
+  v.widths({"value_layers", "", "critic MLP"}, p.value_layers, kLayerCount, kLayerWidth);
+  string_choice(v, {"activation", "", "MLP activation"}, p.activation, activation_names());
+  v.real({"log_std_init", "",
+          "initial log standard deviation of the Gaussian (SB3's default is 0; with 0 no policy "
+          "learned circle crossing here, see docs/results.md)"},
+         p.log_std_init, {-20.0, 2.0, "[-20, 2]"});
+}
+
+void for_each_field(PpoConfig& p, FieldVisitor& v) {
+  v.real({"learning_rate", "", "Adam"}, p.learning_rate, {kPositive, 1.0, "(0, 1]"});
+  int_field(v, {"n_steps", "env steps",
+                "steps per update over all envs (divisible by `train.num_envs`)"},
+            p.n_steps, {1, int64_t{1} << 30});
+  int_field(v, {"batch_size", "samples", "minibatch size (<= `n_steps`)"}, p.batch_size,
+            {1, int64_t{1} << 30});
+  int_field(v, {"n_epochs", "", "passes over each rollout"}, p.n_epochs, {1, 1000});
+  v.real({"gamma", "", "discount"}, p.gamma, {0.0, 1.0, "[0, 1]"});
+  v.real({"gae_lambda", "", "GAE lambda"}, p.gae_lambda, {0.0, 1.0, "[0, 1]"});
+  v.real({"clip_range", "", "PPO ratio clip"}, p.clip_range, {kPositive, 10.0, "(0, 10]"});
+  v.real({"vf_coef", "", "value loss coefficient"}, p.vf_coef, {0.0, 1000.0, "[0, 1000]"});
+  v.real({"ent_coef", "", "entropy coefficient"}, p.ent_coef, {0.0, 1000.0, "[0, 1000]"});
+  v.real({"max_grad_norm", "", "gradient norm clip"}, p.max_grad_norm,
+         {kPositive, kInf, "> 0"});
+  v.boolean({"normalize_advantage", "", "normalise advantages per minibatch"},
+            p.normalize_advantage);
+}
+
+void for_each_field(TrainConfig& t, FieldVisitor& v) {
+  v.integer({"total_steps", "env steps", "length of the run (>= `ppo.n_steps`)"}, t.total_steps,
+            kSteps);
+  int_field(v, {"num_envs", "", "parallel environments"}, t.num_envs, {1, 4096});
+  int_field(v, {"threads", "",
+                "threads that split each PPO minibatch and the rollout's inference (docs/ppo.md)"},
+            t.threads, {1, 1024});
+  v.seed({"seed", "", "the run's seed"}, t.seed);
+  v.integer({"checkpoint_every", "env steps", "steps between checkpoints"}, t.checkpoint_every,
+            kSteps);
+  v.integer({"reward_warmup_steps", "env steps",
+             "reward warm-up: over these first steps the robot's training reward moves linearly "
+             "from the collision-avoidance shaping to the configured reward — `R_prox` fades in "
+             "from 0 and, for `socially_integrated`, the preferred-speed term fades out from "
+             "`R_v` to `R_vpref`; from then on the configured reward. 0: no warm-up (Table I). "
+             "Metrics always use the configured reward. docs/calibration.md"},
+            t.reward_warmup_steps, kWarmup);
+  v.integer({"world_warmup_steps", "env steps",
+             "world warm-up (a curriculum over the world, not the reward): episodes that start "
+             "before `world_warmup_start` have humans keep their whole personal space from the "
+             "robot; from there the share falls linearly to `sim.human_robot_space`, reached at "
+             "this step. 0: the configured world from the first step. docs/calibration.md"},
+            t.world_warmup_steps, kWarmup);
+  v.integer({"world_warmup_start", "env steps",
+             "where the world warm-up's fall begins (<= `world_warmup_steps`)"},
+            t.world_warmup_start, kWarmup);
+  enum_field(v,
+             {"backend", "",
+              "how the network and the PPO update are computed: hand-written forward and "
+              "backward passes on OpenBLAS (`fused`, src/nn) or libtorch autograd (`torch`, the "
+              "reference; the same results up to float rounding, slower). docs/ppo.md"},
+             t.backend, train_backend_names());
+  v.real({"converge_success_rate", "",
+          "early stop: the run ends (model written) once the training success rate (last 100 "
+          "episodes) has been >= this for `converge_updates` updates in a row; 0: run to "
+          "`total_steps`. docs/sweeps.md"},
+         t.converge_success_rate, {0.0, 1.0, "[0, 1]"});
+  int_field(v, {"converge_updates", "updates", "see `converge_success_rate`"}, t.converge_updates,
+            {1, 1000000});
+}
+
+void for_each_field(ExperimentConfig& c, FieldVisitor& v) {
+  v.begin_section("sim");
+  for_each_field(c.env.scenario.sim, v);
+  v.end_section();
+  v.begin_section("observation");
+  for_each_field(c.env.observation, v);
+  v.end_section();
+  v.begin_section("reward");
+  for_each_reward_field(c.env.reward_model, c.env.reward, v);
+  v.end_section();
+  v.begin_section("env");
+  enum_field(v, {"invalid_action", "",
+                 "a non-finite action component: throw, or replace it by 0 and count it"},
+             c.env.invalid_action, invalid_action_names());
+  v.end_section();
+  v.begin_section("policy");
+  for_each_field(c.policy, v);
+  v.end_section();
+  v.begin_section("ppo");
+  for_each_field(c.ppo, v);
+  v.end_section();
+  v.begin_section("train");
+  for_each_field(c.train, v);
+  v.end_section();
+}
+
+// ---------------------------------------------------------------------------------------------
+// docs/configs.md
+
+namespace {
+
+std::string number(double v) {
+  if (v == kInf) return "inf";
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.10g", v);
+  return buf;
+}
+
+std::string join_names(const std::vector<std::string>& names) {
+  std::string out;
+  for (const std::string& n : names) out += (out.empty() ? "`" : ", `") + n + "`";
+  return out;
+}
+
+// One Markdown row per field of the section `want` ("reward", "scenario.robot", ...).
+class DocsTable : public FieldVisitor {
+ public:
+  explicit DocsTable(std::string want) : want_(std::move(want)) {}
+  std::string rows;
+  std::string doc_prefix;  // e.g. "circle_crossing* only: "
+
+  void begin_section(const char* name) override { path_.push_back(name); }
+  void end_section() override { path_.pop_back(); }
+  void real(const Field& f, double& v, const RealRange& r) override {
+    row(f, number(v), r.allowed);
+  }
+  void integer(const Field& f, int64_t& v, const IntRange& r) override {
+    row(f, std::to_string(v), r.allowed());
+  }
+  void seed(const Field& f, uint64_t& v) override {
+    row(f, std::to_string(v), "0 to 2^64 - 1");
+  }
+  void boolean(const Field& f, bool& v) override {
+    row(f, v ? "`true`" : "`false`", "`true`, `false`");
+  }
+  void choice(const Field& f, int& v, const std::vector<std::string>& names) override {
+    row(f, "`" + names[v] + "`", join_names(names));
+  }
+  void interval(const Field& f, double& lo, double& hi, const RealRange& r) override {
+    row(f, "`[" + number(lo) + ", " + number(hi) + "]`",
+        "`[min, max]`, each in " + std::string(r.allowed) + ", min <= max");
+  }
+  void widths(const Field& f, std::vector<int>& v, const IntRange& count,
+              const IntRange& width) override {
+    std::string d = "`[";
+    for (size_t i = 0; i < v.size(); ++i) d += (i ? ", " : "") + std::to_string(v[i]);
+    row(f, d + "]`", count.allowed() + " widths, each " + width.allowed());
+  }
+
+ private:
+  void row(const Field& f, const std::string& def, const std::string& allowed) {
+    std::string section;
+    for (const std::string& p : path_) section += (section.empty() ? "" : ".") + p;
+    if (section != want_) return;
+    // The unit has its own column: "(0, 10] s" is written "(0, 10]".
+    std::string range = allowed;
+    const std::string unit_suffix = std::string(" ") + f.unit;
+    if (*f.unit != '\0' && range.size() > unit_suffix.size() &&
+        range.compare(range.size() - unit_suffix.size(), unit_suffix.size(), unit_suffix) == 0) {
+      range.resize(range.size() - unit_suffix.size());
+    }
+    rows += "| `" + std::string(f.key) + "` | " + def + " | " + f.unit + " | " + range + " | " +
+            doc_prefix + f.doc + " |\n";
+  }
+  std::string want_;
+  std::vector<std::string> path_;
+};
+
+}  // namespace
+
+const std::vector<std::string>& config_sections_with_tables() {
+  static const std::vector<std::string> s = {"scenario",    "scenario.humans_distribution",
+                                             "scenario.robot", "sim",
+                                             "observation", "reward",
+                                             "env",         "policy",
+                                             "ppo",         "train"};
+  return s;
+}
+
+std::string config_keys_markdown(const std::string& section) {
+  DocsTable t(section);
+  if (section == "scenario") {
+    // name and humans choose the kind, so they are read before the field table (config_yaml.cc).
+    std::string kinds;
+    for (const std::string& n : scenario_names()) kinds += "`" + n + "`, ";
+    t.rows += "| `name` | `circle_crossing` | | " + kinds +
+              "or a scene file path ending in `.yaml`/`.yml` | the scenario (docs/scenarios.md). "
+              "`circle_crossing` draws HO or HE with probability 1/2 each |\n"
+              "| `humans` | 7 (passing: 2; scene file: its count) | | " +
+              IntRange{1, kMaxHumans}.allowed() +
+              " | number of humans. Passing has exactly 2; a scene file fixes its own count (a "
+              "different value is an error) |\n"
+              "| `humans_distribution` | | | map, below | the random humans' parameters, each "
+              "drawn uniformly from `[min, max]` per human |\n"
+              "| `robot` | | | map, below | the robot |\n";
+    // The scenario's own keys: every kind's, from default specs of each kind.
+    DocsTable circle(section), square(section);
+    circle.doc_prefix = "circle_crossing*: ";
+    square.doc_prefix = "square_crossing: ";
+    CircleCrossing cc;
+    circle.begin_section("scenario");
+    for_each_field(cc, circle);
+    SquareCrossing sq;
+    square.begin_section("scenario");
+    for_each_field(sq, square);
+    t.rows += circle.rows + square.rows;
+  } else if (section.rfind("scenario.", 0) == 0) {
+    ScenarioSpec spec = scenario_by_name("circle_crossing");
+    t.begin_section("scenario");
+    for_each_field(spec, t);
+  } else {
+    ExperimentConfig c;
+    for_each_field(c, t);
+  }
+  return "| key | default | unit | allowed | meaning |\n|---|---|---|---|---|\n" + t.rows;
+}
+
+}  // namespace sinav
