@@ -43,6 +43,9 @@ file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/base/*.cc src/sim/*.cc src/en
 add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+# The recorded pedestrians (data/eth_ucy/); $SINAV_DATA_DIR overrides the directory at run time.
+set_source_files_properties(src/io/eth_ucy.cc PROPERTIES
+  COMPILE_DEFINITIONS SINAV_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
 # The actor-critic and its PPO update with hand-written gradients on OpenBLAS (no libtorch).
 find_package(PkgConfig REQUIRED)

@@ -11,6 +11,7 @@
 #include "scenario_arg.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
+#include "sinav/io/eth_ucy.h"
 #include "sinav/io/run_watch.h"
 #include "status_line.h"
 
@@ -34,7 +35,11 @@ std::vector<std::string> split_commas(const std::string& s) {
   std::stringstream in(s);
   std::string item;
   while (std::getline(in, item, ',')) {
-    if (!item.empty()) parts.push_back(item);
+    if (item == "recorded") {  // every recorded scene, replayed and reactive (docs/recorded.md)
+      for (const std::string& n : recorded_scene_names()) parts.push_back(n);
+    } else if (!item.empty()) {
+      parts.push_back(item);
+    }
   }
   return parts;
 }
@@ -100,9 +105,9 @@ int run_eval(const EvalArgs& args) {
 void add_eval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* sub = app.add_subcommand("eval", "Table II metrics of a policy on scenarios");
-  sub->add_option("--policy", args->policy, "orca, straight, or a trained MODEL.pt")
+  sub->add_option("--policy", args->policy, "orca, straight, still, or a trained MODEL.pt")
       ->capture_default_str();
-  sub->add_option("--scenario", args->scenarios, "scenario names, comma separated")
+  sub->add_option("--scenario", args->scenarios, "scenario names, comma separated; `recorded`: the ten ETH/UCY scenes")
       ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "episodes per scenario")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed; episode e uses a stream derived from it");

@@ -47,8 +47,5 @@ train:
   total_steps: 2000000    # the paper converges after about 1.8 M steps
   num_envs: 16
   seed: 0                 # the paper trains 15 seeds: --set train.seed=N
-  reward_warmup_steps: 1000000  # not Table I: the first 1 M steps fade R_prox in (and the
-                                # baselines' speed term out); in the calibrated world the paper's
-                                # reward from step 0 never learned (3 seeds x 2 M steps) and a
-                                # 0.5 M warm-up did not either: docs/calibration.md. The paper's
-                                # reward from 1 M steps on.
+                          # Table I's reward from step 0: no warm-up (train.reward_warmup_steps,
+                          # an option, default 0); docs/learning.md

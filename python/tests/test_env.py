@@ -171,3 +171,22 @@ def test_render():
     assert not np.array_equal(env.render(), first)
     with pytest.raises(ValueError, match="render_mode"):
         sinav.make("circle_crossing").render()
+
+
+def test_recorded_scenes_are_scenarios():
+    # The ETH/UCY scenes by name (docs/recorded.md): the closest max_humans recorded people as
+    # rows, the same episode for the same seed, and an unknown scene named in the error.
+    names = sinav.scenario_names()
+    assert "zara1" in names and "univ_reactive" in names
+    env = sinav.make("zara1", max_humans=10)
+    obs, _ = env.reset(seed=4)
+    assert obs["obs"].shape[0] == 10
+    first = obs["obs"].copy()
+    for _ in range(5):
+        obs, _, terminated, truncated, _ = env.step(np.zeros(2, dtype=np.float32))
+        if terminated or truncated:
+            break
+    again, _ = env.reset(seed=4)
+    assert np.array_equal(again["obs"], first)
+    with pytest.raises(ValueError, match="zara3"):
+        sinav.make("zara3")

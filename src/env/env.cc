@@ -85,7 +85,7 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
   const double human_reward = config_.reward_model == RewardModel::kSociallyIntegrated &&
                                       !training_reward_overridden_
                                   ? info_.reward.social
-                                  : socially_adaptive_reward(config_.reward, world_, info_.events);
+                                  : socially_adaptive_reward(config_.reward, scene_, world_, info_.events);
   info_.episode.add_step(world_, info_.events, info_.end, info_.reward.total, human_reward);
 
   observation_.update(scene_, world_);

@@ -31,6 +31,11 @@ void for_each_field(HumanDistribution& h, FieldVisitor& v) {
              h.r_prox_min, h.r_prox_max, {0.0, 10.0, "[0, 10] m"});
   v.real({"radius", "m", "disc radius of every human"}, h.radius,
          {kPositive, 10.0, "(0, 10] m"});
+  v.real({"unaware_share", "",
+          "share of the humans who do not see the robot (`orca_unaware`: they avoid each other, "
+          "never the robot), drawn per human; for training a robot that does not rely on being "
+          "avoided (docs/recorded.md)"},
+         h.unaware_share, {0.0, 1.0, "[0, 1]"});
 }
 
 void for_each_field(RobotSpec& r, FieldVisitor& v) {

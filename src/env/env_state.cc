@@ -13,6 +13,9 @@ namespace sinav {
 namespace {
 
 constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
+// An env whose scene has recorded tracks (Scene::tracks) after its agents: the other scenes'
+// bytes stay what they were.
+constexpr uint32_t kRecordedEnvTag = 0x53454E52;  // "SENR"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
 constexpr uint32_t kStateVersion = 5;  // 5: SimConfig by its field table, the ledger by its
                                        // member list; 4: entries and robot-human distances in
@@ -69,7 +72,7 @@ AgentParams load_agent(BinaryReader& in) {
   for (double* v : {&a.radius, &a.v_pref, &a.cooperation, &a.r_prox, &a.start_heading}) {
     *v = in.get<double>();
   }
-  a.policy = get_enum(in, HumanPolicy::kStatic, "human policy");
+  a.policy = get_enum(in, HumanPolicy::kReplayReactive, "human policy");
   return a;
 }
 
@@ -79,6 +82,25 @@ void save_scene(const Scene& s, BinaryWriter& out) {
   out.put<uint64_t>(s.agents.size());
   for (const AgentParams& a : s.agents) save_agent(a, out);
   out.put(s.time_limit);
+}
+
+void save_tracks(const std::vector<Track>& tracks, BinaryWriter& out) {
+  out.put<uint64_t>(tracks.size());
+  for (const Track& t : tracks) {
+    out.put(t.first_step);
+    out.put_vector(t.pos);
+  }
+}
+
+void load_tracks(std::vector<Track>* tracks, size_t agents, BinaryReader& in) {
+  const uint64_t n = in.get<uint64_t>();
+  if (n != agents) throw std::runtime_error("env state is corrupt (track count)");
+  tracks->assign(n, Track{});
+  for (Track& t : *tracks) {
+    t.first_step = in.get<int64_t>();
+    in.get_vector(&t.pos);
+    if (t.first_step < 0) throw std::runtime_error("env state is corrupt (track start)");
+  }
 }
 
 void load_scene(Scene* s, BinaryReader& in) {
@@ -193,10 +215,11 @@ void load_info(StepInfo* info, BinaryReader& in) {
 }  // namespace
 
 void Env::save_state(BinaryWriter& out) const {
-  out.put(kEnvTag);
+  out.put(scene_.tracks.empty() ? kEnvTag : kRecordedEnvTag);
   out.put<int32_t>(config_.observation.history);
   out.put<int32_t>(config_.observation.max_humans);
   save_scene(scene_, out);
+  if (!scene_.tracks.empty()) save_tracks(scene_.tracks, out);
   save_world(world_, out);
   observation_.save(out);
   save_info(info_, out);
@@ -204,7 +227,10 @@ void Env::save_state(BinaryWriter& out) const {
 }
 
 void Env::load_state(BinaryReader& in) {
-  in.expect_tag(kEnvTag, "env tag");
+  const uint32_t tag = in.get<uint32_t>();
+  if (tag != kEnvTag && tag != kRecordedEnvTag) {
+    throw std::runtime_error("state data is corrupt (env tag)");
+  }
   const int history = in.get<int32_t>();
   const int max_humans = in.get<int32_t>();
   if (history != config_.observation.history || max_humans != config_.observation.max_humans) {
@@ -215,6 +241,8 @@ void Env::load_state(BinaryReader& in) {
                              std::to_string(config_.observation.max_humans));
   }
   load_scene(&scene_, in);
+  scene_.tracks.clear();
+  if (tag == kRecordedEnvTag) load_tracks(&scene_.tracks, scene_.agents.size(), in);
   load_world(&world_, in);
   if (world_.num_agents() != scene_.num_agents()) {
     throw std::runtime_error("env state is corrupt (world and scene differ in agents)");

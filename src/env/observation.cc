@@ -55,8 +55,18 @@ void ObservationBuilder::update(const Scene& scene, const World& world) {
   const int slots = config_.history + 1;
   newest_ = (newest_ + 1) % slots;  // overwrite the oldest slot
   for (int h = 0; h < num_humans_; ++h) {
-    temporal(scene, world, h + 1,
-             &history_[(static_cast<size_t>(h) * slots + newest_) * kTemporalFeatures]);
+    float* base = &history_[static_cast<size_t>(h) * slots * kTemporalFeatures];
+    temporal(scene, world, h + 1, base + newest_ * kTemporalFeatures);
+    // A recorded person who has just come into the scene: its history starts as copies of this
+    // first observation, as everyone's does at an episode's start.
+    if (is_recorded(scene, h + 1) && scene.tracks[h + 1].first_step == world.step) {
+      for (int s = 0; s < slots; ++s) {
+        if (s != newest_) {
+          std::memcpy(base + s * kTemporalFeatures, base + newest_ * kTemporalFeatures,
+                      kTemporalFeatures * sizeof(float));
+        }
+      }
+    }
   }
 }
 
@@ -84,16 +94,19 @@ void ObservationBuilder::write(const Scene& scene, const World& world, float* ob
     }
   };
 
-  // Farthest first, closest last; ties by index so the order is deterministic.
+  // Farthest first, closest last; ties by index so the order is deterministic. Recorded people
+  // not in the scene at this step are left out.
+  int present = 0;
   for (int h = 0; h < num_humans_; ++h) {
-    order_[h] = h;
+    if (!agent_present(scene, world.step, h + 1)) continue;
+    order_[present++] = h;
     dist_[h] = abs_sq(world.pos[0] - world.pos[h + 1]);
   }
-  std::sort(order_.begin(), order_.end(), [&](int a, int b) {
+  std::sort(order_.begin(), order_.begin() + present, [&](int a, int b) {
     return dist_[a] != dist_[b] ? dist_[a] > dist_[b] : a < b;
   });
-  const int used = std::min(num_humans_, max_rows);
-  const int skipped = num_humans_ - used;  // the farthest humans beyond max_humans
+  const int used = std::min(present, max_rows);
+  const int skipped = present - used;  // the farthest humans beyond max_humans
   const int pad = max_rows - used;
 
   float robot_part[kRobotFeatures];

@@ -40,13 +40,14 @@ RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, d
   return out;
 }
 
-double socially_adaptive_reward(const RewardWeights& w, const World& world,
+double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
                                 const StepEvents& events, int* humans_in_range) {
   const int n = world.num_agents();
   const double robot_speed = norm(world.vel[0]);
   int m = 0;
   double inv_dist_sum = 0.0;
   for (int i = 1; i < n; ++i) {
+    if (!agent_present(scene, world.step, i)) continue;
     const double d = center_distance(world, 0, i);
     if (d < w.r_si) {
       ++m;
@@ -57,6 +58,7 @@ double socially_adaptive_reward(const RewardWeights& w, const World& world,
   if (m == 0) return 0.0;
   double sum = 0.0;
   for (int i = 1; i < n; ++i) {
+    if (!agent_present(scene, world.step, i)) continue;
     const double d = center_distance(world, 0, i);
     if (d >= w.r_si) continue;
     // Human i's reward for the robot: speed mismatch and intrusion into its personal space.
@@ -93,7 +95,7 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
   }
   const double speed_gap = std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
   if (model == RewardModel::kSociallyIntegrated) {
-    t.social = socially_adaptive_reward(w, world, events, &t.humans_in_range);
+    t.social = socially_adaptive_reward(w, scene, world, events, &t.humans_in_range);
     t.velocity = -w.nav_velocity * speed_gap;  // 0 unless the R_vpref variant is chosen
   } else {
     // The baselines: one preferred speed for the robot...
@@ -104,6 +106,7 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
       const bool per_entry = w.proxemic_payment == ProxemicPayment::kPerEntry;
       int m = 0, intrusions = 0;
       for (int i = 1; i < world.num_agents(); ++i) {
+        if (!agent_present(scene, world.step, i)) continue;
         if (center_distance(world, 0, i) >= w.r_si) continue;
         ++m;
         const bool inside = per_entry ? events.robot_entered(i, w.robot_r_prox)

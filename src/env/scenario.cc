@@ -33,6 +33,10 @@ AgentParams draw_human(const HumanDistribution& dist, Rng& rng, Vec2 start, Vec2
   h.r_prox = rng.uniform(dist.r_prox_min, dist.r_prox_max);
   const Vec2 d = goal - start;
   h.start_heading = std::atan2(d.y, d.x);
+  // Drawn only when asked for, so that scenes without unaware humans keep their random stream.
+  if (dist.unaware_share > 0.0 && rng.bernoulli(dist.unaware_share)) {
+    h.policy = HumanPolicy::kOrcaUnaware;
+  }
   return h;
 }
 
@@ -151,6 +155,10 @@ Scene build(const ScenarioSpec& spec, const SquareCrossing& sq, Rng& rng) {
   return scene;
 }
 
+Scene build(const ScenarioSpec& spec, const RecordedScene& r, Rng& rng) {
+  return build_recorded_scene(spec, r, rng);
+}
+
 Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) {
   Scene scene;
   scene.agents = f.agents;
@@ -210,6 +218,7 @@ int scenario_num_humans(const ScenarioSpec& spec) {
     int operator()(const Passing&) const { return 2; }
     int operator()(const SquareCrossing& s) const { return s.num_humans; }
     int operator()(const FileScenario& f) const { return static_cast<int>(f.agents.size()) - 1; }
+    int operator()(const RecordedScene& r) const { return r.max_people; }
   };
   return std::visit(Visitor{}, spec.kind);
 }

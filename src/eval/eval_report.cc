@@ -88,21 +88,22 @@ std::string scenario_metrics_json_array(const std::vector<ScenarioMetrics>& all)
 
 void print_metrics_table(std::ostream& out, const std::vector<ScenarioMetrics>& all) {
   char line[512];
-  std::snprintf(line, sizeof(line), "%-20s %-18s %5s %5s %5s %6s %6s %6s  %-11s %-11s %-11s %-11s %-12s %s\n",
+  std::snprintf(line, sizeof(line), "%-20s %-18s %5s %5s %5s %6s %6s %6s  %-11s %-11s %-11s %-11s %-12s %-11s %s\n",
                 "scenario", "policy", "eps", "succ", "col", "tmout", "#viol", "#entr", "dist robot",
-                "dist human", "time robot", "time human", "human return", "h-h col/viol");
+                "dist human", "time robot", "time human", "human return", "closest (m)",
+                "h-h col/viol");
   out << line;
   for (const ScenarioMetrics& m : all) {
     std::string policy = m.policy;
     if (policy.size() > 18) policy = "…" + policy.substr(policy.size() - 17);
     std::snprintf(line, sizeof(line),
-                  "%-20s %-18s %5d %5d %5d %6d %6lld %6lld  %-11s %-11s %-11s %-11s %-12s %lld/%lld\n",
+                  "%-20s %-18s %5d %5d %5d %6d %6lld %6lld  %-11s %-11s %-11s %-11s %-12s %-11s %lld/%lld\n",
                   m.scenario.c_str(), policy.c_str(), m.episodes, m.success, m.collisions,
                   m.timeouts, m.proxemic_violations, m.proxemic_entries,
                   mean_pm_std(m.distance_ratio_robot).c_str(),
                   mean_pm_std(m.distance_ratio_human).c_str(), mean_pm_std(m.time_ratio_robot).c_str(),
                   mean_pm_std(m.time_ratio_human).c_str(), mean_pm_std(m.human_return).c_str(),
-                  m.human_human_collisions, m.human_human_violations);
+                  mean_pm_std(m.closest_approach).c_str(), m.human_human_collisions, m.human_human_violations);
     out << line;
   }
 }

@@ -71,7 +71,7 @@ void human_ratios(const Scene& scene, const World& world, const ArrivalTracker& 
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
   RobotPolicy p;
-  p.name = policy == BaselinePolicy::kOrca ? "orca" : "straight";
+  p.name = baseline_policy_names()[static_cast<int>(policy)];
   auto scratch = std::make_shared<AgentScratch>();
   p.act = [policy, scratch](const Env& env, const float*, const float*, float* action) {
     const Vec2 desired = baseline_desired_velocity(policy, env.scene(), env.world(), *scratch);
@@ -88,7 +88,8 @@ EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& polic
   const int humans = scenario_num_humans(scenario);
   cfg.observation = policy.observation;
   if (cfg.observation.max_humans <= 0) cfg.observation.max_humans = std::max(humans, 1);
-  if (humans > cfg.observation.max_humans) {
+  // A recorded crowd varies from step to step: the policy sees its closest max_humans people.
+  if (humans > cfg.observation.max_humans && !std::holds_alternative<RecordedScene>(scenario.kind)) {
     throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +
                                 " humans but policy " + policy.name + " observes at most " +
                                 std::to_string(cfg.observation.max_humans));
@@ -139,9 +140,10 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
     m.robot_time_ratio = time_ratio(ep.robot_time, robot.start, robot.goal, robot.v_pref);
   }
 
-  // After a success the robot parks at its goal and the humans walk on.
+  // After a success the robot parks at its goal and the humans walk on (recorded people have
+  // no goal of their own: their ratios are not measured).
   World world = env.world();
-  if (ep.end == EpisodeEnd::kSuccess) {
+  if (ep.end == EpisodeEnd::kSuccess && scene.tracks.empty()) {
     walk_humans_to_goals(scene, world, RobotMotion{Vec2{}, world.robot_heading}, &arrivals, &m,
                          record);
   }

@@ -15,6 +15,7 @@
 
 #include "field_yaml.h"
 #include "sinav/config/config_fields.h"
+#include "sinav/io/eth_ucy.h"
 #include "sinav/io/scenario_yaml.h"
 #include "yaml_strict.h"
 
@@ -70,12 +71,23 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
              std::to_string(humans) + " does not match the scene file, which has " +
                  std::to_string(file_humans) + " humans");
     }
+  } else if (is_recorded_scene_name(name)) {
+    if (humans_given) {
+      m.fail(m.node("humans"), "humans",
+             "does not apply to a recorded scene (scenario.name is '" + name +
+                 "'): the recording decides its people");
+    }
+    try {
+      *spec = recorded_scenario(name);
+    } catch (const std::exception& e) {
+      m.fail(name_node, "name", std::string("cannot read the recording: ") + e.what());
+    }
   } else {
     bool known = false;
     for (const std::string& n : scenario_names()) known = known || n == name;
     if (!known) {
       m.fail(name_node, "name",
-             "'" + name + "' is not allowed (allowed: " + join(scenario_names()) +
+             "'" + name + "' is not allowed (allowed: " + join(all_scenario_names()) +
                  ", or a scene file path ending in .yaml)");
     }
     *spec = scenario_by_name(name);
@@ -224,7 +236,10 @@ std::string experiment_config_to_yaml(const ExperimentConfig& config) {
   const auto* file = std::get_if<FileScenario>(&spec.kind);
   o << "scenario:\n";
   o << "  name: " << (file ? quoted(file->path) : spec.name) << "\n";
-  o << "  humans: " << scenario_num_humans(spec) << "\n";
+  // A recorded scene's people come from the recording (the key would be refused on reading).
+  if (!std::holds_alternative<RecordedScene>(spec.kind)) {
+    o << "  humans: " << scenario_num_humans(spec) << "\n";
+  }
   io::YamlFieldWriter scenario(o, 1);
   for_each_field(spec, scenario);
   io::YamlFieldWriter rest(o, 0);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "field_yaml.h"
+#include "sinav/io/eth_ucy.h"
 #include "yaml_strict.h"
 
 namespace sinav {
@@ -66,7 +67,10 @@ Scene parse_scene_yaml(const std::string& text, const std::string& file) {
       a.v_pref = h.number("v_pref", 1.0, 1e-3, 100.0, "(0, 100] m/s");
       a.r_prox = h.number("r_prox", 0.0, 0.0, 10.0, "[0, 10] m");
       a.cooperation = h.number("c", 0.5, 0.0, 1.0, "[0, 1]");
-      const std::string policy = h.text("policy", "orca", human_policy_names());
+      // replay and replay_reactive need a recorded track: only the recorded scenes have them.
+      const std::vector<std::string> scene_policies(human_policy_names().begin(),
+                                                    human_policy_names().begin() + 3);
+      const std::string policy = h.text("policy", "orca", scene_policies);
       a.policy = static_cast<HumanPolicy>(std::find(human_policy_names().begin(),
                                                     human_policy_names().end(), policy) -
                                           human_policy_names().begin());
@@ -118,7 +122,23 @@ bool is_scene_file(const std::string& path) {
 }
 
 ScenarioSpec resolve_scenario(const std::string& name, int num_humans) {
-  if (!is_scene_path(name)) return scenario_by_name(name, num_humans);
+  if (is_recorded_scene_name(name)) {
+    if (num_humans >= 0) {
+      throw std::invalid_argument("recorded scene " + name +
+                                  ": the recording decides its people; --humans cannot change that");
+    }
+    return recorded_scenario(name);
+  }
+  if (!is_scene_path(name)) {
+    const std::vector<std::string> built_in = scenario_names();
+    if (std::find(built_in.begin(), built_in.end(), name) == built_in.end()) {
+      std::string valid;
+      for (const std::string& n : all_scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
+      throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid +
+                                  ", or a path ending in .yaml)");
+    }
+    return scenario_by_name(name, num_humans);
+  }
   const Scene scene = load_scene_yaml(name);
   if (num_humans >= 0 && num_humans != scene.num_humans()) {
     throw std::invalid_argument("scenario file " + name + " has " +

@@ -7,6 +7,7 @@
 
 #include "sinav/base/files.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/eth_ucy.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "yaml_strict.h"
@@ -107,7 +108,7 @@ void read_eval(io::StrictMap& top, const std::string& path, SweepPlan* plan) {
   for (const YAML::Node& s : scenarios) {
     if (!s.IsScalar()) e.fail(s, "scenarios", "expected a scenario name");
     try {
-      (void)scenario_by_name(s.Scalar());
+      if (!is_recorded_scene_name(s.Scalar())) (void)scenario_by_name(s.Scalar());
     } catch (const std::invalid_argument& err) {
       e.fail(s, "scenarios", err.what());
     }

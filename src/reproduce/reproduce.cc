@@ -16,13 +16,16 @@
 #include <thread>
 
 #include "sinav/base/files.h"
+#include "sinav/base/machine.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
+#include "sinav/io/eth_ucy.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "sinav/io/run_watch.h"
 #include "sinav/reproduce/reproduce_report.h"
 #include "sinav/rl/policy_file.h"
+#include "sinav/rl/torch_setup.h"
 #include "sinav/rl/trainer.h"
 #include "sinav/viz/figure.h"
 #include "sinav/viz/plot.h"
@@ -251,6 +254,60 @@ void write_figures(const std::vector<Curve>& curves, const FigureEpisodes& episo
   write_replay_html(episodes.replay, episodes.replay_titles, out + "/replay.html");
 }
 
+// The recorded pedestrians (docs/recorded.md): the seed-0 model of every method and the robots
+// without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
+// world's settings; one figure per scene (the first episode, every method side by side).
+ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const ReproduceOptions& options,
+                              ReproduceReport* report, Log& log) {
+  ReportTable t;
+  t.title = "Recorded pedestrians (ETH/UCY): seed-0 models, " + std::to_string(options.episodes) +
+            " episodes per scene";
+  t.header = {"robot", "scene", "success", "collisions", "timeouts", "violations (entries)",
+              "closest approach (m)", "time ratio robot"};
+  t.note = "replay: the recorded people walk their tracks and never avoid the robot; _reactive: "
+           "they follow their tracks by ORCA with personal space and give way. `still` stands at "
+           "its start (nobody passes within 1 m of it: the floor is 0 collisions). "
+           "docs/recorded.md";
+  std::vector<std::pair<std::string, RobotPolicy>> robots;
+  for (const ReproduceRun& run : runs) {
+    if (run.seed != 0) continue;
+    const ReproduceMethod& method = reproduce_methods()[run.method];
+    robots.push_back({method.label, model_robot_policy(load_policy_runner(RunDir{run.dir}.model()),
+                                                       method.label)});
+  }
+  const size_t learned = robots.size();
+  for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill}) {
+    robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b)});
+  }
+  const ExperimentConfig& world = runs.front().config;
+  std::map<std::string, std::vector<EpisodeRecord>> figures;
+  for (const std::string& scene : recorded_scene_names()) {
+    for (size_t k = 0; k < robots.size(); ++k) {
+      const EvalResult r = evaluate_in_world(scene, world, robots[k].second, options,
+                                             k < learned ? 1 : 0);
+      const ScenarioMetrics& m = r.summary;
+      char closest[32];
+      std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
+      t.rows.push_back({robots[k].first, scene, std::to_string(m.success),
+                        std::to_string(m.collisions), std::to_string(m.timeouts),
+                        std::to_string(m.proxemic_entries), closest,
+                        mean_pm_std(m.time_ratio_robot)});
+      if (!r.records.empty()) figures[scene].push_back(r.records[0]);
+    }
+    log.line("evaluated the recorded scene " + scene);
+  }
+  std::vector<std::string> titles;
+  for (size_t k = 0; k < learned; ++k) titles.push_back(robots[k].first);
+  for (const auto& [scene, records] : figures) {
+    if (is_recorded_scene_name(scene) && scene.find("_reactive") != std::string::npos) continue;
+    const std::string path = "figures/recorded_" + scene + ".png";
+    render_side_by_side(records, titles, options.out_dir + "/" + path);
+    report->figures.push_back({path, scene + " (replay), first evaluation episode of the seed-0 "
+                                             "models among the recorded people."});
+  }
+  return t;
+}
+
 }  // namespace
 
 ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream& out) {
@@ -265,7 +322,7 @@ ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream&
   report.steps_per_run = options.steps_per_run;
   report.episodes = options.episodes;
   report.command = options.command;
-  report.machine = std::to_string(std::thread::hardware_concurrency()) + " hardware threads";
+  report.machine = describe_machine() + ", " + rl::detect_blas().describe();
 
   const std::vector<double> train_seconds = train_all(runs, options, log);
   if (options.stop != nullptr && options.stop->load()) {
@@ -300,6 +357,7 @@ ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream&
     report.methods.push_back(evaluate_baseline(baseline, world, options));
   }
   write_figures(curves, episodes, options.out_dir, &report);
+  report.extra_tables.push_back(evaluate_recorded(runs, options, &report, log));
 
   ReproduceOutputs paths{options.out_dir + "/report.md", options.out_dir + "/report.html",
                          options.out_dir + "/replay.html"};

@@ -6,6 +6,7 @@
 
 #include "sinav/config/config_fields.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/eth_ucy.h"
 #include "sinav/reproduce/reproduce.h"
 
 namespace sinav {
@@ -77,7 +78,7 @@ std::vector<ReproduceRun> plan_reproduction(const ReproduceOptions& options) {
 }
 
 ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& config) {
-  ScenarioSpec spec = scenario_by_name(name);
+  ScenarioSpec spec = is_recorded_scene_name(name) ? recorded_scenario(name) : scenario_by_name(name);
   const ScenarioSpec& trained = config.env.scenario;
   spec.sim = trained.sim;
   spec.humans = trained.humans;

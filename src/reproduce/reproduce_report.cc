@@ -199,6 +199,7 @@ ReportPage reproduce_page(const ReproduceReport& r) {
                 "Evaluation: " + std::to_string(r.episodes) + " fixed-seed episodes per scenario",
                 "Command: `" + r.command + "`", "Machine: " + r.machine};
   page.tables = all_tables(r);
+  page.tables.insert(page.tables.end(), r.extra_tables.begin(), r.extra_tables.end());
   page.figures = r.figures;
   return page;
 }

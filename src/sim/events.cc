@@ -41,6 +41,7 @@ void compute_events(const Scene& scene, const World& world, StepEvents* events) 
   const int n = world.num_agents();
   events->robot_surface.assign(n, kFar);
   for (int i = 1; i < n; ++i) {
+    if (!agent_present(scene, world.step, i)) continue;  // far away, for the entry test too
     const double s = surface_distance(scene, world, 0, i);
     events->robot_surface[i] = s;
     if (s < events->min_robot_surface) events->min_robot_surface = s;
@@ -51,7 +52,9 @@ void compute_events(const Scene& scene, const World& world, StepEvents* events) 
     }
   }
   for (int i = 1; i < n; ++i) {
+    if (!agent_present(scene, world.step, i)) continue;
     for (int j = i + 1; j < n; ++j) {
+      if (!agent_present(scene, world.step, j)) continue;
       const double s = surface_distance(scene, world, i, j);
       if (s <= 0.0) ++events->human_collisions;
       if (s < scene.agents[i].r_prox) ++events->human_violations;

@@ -35,18 +35,20 @@ Vec2 action_toward(const Scene& scene, const World& world, Vec2 desired) {
 }
 
 const std::vector<std::string>& baseline_policy_names() {
-  static const std::vector<std::string> names = {"orca", "straight"};
+  static const std::vector<std::string> names = {"orca", "straight", "still"};
   return names;
 }
 
 BaselinePolicy parse_baseline_policy(const std::string& name) {
   if (name == "orca") return BaselinePolicy::kOrca;
   if (name == "straight") return BaselinePolicy::kStraight;
-  throw std::invalid_argument("unknown robot policy '" + name + "' (valid: orca, straight)");
+  if (name == "still") return BaselinePolicy::kStill;
+  throw std::invalid_argument("unknown robot policy '" + name + "' (valid: orca, straight, still)");
 }
 
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
                                AgentScratch& scratch) {
+  if (policy == BaselinePolicy::kStill) return {};
   if (policy == BaselinePolicy::kStraight) {
     return preferred_velocity(scene, world, 0);
   }

@@ -8,6 +8,16 @@
 namespace sinav {
 
 Vec2 preferred_velocity(const Scene& scene, const World& world, int i) {
+  if (is_recorded(scene, i)) {
+    // Toward where the recording has it at the next step, at most v_pref.
+    const Track& t = scene.tracks[i];
+    const int64_t next = world.step + 1 - t.first_step;
+    if (next < 1 || next >= static_cast<int64_t>(t.pos.size())) return {};
+    const Vec2 v = (t.pos[next] - world.pos[i]) * (1.0 / scene.config.dt);
+    const double speed = norm(v);
+    const double v_max = scene.agents[i].v_pref;
+    return speed > v_max ? v * (v_max / speed) : v;
+  }
   const bool returns = i != 0 && scene.config.human_at_goal == HumanAtGoal::kReturn;
   if (world.at_goal[i] && !returns) return {};
   const Vec2 to_target = current_target(scene, world, i) - world.pos[i];
@@ -65,12 +75,16 @@ Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const Ne
   const size_t count = scratch.neighbor_ids.size();
   scratch.neighbors.resize(count);
   const double base = agent.radius + 2.0 * cfg.safety_margin;
+  size_t used = 0;
   for (size_t k = 0; k < count; ++k) {
     const int j = scratch.neighbor_ids[k];
-    scratch.neighbors[k] = {world.pos[j], world.vel[j],
-                            base + scene.agents[j].radius + personal_space(scene, i, j),
-                            orca_time_horizon(scene, i, j)};
+    if (!agent_present(scene, world.step, j)) continue;  // a recorded person not (yet) there
+    if (j == 0 && agent.policy == HumanPolicy::kOrcaUnaware) continue;
+    scratch.neighbors[used++] = {world.pos[j], world.vel[j],
+                                 base + scene.agents[j].radius + personal_space(scene, i, j),
+                                 orca_time_horizon(scene, i, j)};
   }
+  scratch.neighbors.resize(used);
   OrcaAgent self;
   self.pos = world.pos[i];
   self.vel = world.vel[i];
@@ -80,6 +94,28 @@ Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const Ne
   return orca_velocity(self, scratch.neighbors.data(), scratch.neighbors.size(), cfg.dt,
                        scratch.orca);
 }
+
+namespace {
+
+// A human's velocity for the coming step. A recorded person moves only while it is in the scene
+// now and at the next step; `replay` moves it onto its track's next point exactly.
+Vec2 human_velocity(const Scene& scene, const World& world, int i, const NeighborGrid* grid,
+                    AgentScratch& scratch) {
+  const HumanPolicy policy = scene.agents[i].policy;
+  if (policy == HumanPolicy::kStatic) return {};
+  if (is_recorded(scene, i)) {
+    if (!agent_present(scene, world.step, i) || !agent_present(scene, world.step + 1, i)) {
+      return {};
+    }
+    if (policy == HumanPolicy::kReplay) {
+      const Track& t = scene.tracks[i];
+      return (t.pos[world.step + 1 - t.first_step] - world.pos[i]) * (1.0 / scene.config.dt);
+    }
+  }
+  return orca_agent_velocity(scene, world, i, grid, scratch);
+}
+
+}  // namespace
 
 bool uses_grid(const Scene& scene) { return scene.num_agents() >= scene.config.grid_threshold; }
 
@@ -100,10 +136,7 @@ void step_world(const Scene& scene, World& world, const RobotMotion& robot, SimW
     AgentScratch& scratch = ws.per_thread[worker];
     for (int k = begin; k < end; ++k) {
       const int i = k + 1;
-      ws.new_vel[i] =
-          scene.agents[i].policy == HumanPolicy::kStatic
-              ? Vec2{}
-              : orca_agent_velocity(scene, world, i, grid ? &ws.grid : nullptr, scratch);
+      ws.new_vel[i] = human_velocity(scene, world, i, grid ? &ws.grid : nullptr, scratch);
     }
   };
   if (used_pool != nullptr) {
@@ -123,6 +156,15 @@ void step_world(const Scene& scene, World& world, const RobotMotion& robot, SimW
     world.vel[i] = ws.new_vel[i];
     world.pos[i] += ws.new_vel[i] * dt;
     world.path_length[i] += norm(ws.new_vel[i]) * dt;
+    if (is_recorded(scene, i)) {
+      // On its track exactly (pos + v dt can be an ulp off), and no goal to reach.
+      const Track& t = scene.tracks[i];
+      if (scene.agents[i].policy == HumanPolicy::kReplay && agent_present(scene, world.step, i) &&
+          agent_present(scene, world.step - 1, i)) {
+        world.pos[i] = t.pos[world.step - t.first_step];
+      }
+      continue;
+    }
     if (returns && i != 0) {
       // A returning human turns round at each end of its walk; the first arrival is its goal's.
       if (norm(world.pos[i] - current_target(scene, world, i)) > tolerance) continue;

@@ -31,7 +31,7 @@ const std::vector<std::string>& kinematics_names() {
 }
 
 const std::vector<std::string>& human_policy_names() {
-  static const std::vector<std::string> names = {"orca", "static"};
+  static const std::vector<std::string> names = {"orca", "static", "orca_unaware", "replay", "replay_reactive"};
   return names;
 }
 

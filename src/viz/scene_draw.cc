@@ -284,6 +284,10 @@ struct SceneLayers {
 
   double fade(int s) const { return (rec.steps[s].world.time - t0) / t_end; }
   int agent_last(int a) const { return a == 0 ? robot_last : last; }
+  // A recorded person is drawn only while it is in the scene.
+  bool shown(int a, int s) const { return agent_present(rec.scene, rec.steps[s].world.step, a); }
+  // Recorded people get no start and goal markers (their tracks show where they walked).
+  bool marked(int a) const { return !is_recorded(rec.scene, a); }
 };
 
 // 1. Personal spaces at the disc instants (lowest layer, light fills), in a frame the current
@@ -292,6 +296,7 @@ void draw_spaces(const SceneLayers& l) {
   for (int s : l.instants) {
     for (int a = 1; a < l.n; ++a) {
       if (l.frame && s == l.last) continue;
+      if (!l.shown(a, s)) continue;
       const double f = l.fade(s);
       personal_space(l.cr, l.rec, l.v, a, s,
                      l.frame ? kSceneStyle.trail_space_alpha_base +
@@ -303,6 +308,7 @@ void draw_spaces(const SceneLayers& l) {
   if (!l.frame) return;
   const RecordedStep& now = l.rec.steps[l.last];
   for (int a = 1; a < l.n; ++a) {
+    if (!l.shown(a, l.last)) continue;
     const bool violated = now.robot_active && std::find(now.robot_violations.begin(),
                                                         now.robot_violations.end(),
                                                         a) != now.robot_violations.end();
@@ -338,6 +344,7 @@ double marker_size(const View& v) { return std::clamp(0.09 * v.scale, 3.0, 6.0);
 void draw_goals(const SceneLayers& l) {
   for (int a = l.n - 1; a >= 0; --a) {
     const AgentParams& p = l.rec.scene.agents[a];
+    if (!l.marked(a)) continue;
     if (a == 0) {
       robot_goal(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), std::clamp(0.16 * l.v.scale, 5.0, 9.0));
     } else {
@@ -353,6 +360,7 @@ void draw_discs(const SceneLayers& l) {
     for (int a = 0; a < l.n; ++a) {
       if (s > l.agent_last(a)) continue;
       if (l.frame && s == l.agent_last(a)) continue;
+      if (!l.shown(a, s)) continue;
       discs.push_back({l.rec.steps[s].world.time, a, s});
     }
   }
@@ -374,6 +382,7 @@ void draw_discs(const SceneLayers& l) {
   }
   if (!l.frame) return;
   for (int a = 0; a < l.n; ++a) {
+    if (!l.shown(a, l.agent_last(a))) continue;
     agent_disc(l.cr, l.rec, l.v, a, l.agent_last(a), kSceneStyle.agent_alpha, true);
   }
 }
@@ -381,6 +390,7 @@ void draw_discs(const SceneLayers& l) {
 // 5. Start squares on top of the first disc.
 void draw_starts(const SceneLayers& l) {
   for (int a = 0; a < l.n; ++a) {
+    if (!l.marked(a)) continue;
     const Vec2 p = l.rec.scene.agents[a].start;
     start_square(l.cr, l.v.x(p.x), l.v.y(p.y), 0.6 * marker_size(l.v), agent_color(a));
   }

@@ -34,12 +34,16 @@ for f in training_success circle_crossing_ho circle_crossing_he passing_prox pas
   check "figure $f is a PNG" python3 -c "import sys; sys.exit(0 if open('$out/figures/$f.png','rb').read(8)==b'\x89PNG\r\n\x1a\n' else 1)"
 done
 check "html embeds the figures" grep -q "data:image/png;base64" "$out/report.html"
-# The SI config's warm-up (1 M of 2 M steps) keeps its share of the 2,048-step budget.
-check "warm-up scaled with the budget" grep -q "reward_warmup_steps: 1024 " "$out/train/si_seed0/config.yaml"
+# Table I's reward from step 0: no warm-up in the shipped SI config, on any budget.
+check "no warm-up" grep -q "reward_warmup_steps: 0 " "$out/train/si_seed0/config.yaml"
 check "straight and orca rows beside the learned ones" grep -q "straight (no learning)" "$out/report.md"
 check "orca row" grep -q "orca (no learning)" "$out/report.md"
 check "the world is named" grep -q "of their personal space from the robot" "$out/report.md"
-check "the SI deviation is named" grep -q "personal-space penalty fades in over the first 50%" "$out/report.md"
+check "the log-std deviation is named" grep -q "log-std -1" "$out/report.md"
+check "the CPU is named" grep -qF "Machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')" "$out/report.md"
+check "recorded pedestrians table" grep -q "Recorded pedestrians (ETH/UCY)" "$out/report.md"
+check "recorded scene rows" grep -q "| zara2_reactive |" "$out/report.md"
+check "recorded figure" test -s "$out/figures/recorded_zara1.png"
 check "baselines have no warm-up" grep -q "reward_warmup_steps: 0 " "$out/train/sa_k0_seed0/config.yaml"
 
 # A second call reuses the trainings.

@@ -146,7 +146,8 @@ TEST(Env, TrainingRewardChangesTheRobotRewardButNotTheMetrics) {
     random_action(rng, act);
     const StepResult a = paper.step(act, oa.data(), ma.data());
     const StepResult b = warm.step(act, ob.data(), mb.data());
-    if (!paper.info().events.robot_violations.empty()) {
+    // R_prox is paid per entry (reward.proxemic_payment's default).
+    if (!paper.info().events.robot_entries.empty()) {
       ++steps_with_violation;
       EXPECT_GT(b.reward, a.reward);
     } else {

@@ -40,6 +40,7 @@ struct Hand {
 TEST(Observation, ValuesForHandPlacedWorld) {
   Hand h;
   ObservationConfig cfg;
+  cfg.frame = ObservationFrame::kWorld;  // the values below are world-frame
   cfg.history = 0;
   cfg.max_humans = 2;
   ObservationBuilder b(cfg);
@@ -60,6 +61,7 @@ TEST(Observation, ValuesForHandPlacedWorld) {
 TEST(Observation, PaddingRowsComeFirstAndAreMasked) {
   Hand h;
   ObservationConfig cfg;
+  cfg.frame = ObservationFrame::kWorld;  // the values below are world-frame
   cfg.history = 2;
   cfg.max_humans = 5;
   ObservationBuilder b(cfg);
@@ -82,6 +84,7 @@ TEST(Observation, PaddingRowsComeFirstAndAreMasked) {
 TEST(Observation, KeepsTheClosestWhenThereAreMoreHumansThanRows) {
   Hand h;
   ObservationConfig cfg;
+  cfg.frame = ObservationFrame::kWorld;  // the values below are world-frame
   cfg.history = 0;
   cfg.max_humans = 1;
   ObservationBuilder b(cfg);
@@ -94,6 +97,7 @@ TEST(Observation, KeepsTheClosestWhenThereAreMoreHumansThanRows) {
 TEST(Observation, HistoryStartsFilledAndShiftsNewestFirst) {
   Hand h;
   ObservationConfig cfg;
+  cfg.frame = ObservationFrame::kWorld;  // the values below are world-frame
   cfg.history = 3;
   cfg.max_humans = 2;
   ObservationBuilder b(cfg);
@@ -124,6 +128,7 @@ TEST(Observation, HistoryStartsFilledAndShiftsNewestFirst) {
 TEST(Observation, HeadingFrameRotatesVectorsButNotDistances) {
   Hand h;
   ObservationConfig world_cfg, ego_cfg;
+  world_cfg.frame = ObservationFrame::kWorld;
   world_cfg.history = ego_cfg.history = 0;
   world_cfg.max_humans = ego_cfg.max_humans = 2;
   ego_cfg.frame = ObservationFrame::kHeading;
@@ -144,6 +149,7 @@ TEST(Observation, HeadingFrameRotatesVectorsButNotDistances) {
 TEST(Observation, GoalFramePutsTheGoalOnTheXAxis) {
   Hand h;  // goal (3, 4): direction atan2(4, 3), heading 0.3
   ObservationConfig world_cfg, goal_cfg;
+  world_cfg.frame = ObservationFrame::kWorld;
   world_cfg.history = goal_cfg.history = 0;
   world_cfg.max_humans = goal_cfg.max_humans = 2;
   goal_cfg.frame = ObservationFrame::kGoal;

@@ -39,7 +39,7 @@ TEST(SociallyIntegratedReward, OneHumanInsidePersonalSpace) {
   HandWorld hw = hand_world({1.0, 0.0}, {{{1.1, 0.0}, {0.0, 0.5}}}, {0.8});
   RewardWeights w;
   int m = 0;
-  const double r_sa = socially_adaptive_reward(w, hw.world, hw.events, &m);
+  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, hw.events, &m);
   EXPECT_EQ(m, 1);
   EXPECT_NEAR(r_sa, -0.052 * 0.5 - 1.1, 1e-12);
 }
@@ -54,7 +54,7 @@ TEST(SociallyIntegratedReward, AveragesOverHumansInRange) {
                             {0.8, 0.3, 0.8});
   RewardWeights w;
   int m = 0;
-  const double r_sa = socially_adaptive_reward(w, hw.world, hw.events, &m);
+  const double r_sa = socially_adaptive_reward(w, hw.scene, hw.world, hw.events, &m);
   EXPECT_EQ(m, 2);
   EXPECT_NEAR(r_sa, (-0.052 * 0.5 - 1.1 + 0.0) / 2.0, 1e-12);
   const RewardTerms t = compute_reward(RewardModel::kSociallyIntegrated, w, hw.scene, hw.world,
@@ -70,7 +70,7 @@ TEST(SociallyIntegratedReward, ZeroWhenNobodyWithinRadius) {
                             {0.8, 0.8});
   RewardWeights w;
   int m = -1;
-  EXPECT_EQ(socially_adaptive_reward(w, hw.world, hw.events, &m), 0.0);  // d = 3.0 is not < 3.0
+  EXPECT_EQ(socially_adaptive_reward(w, hw.scene, hw.world, hw.events, &m), 0.0);  // d = 3.0 is not < 3.0
   EXPECT_EQ(m, 0);
 }
 
@@ -81,11 +81,11 @@ TEST(SociallyIntegratedReward, InverseDistanceWeighting) {
   RewardWeights w;
   w.weighting = SocialWeighting::kInverseDistance;
   const double r1 = -0.052 * 1.0, r2 = -0.052 * 1.0;
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events),
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world, hw.events),
               (4.0 / 3.0 * r1 + 2.0 / 3.0 * r2) / 2.0, 1e-12);
   // Make only the close human differ: speed 1.0 like the robot.
   hw.world.vel[1] = {1.0, 0.0};
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events), (2.0 / 3.0 * r2) / 2.0, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world, hw.events), (2.0 / 3.0 * r2) / 2.0, 1e-12);
 }
 
 TEST(NavigationReward, ProgressSignConvention) {
@@ -126,6 +126,7 @@ TEST(SociallyAwareReward, FixedPersonalSpaceAndPreferredSpeed) {
                              {{0.0, -5.0}, {0.0, 0.0}}},
                             {0.0, 0.8, 0.0});
   RewardWeights w;
+  w.proxemic_payment = ProxemicPayment::kEveryStep;  // kNoEvents: no entries to pay
   const RewardTerms t = compute_reward(RewardModel::kSociallyAware, w, hw.scene, hw.world,
                                        kNoEvents, EpisodeEnd::kRunning, 5.0, 5.0);
   EXPECT_NEAR(t.velocity, -0.052 * 0.5, 1e-12);
@@ -153,11 +154,12 @@ TEST(SociallyIntegratedReward, ReadsTheViolationsFromTheStepEvents) {
                             {0.8, 0.3});
   ASSERT_EQ(hw.events.robot_violations, std::vector<int>{1});
   RewardWeights w;
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, hw.events), -1.1 / 2.0, 1e-12);
-  EXPECT_EQ(socially_adaptive_reward(w, hw.world, kNoEvents), 0.0);
+  w.proxemic_payment = ProxemicPayment::kEveryStep;
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world, hw.events), -1.1 / 2.0, 1e-12);
+  EXPECT_EQ(socially_adaptive_reward(w, hw.scene, hw.world, kNoEvents), 0.0);
   StepEvents both = hw.events;
   both.robot_violations.push_back(2);
-  EXPECT_NEAR(socially_adaptive_reward(w, hw.world, both), -1.1, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(w, hw.scene, hw.world, both), -1.1, 1e-12);
 }
 
 // Paid per entry, R_prox is paid on the step the robot enters a space and not while it stays
@@ -166,14 +168,15 @@ TEST(ProxemicPayment, PerEntryPaysOncePerIntrusion) {
   // Human 1 at surface 0.5 m < r_prox 0.8, standing; the robot standing too (no speed gap).
   HandWorld hw = hand_world({0.0, 0.0}, {{{1.1, 0.0}, {0.0, 0.0}}}, {0.8});
   RewardWeights every, entry;
+  every.proxemic_payment = ProxemicPayment::kEveryStep;
   entry.proxemic_payment = ProxemicPayment::kPerEntry;
   // First step of the episode: an entry, both pay.
-  EXPECT_NEAR(socially_adaptive_reward(every, hw.world, hw.events), -1.1, 1e-12);
-  EXPECT_NEAR(socially_adaptive_reward(entry, hw.world, hw.events), -1.1, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(every, hw.scene, hw.world, hw.events), -1.1, 1e-12);
+  EXPECT_NEAR(socially_adaptive_reward(entry, hw.scene, hw.world, hw.events), -1.1, 1e-12);
   // The next step, still inside: every_step pays again, per_entry does not.
   compute_events(hw.scene, hw.world, &hw.events);
-  EXPECT_NEAR(socially_adaptive_reward(every, hw.world, hw.events), -1.1, 1e-12);
-  EXPECT_EQ(socially_adaptive_reward(entry, hw.world, hw.events), 0.0);
+  EXPECT_NEAR(socially_adaptive_reward(every, hw.scene, hw.world, hw.events), -1.1, 1e-12);
+  EXPECT_EQ(socially_adaptive_reward(entry, hw.scene, hw.world, hw.events), 0.0);
 
   // Socially aware, r_0prox 0.2: a human at surface 0.1 m.
   HandWorld sa = hand_world({1.0, 0.0}, {{{0.7, 0.0}, {0.0, 0.0}}}, {0.0});

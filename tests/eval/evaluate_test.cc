@@ -45,9 +45,10 @@ TEST(Evaluate, CountsViolationsPerStepAndHumanReturnWithTrueRadii) {
   EXPECT_EQ(m.end, EpisodeEnd::kSuccess);
   EXPECT_EQ(m.steps, 29);  // x = -2.8 ... 2.8, within 0.2 m of the goal
   EXPECT_EQ(m.proxemic_violations, 7);
+  EXPECT_EQ(m.proxemic_entries, 1);
   // The human is within r_SI (centre < 3 m) on all 29 steps: speed gap 1.0 each step, plus R_prox
-  // on the 7 violating steps.
-  EXPECT_NEAR(m.human_return, 29 * -0.052 + 7 * -1.1, 1e-9);
+  // once, for the one entry (human_return counts as the reward pays: per entry by default).
+  EXPECT_NEAR(m.human_return, 29 * -0.052 + 1 * -1.1, 1e-9);
   EXPECT_NEAR(m.robot_distance_ratio, 5.8 / 6.0, 1e-9);
   EXPECT_NEAR(m.robot_time_ratio, 5.8 / 6.0, 1e-9);
   int marked = 0;

@@ -150,7 +150,7 @@ scenario:
   min_separation: 0.9
 sim: {dt: 0.1, time_horizon: 4, neighbor_dist: 8, safety_margin: 0.02, goal_tolerance: 0.15,
       robot_cooperation: 0.4, grid_threshold: 32, kinematics: holonomic}
-observation: {history: 3, max_humans: 10, frame: goal}
+observation: {history: 3, max_humans: 10, frame: heading}
 reward: {model: socially_aware, weighting: inverse_distance, R_g: 5, R_c: 6, R_time: 7,
          R_gd1: 0.15, R_gd2: 0.25, R_v: 0.01, R_prox: 2.2, r_si: 2.5, r_0prox: 0.3}
 env: {invalid_action: zero}
@@ -252,7 +252,7 @@ TEST_P(ShippedConfig, LoadsWithThePapersSettings) {
 INSTANTIATE_TEST_SUITE_P(
     All, ShippedConfig,
     ::testing::Values(
-        Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15, 1'000'000},
+        Shipped{"socially_integrated.yaml", RewardModel::kSociallyIntegrated, 15, 0},
         Shipped{"socially_aware_k0.yaml", RewardModel::kSociallyAware, 0, 0},
         Shipped{"socially_aware_k15.yaml", RewardModel::kSociallyAware, 15, 0},
         Shipped{"collision_avoidance.yaml", RewardModel::kCollisionAvoidance, 15, 0}),

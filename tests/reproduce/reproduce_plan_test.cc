@@ -53,13 +53,13 @@ TEST(PlanReproduction, EveryMethodAndSeedWithTheBudgetApplied) {
     EXPECT_EQ(r.config.train.num_envs, 4);
     EXPECT_EQ(r.config.train.threads, 1) << "parallel trainings get one thread each";
   }
-  // The SI config fades its reward in over the first half of the shipped run: so on any budget.
+  // The shipped SI config trains on Table I's reward from step 0 (docs/learning.md), and a
+  // budget keeps it so.
   const ExperimentConfig si = load_experiment_config(kConfigs + "/socially_integrated.yaml");
-  ASSERT_GT(si.train.reward_warmup_steps, 0);
+  EXPECT_EQ(si.train.reward_warmup_steps, 0);
   const ReproduceRun& si_run = runs[2 * 2];
   ASSERT_STREQ(reproduce_methods()[si_run.method].key, "si");
-  EXPECT_EQ(si_run.config.train.reward_warmup_steps,
-            si.train.reward_warmup_steps * 2048 / si.train.total_steps);
+  EXPECT_EQ(si_run.config.train.reward_warmup_steps, 0);
 }
 
 TEST(PlanReproduction, OneJobKeepsTheConfigsThreads) {
@@ -99,10 +99,14 @@ TEST(ScenarioInWorld, TakesTheTrainedWorldAndKeepsItsProxemics) {
 TEST(DescribeReproduction, WorldAndDeviationsFollowTheConfig) {
   const ExperimentConfig si = load_experiment_config(kConfigs + "/socially_integrated.yaml");
   const ExperimentConfig k0 = load_experiment_config(kConfigs + "/socially_aware_k0.yaml");
-  const std::vector<std::string> si_lines = describe_deviations("SI", si);
-  ASSERT_EQ(si_lines.size(), 1u);
-  EXPECT_NE(si_lines[0].find("first 50% of training"), std::string::npos) << si_lines[0];
+  // The shipped configs have no schedule (the report names their log-std itself).
+  EXPECT_TRUE(describe_deviations("SI", si).empty());
   EXPECT_TRUE(describe_deviations("SA", k0).empty());
+  const ExperimentConfig warm = load_experiment_config(
+      kConfigs + "/socially_integrated.yaml", {"train.reward_warmup_steps=1000000"});
+  const std::vector<std::string> warm_lines = describe_deviations("SI", warm);
+  ASSERT_EQ(warm_lines.size(), 1u);
+  EXPECT_NE(warm_lines[0].find("first 50% of training"), std::string::npos) << warm_lines[0];
   const ExperimentConfig standing =
       load_experiment_config(kConfigs + "/socially_aware_k0.yaml", {"sim.human_at_goal=stop"});
   EXPECT_NE(describe_world(k0).find("walk on from their goals"), std::string::npos);

@@ -28,10 +28,14 @@ uint64_t hash_after_200_steps(const Scene& scene, ThreadPool* pool) {
 
 // Golden hashes, computed once with this implementation (x86-64, g++ 12, -ffp-contract=off).
 // A change here means the simulation's results changed: say why in the commit.
-// The calibrated world (docs/calibration.md: uniform goals, humans keep half their space from the
-// robot and walk on from their goals):
-constexpr uint64_t kGoldenLarge = 0xdaf69c37973d5db7ull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
-constexpr uint64_t kGoldenSmall = 0x14dc01754b56a60full;  // circle_crossing_he, 7 humans (brute force), seed 7
+// Today's world (docs/learning.md: uniform goals, humans keep their whole space from the robot
+// and walk on from their goals):
+constexpr uint64_t kGoldenLarge = 0x640dc0d223763dacull;  // circle_crossing_he, 99 humans (grid + pool), seed 7
+constexpr uint64_t kGoldenSmall = 0x03b9eac756049867ull;  // circle_crossing_he, 7 humans (brute force), seed 7
+// The calibrated world before it (humans keep half their space from the robot): unchanged by
+// the recorded scenes' additions to the step.
+constexpr uint64_t kGoldenLargeHalfSpace = 0xdaf69c37973d5db7ull;
+constexpr uint64_t kGoldenSmallHalfSpace = 0x14dc01754b56a60full;
 // SPEC's first defaults (antipodal goals, the whole space, standing at the goal): the positions
 // and velocities of the constants before the world options (0x9e72e940e8bb0cd2 and
 // 0x026d7b792e8c18ac, which did not hash World::legs).
@@ -43,6 +47,15 @@ ScenarioSpec first_defaults(ScenarioSpec spec) {
   spec.sim.human_robot_space = 1.0;
   spec.sim.human_at_goal = HumanAtGoal::kStop;
   return spec;
+}
+
+TEST(Determinism, HalfSpaceWorldKeepsItsHashes) {
+  ScenarioSpec large = scenario_by_name("circle_crossing_he", 99);
+  ScenarioSpec small = scenario_by_name("circle_crossing_he", 7);
+  large.sim.human_robot_space = small.sim.human_robot_space = 0.5;
+  ThreadPool two(2);
+  EXPECT_EQ(hash_after_200_steps(make_scene(large, 7), &two), kGoldenLargeHalfSpace);
+  EXPECT_EQ(hash_after_200_steps(make_scene(small, 7), nullptr), kGoldenSmallHalfSpace);
 }
 
 TEST(Determinism, FirstDefaultsKeepTheirHashes) {

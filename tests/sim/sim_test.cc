@@ -199,6 +199,7 @@ TEST(StepWorld, OrcaCombinedRadiusFollowsTheSpec) {
   Scene s = test::scene_of({agent({0, 0}, {1, 0}), agent({2, 0}, {0, 0}, 1.0, 0.5, 0.4),
                             agent({4, 0}, {0, 0}, 1.0, 0.5, 0.7)});
   s.config.safety_margin = 0.01;
+  s.config.human_robot_space = 0.5;
   EXPECT_NEAR(orca_combined_radius(s, 1, 2), 0.6 + 0.7 + 0.02, 1e-12);
   EXPECT_NEAR(orca_combined_radius(s, 2, 1), 0.6 + 0.7 + 0.02, 1e-12);
   EXPECT_NEAR(orca_combined_radius(s, 1, 0), 0.6 + 0.5 * 0.4 + 0.02, 1e-12);  // half its space

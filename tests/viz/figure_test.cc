@@ -62,7 +62,7 @@ class FigureTest : public ::testing::Test {
     passing_ =
         new EpisodeRecord(test::record_episode("passing_prox", BaselinePolicy::kOrca, 1, 0.0));
     circle_ =
-        new EpisodeRecord(test::record_episode("circle_crossing_ho", BaselinePolicy::kOrca, 5));
+        new EpisodeRecord(test::record_episode("circle_crossing_ho", BaselinePolicy::kOrca, 5, 0.0));
   }
   static void TearDownTestSuite() {
     delete passing_;

@@ -41,7 +41,7 @@ inline const char* observation_frame_name(ObservationFrame f) {
 struct ObservationConfig {
   int history = 15;     // k >= 0: past temporal parts kept per human (paper: 0 or 15)
   int max_humans = 7;   // rows per observation, >= 1; scenes with more humans keep the closest
-  ObservationFrame frame = ObservationFrame::kWorld;
+  ObservationFrame frame = ObservationFrame::kGoal;  // docs/learning.md
   // Scale distances and relative positions by 1 / kPositionScale and the heading by 1 / pi, as
   // gym-collision-avoidance (the paper's env's model) normalises its observations; velocities and
   // radii stay in m/s and m.

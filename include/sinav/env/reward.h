@@ -46,7 +46,7 @@ struct RewardWeights {
   // added to R_nav (the paper's other placement of the velocity reward). 0 = the paper's method.
   double nav_velocity = 0.0;
   SocialWeighting weighting = SocialWeighting::kUniform;
-  ProxemicPayment proxemic_payment = ProxemicPayment::kEveryStep;
+  ProxemicPayment proxemic_payment = ProxemicPayment::kPerEntry;  // docs/learning.md
 
   void validate() const;
 };
@@ -73,8 +73,9 @@ RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, d
 
 // The socially integrated R_SA (also the human_return metric): the humans within r_SI of the
 // robot, their speeds from `world`, their personal-space violations (or, paid per entry, the
-// entries) from `events` (the same events termination and the metrics read).
-double socially_adaptive_reward(const RewardWeights& w, const World& world,
+// entries) from `events` (the same events termination and the metrics read). Recorded people who
+// are not in the scene at this step take no part.
+double socially_adaptive_reward(const RewardWeights& w, const Scene& scene, const World& world,
                                 const StepEvents& events, int* humans_in_range = nullptr);
 
 // All terms of one step. prev_goal_dist / goal_dist: d_g before and after the step.

@@ -8,6 +8,7 @@
 #include <variant>
 #include <vector>
 
+#include "sinav/env/recording.h"
 #include "sinav/sim/world.h"
 
 namespace sinav {
@@ -18,6 +19,9 @@ struct HumanDistribution {
   double cooperation_min = 0.3, cooperation_max = 0.7;  // c
   double r_prox_min = 0.0, r_prox_max = 0.8;          // m
   double radius = 0.3;                                // m
+  // Share of the humans who do not see the robot (HumanPolicy::kOrcaUnaware: they avoid each
+  // other, never the robot), drawn per human; 0: everyone sees it (SPEC §2).
+  double unaware_share = 0.0;
 };
 
 struct RobotSpec {
@@ -69,7 +73,20 @@ struct FileScenario {
   double time_limit = 0.0;          // s, 0: the default (agent_time_limit)
 };
 
-using ScenarioKind = std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario>;
+// Recorded people (ETH/UCY, io/eth_ucy.h names the scenes): an episode is a time window of one
+// of the scene's recordings, the robot walking straight across the crowd's main direction, from
+// a start to a goal nobody passes near in the window. docs/recorded.md gives the rule.
+struct RecordedScene {
+  std::vector<std::shared_ptr<const Recording>> recordings;  // the scene's files
+  HumanPolicy people = HumanPolicy::kReplay;  // kReplay or kReplayReactive
+  double min_path = 6.0;    // m, the robot's start-goal distance, at least
+  double max_path = 12.0;   // m, at most
+  double clearance = 1.0;   // m, nobody's centre this close to the start or goal in the window
+  int max_people = 0;       // the most people in one frame of any recording (scenario_num_humans)
+};
+
+using ScenarioKind =
+    std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario, RecordedScene>;
 
 struct ScenarioSpec {
   std::string name;
@@ -87,7 +104,7 @@ const std::vector<std::string>& scenario_names();
 // keeps the default. Throws std::invalid_argument listing the valid names.
 ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
 
-// The number of humans the scenario makes.
+// The number of humans the scenario makes (a recorded scene: the most people at once).
 int scenario_num_humans(const ScenarioSpec& spec);
 
 // Draws one scene. Every random draw comes from `seed`.
@@ -95,6 +112,10 @@ int scenario_num_humans(const ScenarioSpec& spec);
 constexpr int kMaxHumans = 4096;
 
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed);
+
+// One episode of a recorded scene (make_scene's part for RecordedScene; docs/scenarios.md).
+class Rng;
+Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& scene, Rng& rng);
 
 // The robot's time limit in `scene`: its own `time_limit` if set, else agent_time_limit; never
 // more than kMaxEpisodeSteps steps.

@@ -32,6 +32,7 @@ struct ReproduceReport {
   std::string world;        // one line: the world the runs were trained and evaluated in
   std::vector<std::string> deviations;  // from the paper's Table I, one sentence each
   std::vector<MethodResults> methods;  // the learned methods, then the baselines
+  std::vector<ReportTable> extra_tables;  // after Table II: the recorded pedestrians
   std::vector<ReportFigure> figures;
 };
 

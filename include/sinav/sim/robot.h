@@ -25,6 +25,7 @@ constexpr double kMaxTurnPerStep = kPi / 3.0;
 enum class BaselinePolicy {
   kOrca,      // the robot avoids like a human, with no personal space
   kStraight,  // full speed straight at the goal
+  kStill,     // stands at its start: how often the others walk into a robot that does nothing
 };
 
 const std::vector<std::string>& baseline_policy_names();

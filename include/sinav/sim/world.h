@@ -22,8 +22,14 @@ inline const char* kinematics_name(Kinematics k) {
 enum class HumanPolicy {
   kOrca,    // ORCA with personal space and cooperation (SPEC §2)
   kStatic,  // stands still; others avoid it
+  kOrcaUnaware,  // ORCA against the other humans only: does not see the robot (nor avoid it)
+  // Recorded people (ETH/UCY; Scene::tracks holds where they walked):
+  kReplay,          // walks its recorded track exactly and sees nobody; others avoid it
+  kReplayReactive,  // walks toward its track's next point as its preferred velocity, running
+                    // ORCA (personal space, cooperation) against everyone it sees
 };
-const std::vector<std::string>& human_policy_names();  // orca, static (by enum value)
+// orca, static, orca_unaware, replay, replay_reactive (by enum value)
+const std::vector<std::string>& human_policy_names();
 
 // Constant per-agent parameters for one episode (the hidden state s^h plus the radius).
 struct AgentParams {
@@ -63,8 +69,9 @@ struct SimConfig {
   Kinematics kinematics = Kinematics::kUnicycle;
   // How humans treat the robot and what they do at their goals (SPEC §2): the defaults are the
   // calibrated world of docs/calibration.md.
-  double human_robot_space = 0.5;    // share of r_prox_i a human keeps from the robot, [0, 1]; 0:
-                                     // collision avoidance only, 1: its whole space
+  double human_robot_space = 1.0;    // share of r_prox_i a human keeps from the robot, [0, 1]; 0:
+                                     // collision avoidance only, 1: its whole space (SPEC §2's
+                                     // first reading; chosen again in docs/learning.md)
   double human_robot_horizon = 5.0;  // s, ORCA tau a human uses against the robot, > 0
   HumanHumanSpace human_human_space = HumanHumanSpace::kMax;
   HumanAtGoal human_at_goal = HumanAtGoal::kReturn;
@@ -78,12 +85,21 @@ struct SimConfig {
 // The fields of the `sim` section (fields.h): key, unit, range and meaning, declared once.
 void for_each_field(SimConfig& c, FieldVisitor& v);
 
+// Where a recorded person is at every step it is in the scene: present from step first_step to
+// first_step + pos.size() - 1, absent before and after (it stands where it appears or left, and
+// nobody sees it, collides with it or observes it). An empty track: always present.
+struct Track {
+  int64_t first_step = 0;
+  std::vector<Vec2> pos;  // m, one per step
+};
+
 // The constant model of one episode.
 struct Scene {
   std::string name;
   SimConfig config;
   std::vector<AgentParams> agents;  // (n), agents[0] is the robot
   double time_limit = 0.0;          // s, robot timeout (SPEC §4)
+  std::vector<Track> tracks;        // (n) in a recorded scene, else empty
 
   int num_agents() const { return static_cast<int>(agents.size()); }
   int num_humans() const { return num_agents() - 1; }
@@ -123,6 +139,19 @@ double agent_time_limit(const SimConfig& config, const AgentParams& agent);
 
 // Builds the initial World of a scene (positions at the starts, velocities zero).
 World initial_world(const Scene& scene);
+
+// Whether agent i is in the scene at `step` (only recorded people come and go).
+inline bool agent_present(const Scene& s, int64_t step, int i) {
+  if (s.tracks.empty()) return true;
+  const Track& t = s.tracks[i];
+  return t.pos.empty() ||
+         (step >= t.first_step && step - t.first_step < static_cast<int64_t>(t.pos.size()));
+}
+
+// Whether agent i follows a recorded track (replay or replay_reactive).
+inline bool is_recorded(const Scene& s, int i) {
+  return !s.tracks.empty() && !s.tracks[i].pos.empty();
+}
 
 // Where agent i is heading now: its goal, or its start on the way back (HumanAtGoal::kReturn).
 inline Vec2 current_target(const Scene& s, const World& w, int i) {

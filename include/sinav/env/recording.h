@@ -1,0 +1,39 @@
+// Recorded pedestrians (ETH/UCY; docs/scenarios.md): each person's positions at the recording's
+// annotated frames. io/eth_ucy.h reads them; the recorded scenarios (env/scenario.h) draw their
+// episodes from them.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sinav/base/math.h"
+
+namespace sinav {
+
+struct RecordedPerson {
+  int64_t id = 0;
+  int64_t first_frame = 0;   // the frame of points[0]
+  std::vector<Vec2> points;  // m, one per frame_step frames (the track is contiguous)
+};
+
+struct Recording {
+  std::string name;                  // the file's stem, e.g. biwi_eth
+  int64_t frame_step = 10;           // frames between two annotations of a person
+  double seconds_per_frame = 0.04;   // 0.4 s per 10 frames
+  std::vector<RecordedPerson> people;  // by first frame, then id
+  int64_t annotated_frames = 0;      // distinct frames with anybody in them
+  int max_people_in_frame = 0;
+
+  double time_of(int64_t frame) const { return static_cast<double>(frame) * seconds_per_frame; }
+  double first_time(const RecordedPerson& p) const { return time_of(p.first_frame); }
+  double last_time(const RecordedPerson& p) const {
+    return time_of(p.first_frame + frame_step * (static_cast<int64_t>(p.points.size()) - 1));
+  }
+};
+
+// Where person p is at time t (s), linear between its annotated frames (docs/scenarios.md);
+// t must lie within [first_time(p), last_time(p)].
+Vec2 recorded_position(const Recording& r, const RecordedPerson& p, double t);
+
+}  // namespace sinav

@@ -1,0 +1,39 @@
+// The ETH/UCY recordings (data/eth_ucy/, its README): a strict reader for the plain-text format
+// `frame  id  x  y` and the five standard scenes as scenario names (docs/scenarios.md).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "sinav/env/recording.h"
+#include "sinav/env/scenario.h"
+
+namespace sinav {
+
+// Reads one recording. Errors (std::invalid_argument) name the file and line: a line without
+// four numbers, a non-finite or non-integer frame or id, a frame going backwards, a person seen
+// twice in one frame, a person whose annotations are not contiguous (every track in the eight
+// files is: a gap is refused, not interpolated across).
+Recording parse_eth_ucy(const std::string& text, const std::string& source_name);
+Recording read_eth_ucy(const std::string& path);
+
+// The directory holding the recordings: $SINAV_DATA_DIR/eth_ucy if set, else the source tree's
+// data/eth_ucy.
+std::string eth_ucy_dir();
+
+// eth, hotel, univ, zara1, zara2 and the same with _reactive (replay_reactive people).
+const std::vector<std::string>& recorded_scene_names();
+bool is_recorded_scene_name(const std::string& name);
+
+// The files of a scene (without the directory): eth biwi_eth; hotel biwi_hotel; univ
+// students001, students003; zara1 crowds_zara01; zara2 crowds_zara02.
+std::vector<std::string> recorded_scene_files(const std::string& name);
+
+// The scenario of a recorded scene name, its recordings read once per process.
+ScenarioSpec recorded_scenario(const std::string& name);
+
+// Every scenario name: the built-in ones, then the recorded scenes.
+std::vector<std::string> all_scenario_names();
+
+}  // namespace sinav

@@ -1,0 +1,206 @@
+#include "sinav/io/eth_ucy.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <unordered_map>
+#include <vector>
+
+#include "sinav/base/files.h"
+
+namespace sinav {
+namespace {
+
+constexpr int64_t kFrameStep = 10;  // frames between two annotations (0.4 s)
+
+[[noreturn]] void fail(const std::string& source, int64_t line, const std::string& what) {
+  throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + what);
+}
+
+// An integer written as a number ("780" or "780.0"), refused when fractional or huge.
+int64_t whole(double v, const std::string& source, int64_t line, const char* what) {
+  if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 1e15) {
+    fail(source, line, std::string(what) + " must be a whole number");
+  }
+  return static_cast<int64_t>(v);
+}
+
+struct OpenTrack {
+  size_t person;       // index into Recording::people
+  int64_t last_frame;  // of its newest point
+  int64_t last_line;
+};
+
+}  // namespace
+
+Recording parse_eth_ucy(const std::string& text, const std::string& source) {
+  Recording rec;
+  const size_t slash = source.find_last_of('/');
+  rec.name = source.substr(slash == std::string::npos ? 0 : slash + 1);
+  if (rec.name.size() > 4 && rec.name.compare(rec.name.size() - 4, 4, ".txt") == 0) {
+    rec.name.resize(rec.name.size() - 4);
+  }
+  std::unordered_map<int64_t, OpenTrack> by_id;
+  std::istringstream in(text);
+  std::string raw;
+  int64_t line = 0, frame_before = -1, people_in_frame = 0;
+  while (std::getline(in, raw)) {
+    ++line;
+    if (raw.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
+    // Four numbers (strtod, so that "nan" is read as one and refused by name below).
+    std::istringstream fields(raw);
+    std::vector<std::string> tokens;
+    for (std::string t; fields >> t;) tokens.push_back(t);
+    double values[4] = {0, 0, 0, 0};
+    bool numbers = tokens.size() == 4;
+    for (size_t k = 0; numbers && k < 4; ++k) {
+      char* end = nullptr;
+      values[k] = std::strtod(tokens[k].c_str(), &end);
+      numbers = end != tokens[k].c_str() && *end == '\0';
+    }
+    if (!numbers) fail(source, line, "expected four numbers 'frame id x y', got '" + raw + "'");
+    const double f = values[0], id_value = values[1], x = values[2], y = values[3];
+    const int64_t frame = whole(f, source, line, "the frame");
+    const int64_t id = whole(id_value, source, line, "the pedestrian id");
+    if (frame < 0) fail(source, line, "the frame is negative");
+    if (!std::isfinite(x) || !std::isfinite(y)) fail(source, line, "x and y must be finite");
+    if (frame < frame_before) {
+      fail(source, line, "frame " + std::to_string(frame) + " comes after frame " +
+                             std::to_string(frame_before) + " (frames must not go backwards)");
+    }
+    if (frame != frame_before) {
+      ++rec.annotated_frames;
+      people_in_frame = 0;
+    }
+    frame_before = frame;
+    rec.max_people_in_frame = std::max<int>(rec.max_people_in_frame, ++people_in_frame);
+    auto it = by_id.find(id);
+    if (it == by_id.end()) {
+      by_id[id] = {rec.people.size(), frame, line};
+      rec.people.push_back({id, frame, {{x, y}}});
+      continue;
+    }
+    OpenTrack& t = it->second;
+    if (frame == t.last_frame) {
+      fail(source, line, "pedestrian " + std::to_string(id) + " appears twice in frame " +
+                             std::to_string(frame) + " (also line " + std::to_string(t.last_line) +
+                             ")");
+    }
+    if (frame != t.last_frame + kFrameStep) {
+      fail(source, line, "pedestrian " + std::to_string(id) + " reappears at frame " +
+                             std::to_string(frame) + " after frame " +
+                             std::to_string(t.last_frame) + " (line " +
+                             std::to_string(t.last_line) + "): tracks must be contiguous, " +
+                             std::to_string(kFrameStep) + " frames apart");
+    }
+    t.last_frame = frame;
+    t.last_line = line;
+    rec.people[t.person].points.push_back({x, y});
+  }
+  if (rec.people.empty()) fail(source, line, "no pedestrians");
+  std::stable_sort(rec.people.begin(), rec.people.end(),
+                   [](const RecordedPerson& a, const RecordedPerson& b) {
+                     return a.first_frame != b.first_frame ? a.first_frame < b.first_frame
+                                                           : a.id < b.id;
+                   });
+  return rec;
+}
+
+Recording read_eth_ucy(const std::string& path) { return parse_eth_ucy(read_file(path), path); }
+
+std::string eth_ucy_dir() {
+  const char* env = std::getenv("SINAV_DATA_DIR");
+  if (env != nullptr && *env != '\0') return std::string(env) + "/eth_ucy";
+  return std::string(SINAV_DATA_DIR) + "/eth_ucy";
+}
+
+namespace {
+
+const std::vector<std::pair<std::string, std::vector<std::string>>>& scene_files() {
+  static const std::vector<std::pair<std::string, std::vector<std::string>>> files = {
+      {"eth", {"biwi_eth"}},
+      {"hotel", {"biwi_hotel"}},
+      {"univ", {"students001", "students003"}},
+      {"zara1", {"crowds_zara01"}},
+      {"zara2", {"crowds_zara02"}},
+  };
+  return files;
+}
+
+constexpr const char* kReactive = "_reactive";
+
+// The scene part of a name: "eth_reactive" -> "eth".
+std::string base_name(const std::string& name, bool* reactive) {
+  const std::string suffix = kReactive;
+  *reactive = name.size() > suffix.size() &&
+              name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return *reactive ? name.substr(0, name.size() - suffix.size()) : name;
+}
+
+std::shared_ptr<const Recording> cached_recording(const std::string& file) {
+  static std::mutex mutex;
+  static std::map<std::string, std::shared_ptr<const Recording>> cache;
+  const std::string path = eth_ucy_dir() + "/" + file + ".txt";
+  std::lock_guard<std::mutex> lock(mutex);
+  auto it = cache.find(path);
+  if (it == cache.end()) {
+    it = cache.emplace(path, std::make_shared<const Recording>(read_eth_ucy(path))).first;
+  }
+  return it->second;
+}
+
+}  // namespace
+
+const std::vector<std::string>& recorded_scene_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& [scene, files] : scene_files()) out.push_back(scene);
+    for (const auto& [scene, files] : scene_files()) out.push_back(scene + kReactive);
+    return out;
+  }();
+  return names;
+}
+
+bool is_recorded_scene_name(const std::string& name) {
+  const auto& names = recorded_scene_names();
+  return std::find(names.begin(), names.end(), name) != names.end();
+}
+
+std::vector<std::string> recorded_scene_files(const std::string& name) {
+  bool reactive = false;
+  const std::string scene = base_name(name, &reactive);
+  for (const auto& [n, files] : scene_files()) {
+    if (n == scene) return files;
+  }
+  throw std::invalid_argument("unknown recorded scene '" + name + "'");
+}
+
+ScenarioSpec recorded_scenario(const std::string& name) {
+  if (!is_recorded_scene_name(name)) {
+    throw std::invalid_argument("unknown recorded scene '" + name + "'");
+  }
+  bool reactive = false;
+  base_name(name, &reactive);
+  RecordedScene rs;
+  rs.people = reactive ? HumanPolicy::kReplayReactive : HumanPolicy::kReplay;
+  for (const std::string& file : recorded_scene_files(name)) {
+    rs.recordings.push_back(cached_recording(file));
+    rs.max_people = std::max(rs.max_people, rs.recordings.back()->max_people_in_frame);
+  }
+  ScenarioSpec spec;
+  spec.name = name;
+  spec.kind = rs;
+  return spec;
+}
+
+std::vector<std::string> all_scenario_names() {
+  std::vector<std::string> out = scenario_names();
+  for (const std::string& n : recorded_scene_names()) out.push_back(n);
+  return out;
+}
+
+}  // namespace sinav

@@ -1,0 +1,287 @@
+// The ETH/UCY reader and the recorded scenes (include/sinav/io/eth_ucy.h, docs/recorded.md): the
+// counts of data/eth_ucy/README.md, errors that name the line, replayed people on their tracks,
+// reactive people who leave them only when someone comes close, one episode per seed.
+#include "sinav/io/eth_ucy.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "fixtures.h"
+#include "sinav/base/rng.h"
+#include "sinav/env/env.h"
+#include "sinav/sim/events.h"
+#include "sinav/sim/robot.h"
+#include "sinav/sim/sim.h"
+
+namespace sinav {
+namespace {
+
+const std::string kData = std::string(SINAV_SOURCE_DIR) + "/data/eth_ucy/";
+
+struct Counts {
+  const char* file;
+  size_t people;
+  int64_t frames;
+  int most;
+};
+
+class ReadmeCounts : public ::testing::TestWithParam<Counts> {};
+
+TEST_P(ReadmeCounts, MatchTheReadme) {
+  const Counts c = GetParam();
+  const Recording r = read_eth_ucy(kData + c.file + ".txt");
+  EXPECT_EQ(r.name, c.file);
+  EXPECT_EQ(r.people.size(), c.people);
+  EXPECT_EQ(r.annotated_frames, c.frames);
+  EXPECT_EQ(r.max_people_in_frame, c.most);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllEight, ReadmeCounts,
+                         ::testing::Values(Counts{"biwi_eth", 360, 876, 27},
+                                           Counts{"biwi_hotel", 389, 1168, 18},
+                                           Counts{"crowds_zara01", 148, 872, 20},
+                                           Counts{"crowds_zara02", 204, 1052, 20},
+                                           Counts{"crowds_zara03", 137, 754, 18},
+                                           Counts{"students001", 415, 444, 75},
+                                           Counts{"students003", 434, 541, 52},
+                                           Counts{"uni_examples", 118, 734, 9}));
+
+std::string error_of(const std::string& text) {
+  try {
+    parse_eth_ucy(text, "bad.txt");
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(EthUcyReader, ErrorsNameTheLine) {
+  EXPECT_NE(error_of("0\t1\t1.0\t2.0\n10\t1\t1.5\n").find("bad.txt:2:"), std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1.0\tnan\n").find("bad.txt:1: x and y must be finite"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\n10\t2\t1\t2\n0\t3\t1\t2\n").find("bad.txt:3: frame 0 comes after"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\n10\t1\t1\t2\n40\t1\t1\t2\n").find("bad.txt:3: pedestrian 1 reappears"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\n0\t1\t1\t2\n").find("bad.txt:2: pedestrian 1 appears twice"),
+            std::string::npos);
+  EXPECT_NE(error_of("0.5\t1\t1\t2\n").find("bad.txt:1: the frame must be a whole number"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\t7\n").find("bad.txt:1: expected four numbers"), std::string::npos);
+  EXPECT_NE(error_of("").find("no pedestrians"), std::string::npos);
+  EXPECT_EQ(error_of("0\t1\t1\t2\n\n10\t1\t1.4\t2\n"), "");  // blank lines are skipped
+}
+
+TEST(EthUcyReader, LinearBetweenFrames) {
+  const Recording r = parse_eth_ucy("0\t1\t0\t0\n10\t1\t0.4\t-0.8\n", "two.txt");
+  ASSERT_EQ(r.people.size(), 1u);
+  const RecordedPerson& p = r.people[0];
+  EXPECT_DOUBLE_EQ(r.last_time(p), 0.4);
+  const Vec2 half = recorded_position(r, p, 0.2);
+  EXPECT_NEAR(half.x, 0.2, 1e-12);
+  EXPECT_NEAR(half.y, -0.4, 1e-12);
+}
+
+TEST(RecordedScenes, NamesResolveAndAreListed) {
+  for (const std::string& name : recorded_scene_names()) {
+    const ScenarioSpec s = recorded_scenario(name);
+    ASSERT_TRUE(std::holds_alternative<RecordedScene>(s.kind)) << name;
+    EXPECT_GT(scenario_num_humans(s), 0) << name;
+  }
+  EXPECT_EQ(recorded_scene_files("univ").size(), 2u);
+  EXPECT_EQ(std::get<RecordedScene>(recorded_scenario("zara1_reactive").kind).people,
+            HumanPolicy::kReplayReactive);
+  EXPECT_THROW(recorded_scenario("zara3"), std::invalid_argument);
+}
+
+// Every recorded person stays within 1 cm of its recorded track at every recorded frame.
+TEST(RecordedScenes, ReplayedPeopleWalkTheirTracks) {
+  const ScenarioSpec spec = recorded_scenario("zara1");
+  const RecordedScene& rs = std::get<RecordedScene>(spec.kind);
+  for (uint64_t seed = 0; seed < 5; ++seed) {
+    const Scene scene = make_scene(spec, seed);
+    World world = initial_world(scene);
+    SimWorkspace ws;
+    ws.per_thread.resize(1);
+    double worst = 0.0;
+    int checked = 0;
+    while (world.time < scene.time_limit - 1e-9) {
+      step_world(scene, world, RobotMotion{}, ws);
+      for (int i = 1; i < scene.num_agents(); ++i) {
+        if (!agent_present(scene, world.step, i)) continue;
+        const Track& t = scene.tracks[i];
+        worst = std::max(worst, norm(world.pos[i] - t.pos[world.step - t.first_step]));
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 100);
+    EXPECT_LT(worst, 0.01) << "seed " << seed;
+    // The tracks themselves are the recording's, sampled every 0.2 s: at each frame time they are
+    // the recorded points.
+    (void)rs;
+  }
+}
+
+TEST(RecordedScenes, TracksHitTheRecordedFrames) {
+  const Recording r = read_eth_ucy(kData + "crowds_zara01.txt");
+  const RecordedPerson& p = r.people[3];
+  for (size_t k = 0; k < p.points.size(); ++k) {
+    const Vec2 q = recorded_position(r, p, r.first_time(p) + 0.4 * static_cast<double>(k));
+    EXPECT_LT(norm(q - p.points[k]), 1e-9) << k;
+  }
+}
+
+TEST(RecordedScenes, OneSeedOneEpisode) {
+  const ScenarioSpec spec = recorded_scenario("univ");
+  const Scene a = make_scene(spec, 42), b = make_scene(spec, 42), c = make_scene(spec, 43);
+  EXPECT_TRUE(test::same_scene(a, b));
+  ASSERT_EQ(a.tracks.size(), b.tracks.size());
+  for (size_t i = 0; i < a.tracks.size(); ++i) {
+    EXPECT_EQ(a.tracks[i].first_step, b.tracks[i].first_step);
+    EXPECT_EQ(a.tracks[i].pos, b.tracks[i].pos);
+  }
+  EXPECT_FALSE(test::same_scene(a, c));
+  // And the whole episode, step by step.
+  auto run = [&](const Scene& s) {
+    World w = initial_world(s);
+    SimWorkspace ws;
+    ws.per_thread.resize(1);
+    for (int k = 0; k < 60; ++k) step_world(s, w, RobotMotion{}, ws);
+    return hash_world(w);
+  };
+  EXPECT_EQ(run(a), run(b));
+}
+
+// The robot's start and goal are clear of everyone for the whole window.
+TEST(RecordedScenes, StartAndGoalAreClear) {
+  for (const char* name : {"eth", "hotel", "univ", "zara1", "zara2"}) {
+    const ScenarioSpec spec = recorded_scenario(name);
+    for (uint64_t seed = 0; seed < 10; ++seed) {
+      const Scene s = make_scene(spec, seed);
+      for (int i = 1; i < s.num_agents(); ++i) {
+        for (const Vec2& q : s.tracks[i].pos) {
+          ASSERT_GE(norm(q - s.agents[0].start), 1.0) << name << " seed " << seed;
+          ASSERT_GE(norm(q - s.agents[0].goal), 1.0) << name << " seed " << seed;
+        }
+      }
+    }
+  }
+}
+
+// replay_reactive people follow their tracks while nobody is near, and give way to a robot that
+// stands in their path.
+TEST(RecordedScenes, ReactivePeopleLeaveTheirTracksOnlyForOthers) {
+  // One recorded person walking along x; in one scene the robot is far away, in the other it
+  // stands on the track.
+  Recording rec;
+  rec.name = "line";
+  RecordedPerson p;
+  p.id = 1;
+  for (int k = 0; k <= 20; ++k) p.points.push_back({-4.0 + 0.4 * k, 0.0});  // 1 m/s
+  rec.people.push_back(p);
+  auto scene_with_robot_at = [&](Vec2 robot) {
+    Scene s;
+    AgentParams r;
+    r.start = r.goal = robot;
+    s.agents.push_back(r);
+    s.tracks.emplace_back();
+    Track t;
+    for (int k = 0; k <= 40; ++k) t.pos.push_back(recorded_position(rec, rec.people[0], 0.2 * k));
+    AgentParams h;
+    h.start = t.pos.front();
+    h.goal = t.pos.back();
+    h.v_pref = 1.25;
+    h.r_prox = 0.3;
+    h.cooperation = 0.5;
+    h.policy = HumanPolicy::kReplayReactive;
+    s.agents.push_back(h);
+    s.tracks.push_back(t);
+    s.time_limit = 8.0;
+    return s;
+  };
+  auto max_deviation = [](const Scene& s) {
+    World w = initial_world(s);
+    SimWorkspace ws;
+    ws.per_thread.resize(1);
+    double worst = 0.0;
+    for (int k = 0; k < 40; ++k) {
+      step_world(s, w, RobotMotion{}, ws);
+      worst = std::max(worst, norm(w.pos[1] - s.tracks[1].pos[w.step]));
+    }
+    return worst;
+  };
+  EXPECT_LT(max_deviation(scene_with_robot_at({0.0, 20.0})), 1e-9);
+  EXPECT_GT(max_deviation(scene_with_robot_at({0.0, 0.0})), 0.3);
+}
+
+// A recorded person who walks into a standing robot is a collision, as in the simulated scenes;
+// people who are not in the scene yet are neither seen nor hit.
+TEST(RecordedScenes, CollisionsCountAsInTheSimulator) {
+  Scene s;
+  AgentParams r;
+  r.start = r.goal = {0.0, 0.0};
+  s.agents.push_back(r);
+  s.tracks.emplace_back();
+  AgentParams h;
+  h.policy = HumanPolicy::kReplay;
+  h.r_prox = 0.5;
+  Track walker, late;
+  for (int k = 0; k <= 10; ++k) walker.pos.push_back({-2.0 + 0.2 * k, 0.0});
+  late.first_step = 5;
+  late.pos = {{0.1, 0.1}, {0.1, 0.1}};  // on the robot, but only from step 5
+  h.start = walker.pos.front();
+  s.agents.push_back(h);
+  h.start = late.pos.front();
+  s.agents.push_back(h);
+  s.tracks = {Track{}, walker, late};
+  World w = initial_world(s);
+  SimWorkspace ws;
+  ws.per_thread.resize(1);
+  StepEvents ev;
+  compute_events(s, w, &ev);
+  EXPECT_TRUE(ev.robot_collisions.empty()) << "the late person is not there yet";
+  int first_collision = -1, first_violation = -1;
+  for (int k = 1; k <= 10 && first_collision < 0; ++k) {
+    step_world(s, w, RobotMotion{}, ws);
+    compute_events(s, w, &ev);
+    const bool walker_hit = std::find(ev.robot_collisions.begin(), ev.robot_collisions.end(), 1) !=
+                            ev.robot_collisions.end();
+    const bool walker_inside = std::find(ev.robot_violations.begin(), ev.robot_violations.end(),
+                                         1) != ev.robot_violations.end();
+    if (walker_inside && first_violation < 0) first_violation = k;
+    if (walker_hit) first_collision = k;
+    if (k < 5) {
+      EXPECT_EQ(std::count(ev.robot_collisions.begin(), ev.robot_collisions.end(), 2), 0);
+    }
+  }
+  // Surfaces touch at centre distance 0.6 m: x = -0.6 at step 7; inside 0.5 m of space from
+  // centre distance 1.1 m: x = -1.0 at step 5.
+  EXPECT_EQ(first_collision, 7);
+  EXPECT_EQ(first_violation, 5);
+}
+
+TEST(RecordedScenes, ObservationSeesOnlyPeopleWhoAreThere) {
+  EnvConfig cfg;
+  cfg.scenario = recorded_scenario("univ");
+  cfg.observation.max_humans = 200;
+  Env env(cfg);
+  std::vector<float> obs(env.obs_size()), mask(env.max_humans());
+  env.reset(3, obs.data(), mask.data());
+  for (int k = 0; k < 30 && !env.done(); ++k) {
+    int present = 0;
+    for (int i = 1; i < env.scene().num_agents(); ++i) {
+      present += agent_present(env.scene(), env.world().step, i) ? 1 : 0;
+    }
+    int rows = 0;
+    for (float m : mask) rows += m > 0.5f ? 1 : 0;
+    ASSERT_EQ(rows, std::min(present, 200)) << "step " << k;
+    const float still[2] = {0.0f, 0.0f};
+    env.step(still, obs.data(), mask.data());
+  }
+}
+
+}  // namespace
+}  // namespace sinav
