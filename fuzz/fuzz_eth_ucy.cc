@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       for (const sinav::Vec2& q : p.points) {
         if (!std::isfinite(q.x) || !std::isfinite(q.y)) __builtin_trap();
       }
-      const sinav::Vec2 mid = sinav::recorded_position(r, p, 0.5 * (r.first_time(p) + r.last_time(p)));
+      const sinav::Vec2 mid =
+          sinav::recorded_position(r, p, 0.5 * (r.first_time(p) + r.last_time(p)));
       if (!std::isfinite(mid.x) || !std::isfinite(mid.y)) __builtin_trap();
     }
   } catch (const std::invalid_argument& e) {

@@ -1,4 +1,4 @@
-// Episodes drawn from recorded pedestrians (ETH/UCY): the rule of docs/scenarios.md.
+// Episodes drawn from recorded pedestrians (ETH/UCY): the rule of docs/recorded.md.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -12,7 +12,8 @@ namespace sinav {
 Vec2 recorded_position(const Recording& r, const RecordedPerson& p, double t) {
   const int64_t n = static_cast<int64_t>(p.points.size());
   if (n == 1) return p.points[0];
-  const double s = (t - r.first_time(p)) / (static_cast<double>(r.frame_step) * r.seconds_per_frame);
+  const double s =
+      (t - r.first_time(p)) / (static_cast<double>(r.frame_step) * r.seconds_per_frame);
   const int64_t i = std::clamp<int64_t>(static_cast<int64_t>(std::floor(s)), 0, n - 2);
   const double u = std::clamp(s - static_cast<double>(i), 0.0, 1.0);
   return p.points[i] + (p.points[i + 1] - p.points[i]) * u;
@@ -28,7 +29,8 @@ constexpr int kMinCrossings = 2;  // recorded people who cross the robot's strai
 // false if none.
 bool steps_in_window(const Recording& rec, const RecordedPerson& p, double t0, double dt,
                      int64_t steps, int64_t* first, int64_t* last) {
-  *first = std::max<int64_t>(0, static_cast<int64_t>(std::ceil((rec.first_time(p) - t0) / dt - kEps)));
+  *first =
+      std::max<int64_t>(0, static_cast<int64_t>(std::ceil((rec.first_time(p) - t0) / dt - kEps)));
   *last = std::min<int64_t>(steps,
                             static_cast<int64_t>(std::floor((rec.last_time(p) - t0) / dt + kEps)));
   return *first <= *last;
@@ -46,7 +48,7 @@ bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
 struct Window {
   std::vector<std::vector<Vec2>> tracks;  // per person in the window: its positions per step
   std::vector<int64_t> first_steps;
-  std::vector<size_t> people;             // index into Recording::people
+  std::vector<size_t> people;  // index into Recording::people
 };
 
 Window window_of(const Recording& rec, double t0, double dt, int64_t steps) {
@@ -170,8 +172,8 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
   }
   throw std::runtime_error(spec.name + ": no episode found in " + std::to_string(kMaxDraws) +
                            " draws (no window with the robot's start and goal clear of everyone "
-                           "and at least " + std::to_string(kMinCrossings) +
-                           " people crossing its path)");
+                           "and at least " +
+                           std::to_string(kMinCrossings) + " people crossing its path)");
 }
 
 }  // namespace sinav

@@ -69,8 +69,9 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
     if (frame < 0) fail(source, line, "the frame is negative");
     if (!std::isfinite(x) || !std::isfinite(y)) fail(source, line, "x and y must be finite");
     if (frame < frame_before) {
-      fail(source, line, "frame " + std::to_string(frame) + " comes after frame " +
-                             std::to_string(frame_before) + " (frames must not go backwards)");
+      fail(source, line,
+           "frame " + std::to_string(frame) + " comes after frame " + std::to_string(frame_before) +
+               " (frames must not go backwards)");
     }
     if (frame != frame_before) {
       ++rec.annotated_frames;
@@ -86,27 +87,26 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
     }
     OpenTrack& t = it->second;
     if (frame == t.last_frame) {
-      fail(source, line, "pedestrian " + std::to_string(id) + " appears twice in frame " +
-                             std::to_string(frame) + " (also line " + std::to_string(t.last_line) +
-                             ")");
+      fail(source, line,
+           "pedestrian " + std::to_string(id) + " appears twice in frame " + std::to_string(frame) +
+               " (also line " + std::to_string(t.last_line) + ")");
     }
     if (frame != t.last_frame + kFrameStep) {
-      fail(source, line, "pedestrian " + std::to_string(id) + " reappears at frame " +
-                             std::to_string(frame) + " after frame " +
-                             std::to_string(t.last_frame) + " (line " +
-                             std::to_string(t.last_line) + "): tracks must be contiguous, " +
-                             std::to_string(kFrameStep) + " frames apart");
+      fail(source, line,
+           "pedestrian " + std::to_string(id) + " reappears at frame " + std::to_string(frame) +
+               " after frame " + std::to_string(t.last_frame) + " (line " +
+               std::to_string(t.last_line) + "): tracks must be contiguous, " +
+               std::to_string(kFrameStep) + " frames apart");
     }
     t.last_frame = frame;
     t.last_line = line;
     rec.people[t.person].points.push_back({x, y});
   }
   if (rec.people.empty()) fail(source, line, "no pedestrians");
-  std::stable_sort(rec.people.begin(), rec.people.end(),
-                   [](const RecordedPerson& a, const RecordedPerson& b) {
-                     return a.first_frame != b.first_frame ? a.first_frame < b.first_frame
-                                                           : a.id < b.id;
-                   });
+  std::stable_sort(
+      rec.people.begin(), rec.people.end(), [](const RecordedPerson& a, const RecordedPerson& b) {
+        return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.id < b.id;
+      });
   return rec;
 }
 

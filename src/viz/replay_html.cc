@@ -34,11 +34,23 @@ json episode_json(const EpisodeRecord& rec, const std::string& title) {
   json agents = json::array();
   for (int a = 0; a < n; ++a) {
     const AgentParams& p = rec.scene.agents[a];
-    agents.push_back({{"r", p.radius},
-                      {"rp", p.r_prox},
-                      {"start", {mm(p.start.x), mm(p.start.y)}},
-                      {"goal", {mm(p.goal.x), mm(p.goal.y)}},
-                      {"color", rgb_json(viz::agent_color(a))}});
+    json agent = {{"r", p.radius},
+                  {"rp", p.r_prox},
+                  {"start", {mm(p.start.x), mm(p.start.y)}},
+                  {"goal", {mm(p.goal.x), mm(p.goal.y)}},
+                  {"color", rgb_json(viz::agent_color(a))}};
+    if (is_recorded(rec.scene, a)) {
+      // A recorded person: drawn only in the steps it is in the scene (as the figures do), and
+      // without start and goal markers.
+      int first = steps, last = -1;
+      for (int k = 0; k < steps; ++k) {
+        if (!agent_present(rec.scene, rec.steps[k].world.step, a)) continue;
+        first = std::min(first, k);
+        last = k;
+      }
+      agent["span"] = {first, last};
+    }
+    agents.push_back(std::move(agent));
   }
   json t = json::array(), heading = json::array(), active = json::array(), pos = json::array(),
        viol = json::array(), sparks = json::array(), robot_step = json::array(),

@@ -39,15 +39,12 @@ TEST_P(ReadmeCounts, MatchTheReadme) {
   EXPECT_EQ(r.max_people_in_frame, c.most);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllEight, ReadmeCounts,
-                         ::testing::Values(Counts{"biwi_eth", 360, 876, 27},
-                                           Counts{"biwi_hotel", 389, 1168, 18},
-                                           Counts{"crowds_zara01", 148, 872, 20},
-                                           Counts{"crowds_zara02", 204, 1052, 20},
-                                           Counts{"crowds_zara03", 137, 754, 18},
-                                           Counts{"students001", 415, 444, 75},
-                                           Counts{"students003", 434, 541, 52},
-                                           Counts{"uni_examples", 118, 734, 9}));
+INSTANTIATE_TEST_SUITE_P(
+    AllEight, ReadmeCounts,
+    ::testing::Values(Counts{"biwi_eth", 360, 876, 27}, Counts{"biwi_hotel", 389, 1168, 18},
+                      Counts{"crowds_zara01", 148, 872, 20}, Counts{"crowds_zara02", 204, 1052, 20},
+                      Counts{"crowds_zara03", 137, 754, 18}, Counts{"students001", 415, 444, 75},
+                      Counts{"students003", 434, 541, 52}, Counts{"uni_examples", 118, 734, 9}));
 
 std::string error_of(const std::string& text) {
   try {
@@ -62,15 +59,18 @@ TEST(EthUcyReader, ErrorsNameTheLine) {
   EXPECT_NE(error_of("0\t1\t1.0\t2.0\n10\t1\t1.5\n").find("bad.txt:2:"), std::string::npos);
   EXPECT_NE(error_of("0\t1\t1.0\tnan\n").find("bad.txt:1: x and y must be finite"),
             std::string::npos);
-  EXPECT_NE(error_of("0\t1\t1\t2\n10\t2\t1\t2\n0\t3\t1\t2\n").find("bad.txt:3: frame 0 comes after"),
-            std::string::npos);
-  EXPECT_NE(error_of("0\t1\t1\t2\n10\t1\t1\t2\n40\t1\t1\t2\n").find("bad.txt:3: pedestrian 1 reappears"),
-            std::string::npos);
+  EXPECT_NE(
+      error_of("0\t1\t1\t2\n10\t2\t1\t2\n0\t3\t1\t2\n").find("bad.txt:3: frame 0 comes after"),
+      std::string::npos);
+  EXPECT_NE(
+      error_of("0\t1\t1\t2\n10\t1\t1\t2\n40\t1\t1\t2\n").find("bad.txt:3: pedestrian 1 reappears"),
+      std::string::npos);
   EXPECT_NE(error_of("0\t1\t1\t2\n0\t1\t1\t2\n").find("bad.txt:2: pedestrian 1 appears twice"),
             std::string::npos);
   EXPECT_NE(error_of("0.5\t1\t1\t2\n").find("bad.txt:1: the frame must be a whole number"),
             std::string::npos);
-  EXPECT_NE(error_of("0\t1\t1\t2\t7\n").find("bad.txt:1: expected four numbers"), std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\t7\n").find("bad.txt:1: expected four numbers"),
+            std::string::npos);
   EXPECT_NE(error_of("").find("no pedestrians"), std::string::npos);
   EXPECT_EQ(error_of("0\t1\t1\t2\n\n10\t1\t1.4\t2\n"), "");  // blank lines are skipped
 }
@@ -100,7 +100,6 @@ TEST(RecordedScenes, NamesResolveAndAreListed) {
 // Every recorded person stays within 1 cm of its recorded track at every recorded frame.
 TEST(RecordedScenes, ReplayedPeopleWalkTheirTracks) {
   const ScenarioSpec spec = recorded_scenario("zara1");
-  const RecordedScene& rs = std::get<RecordedScene>(spec.kind);
   for (uint64_t seed = 0; seed < 5; ++seed) {
     const Scene scene = make_scene(spec, seed);
     World world = initial_world(scene);
@@ -119,9 +118,6 @@ TEST(RecordedScenes, ReplayedPeopleWalkTheirTracks) {
     }
     EXPECT_GT(checked, 100);
     EXPECT_LT(worst, 0.01) << "seed " << seed;
-    // The tracks themselves are the recording's, sampled every 0.2 s: at each frame time they are
-    // the recorded points.
-    (void)rs;
   }
 }
 

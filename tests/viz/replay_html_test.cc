@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sinav/io/eth_ucy.h"
 #include "viz/scene_draw.h"
 #include "viz/viz_fixtures.h"
 
@@ -100,6 +101,40 @@ TEST(ReplayHtml, DataIsWhatTheFiguresDraw) {
   // The script is the asset, whole: it reads the data, it does not compute it.
   EXPECT_NE(page.find("e.sparks[s]"), std::string::npos);
   EXPECT_EQ(page.find("PALETTE"), std::string::npos);
+}
+
+// A recorded person is drawn only while it is in the scene: its span is the record steps in
+// which it is present, and it has no start and goal markers.
+TEST(ReplayHtml, RecordedPeopleCarryTheirSpan) {
+  EpisodeRecord rec;
+  rec.scene = make_scene(recorded_scenario("zara1"), 3);
+  rec.policy = "straight";
+  SimWorkspace ws;
+  rec.end = run_baseline_episode(rec.scene, BaselinePolicy::kStraight, ws,
+                                 [&rec](const World& w, const StepEvents*) {
+                                   RecordedStep s;
+                                   s.world = w;
+                                   rec.steps.push_back(std::move(s));
+                                 })
+                .end;
+  const std::string page = replay_html({rec}, {});
+  const std::string open = "<script type=\"application/json\" id=\"sinav-data\">";
+  const size_t begin = page.find(open) + open.size();
+  const nlohmann::json data =
+      nlohmann::json::parse(page.substr(begin, page.find("</script>", begin) - begin));
+  const nlohmann::json& agents = data["episodes"][0]["agents"];
+  ASSERT_EQ(static_cast<int>(agents.size()), rec.scene.num_agents());
+  EXPECT_FALSE(agents[0].contains("span")) << "the robot is always there";
+  int late = 0;
+  for (int a = 1; a < rec.scene.num_agents(); ++a) {
+    ASSERT_TRUE(agents[a].contains("span"));
+    const int first = agents[a]["span"][0], last = agents[a]["span"][1];
+    for (int k = 0; k < static_cast<int>(rec.steps.size()); ++k) {
+      EXPECT_EQ(k >= first && k <= last, agent_present(rec.scene, rec.steps[k].world.step, a));
+    }
+    late += first > 0 ? 1 : 0;
+  }
+  EXPECT_GT(late, 0) << "someone enters the scene during the episode";
 }
 
 TEST(ReplayHtml, TitlesCannotBreakThePage) {

@@ -18,11 +18,11 @@ struct RecordedPerson {
 };
 
 struct Recording {
-  std::string name;                  // the file's stem, e.g. biwi_eth
-  int64_t frame_step = 10;           // frames between two annotations of a person
-  double seconds_per_frame = 0.04;   // 0.4 s per 10 frames
+  std::string name;                    // the file's stem, e.g. biwi_eth
+  int64_t frame_step = 10;             // frames between two annotations of a person
+  double seconds_per_frame = 0.04;     // 0.4 s per 10 frames
   std::vector<RecordedPerson> people;  // by first frame, then id
-  int64_t annotated_frames = 0;      // distinct frames with anybody in them
+  int64_t annotated_frames = 0;        // distinct frames with anybody in them
   int max_people_in_frame = 0;
 
   double time_of(int64_t frame) const { return static_cast<double>(frame) * seconds_per_frame; }

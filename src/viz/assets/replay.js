@@ -34,6 +34,8 @@
     var P = function (s, a) { return [e.pos[s][2 * a], e.pos[s][2 * a + 1]]; };
     var last = function (a) { return a === 0 ? robotStep : k; };
     var color = function (a) { return e.agents[a].color; };
+    // A recorded person is in the scene from span[0] to span[1] (replay_html.cc).
+    var here = function (s, a) { var sp = e.agents[a].span; return !sp || (s >= sp[0] && s <= sp[1]); };
     var a, p, s;
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, canvas.width, canvas.height);
     // The grid (1 m, coarser for large scenes: scene_draw.cc's grid_spacing).
@@ -51,6 +53,7 @@
     }
     // Goals and starts.
     for (a = 0; a < n; a++) {
+      if (e.agents[a].span) continue;
       var g = e.agents[a].goal, st = e.agents[a].start, h = Math.max(3, Math.min(6, 0.09 * v.s));
       ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = 1.6; ctx.beginPath();
       ctx.moveTo(X(g[0]) - h, Y(g[1]) - h); ctx.lineTo(X(g[0]) + h, Y(g[1]) + h);
@@ -67,7 +70,7 @@
       s = e.discs[q];
       var spaceAlpha = SC.trail_space_alpha_base + SC.trail_space_alpha_gain * (e.t[s] - e.t[0]) / tEnd;
       for (a = 1; a < n; a++) {
-        if (e.agents[a].rp <= 0) continue;
+        if (e.agents[a].rp <= 0 || !here(s, a)) continue;
         p = P(s, a);
         ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), (e.agents[a].r + e.agents[a].rp) * v.s, 0, 2 * Math.PI);
         ctx.fillStyle = rgba(color(a), spaceAlpha); ctx.fill();
@@ -77,7 +80,7 @@
       s = e.discs[q];
       var alpha = SC.trail_alpha_base + SC.trail_alpha_gain * (e.t[s] - e.t[0]) / tEnd;
       for (a = 0; a < n; a++) {
-        if (s >= last(a)) continue;
+        if (s >= last(a) || !here(s, a)) continue;
         p = P(s, a);
         ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), e.agents[a].r * v.s, 0, 2 * Math.PI);
         ctx.fillStyle = rgba(color(a), alpha); ctx.fill();
@@ -88,7 +91,7 @@
     // Personal spaces now; red outline when the robot is inside.
     var now = e.viol[k];
     for (a = 1; a < n; a++) {
-      var rp = e.agents[a].rp; if (rp <= 0) continue;
+      var rp = e.agents[a].rp; if (rp <= 0 || !here(k, a)) continue;
       p = P(k, a); var hit = now.indexOf(a) >= 0;
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), (e.agents[a].r + rp) * v.s, 0, 2 * Math.PI);
       ctx.fillStyle = rgba(color(a), hit ? SC.space_alpha_violated : SC.space_alpha); ctx.fill();
@@ -100,7 +103,8 @@
     var order = []; for (a = 1; a < n; a++) order.push(a); order.push(0);
     for (var o = 0; o < order.length; o++) {
       a = order[o];
-      var sa = last(a); p = P(sa, a); var r = e.agents[a].r * v.s;
+      var sa = last(a); if (!here(sa, a)) continue;
+      p = P(sa, a); var r = e.agents[a].r * v.s;
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), r, 0, 2 * Math.PI);
       ctx.fillStyle = rgba(color(a), SC.agent_alpha); ctx.fill();
       ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = 1.2; ctx.stroke();
