@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "sinav/base/rng.h"
 #include "sinav/env/recording.h"
@@ -96,8 +98,20 @@ bool main_axis(const Window& w, Vec2* axis, Vec2* centre) {
 Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rng& rng) {
   if (rs.recordings.empty()) throw std::invalid_argument(spec.name + ": no recordings");
   const double dt = spec.sim.dt;
+  // Each recording's time span [first annotation, last annotation], once for every draw.
+  std::vector<std::pair<double, double>> spans;
+  for (const auto& r : rs.recordings) {
+    double begin = 1e300, end = -1e300;
+    for (const RecordedPerson& p : r->people) {
+      begin = std::min(begin, r->first_time(p));
+      end = std::max(end, r->last_time(p));
+    }
+    spans.push_back({begin, end});
+  }
   for (int draw = 0; draw < kMaxDraws; ++draw) {
-    const Recording& rec = *rs.recordings[rng.below(rs.recordings.size())];
+    const size_t which = rng.below(rs.recordings.size());
+    const Recording& rec = *rs.recordings[which];
+    const auto [t_begin, t_end] = spans[which];
     // The robot's straight path: length L, across the crowd's main axis through its centre
     // (shifted along the axis by up to 1 m either way), in either direction.
     const double length = rng.uniform(rs.min_path, rs.max_path);
@@ -107,11 +121,6 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     robot.goal = {length, 0.0};  // for the time limit only; placed below
     const int64_t steps =
         static_cast<int64_t>(std::ceil(agent_time_limit(spec.sim, robot) / dt - kEps));
-    double t_begin = 1e300, t_end = -1e300;
-    for (const RecordedPerson& p : rec.people) {
-      t_begin = std::min(t_begin, rec.first_time(p));
-      t_end = std::max(t_end, rec.last_time(p));
-    }
     const double span = t_end - t_begin - static_cast<double>(steps) * dt;
     const double t0 = t_begin + (span > 0.0 ? rng.uniform(0.0, span) : 0.0);
     const double shift = rng.uniform(-1.0, 1.0);

@@ -299,7 +299,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   std::vector<std::string> titles;
   for (size_t k = 0; k < learned; ++k) titles.push_back(robots[k].first);
   for (const auto& [scene, records] : figures) {
-    if (is_recorded_scene_name(scene) && scene.find("_reactive") != std::string::npos) continue;
+    if (scene.find("_reactive") != std::string::npos) continue;  // one figure per scene: replay
     const std::string path = "figures/recorded_" + scene + ".png";
     render_side_by_side(records, titles, options.out_dir + "/" + path);
     report->figures.push_back({path, scene + " (replay), first evaluation episode of the seed-0 "
