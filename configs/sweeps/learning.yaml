@@ -1,7 +1,8 @@
 # The learning study of docs/learning.md: which readings of the paper let Table I's reward learn
-# from the first step (no warm-up or curriculum). Three robots x twelve arms x five seeds:
+# from the first step (no warm-up or curriculum). Three robots x thirteen arms x five seeds:
 #   world    half: humans keep half their personal space from the robot (sim.human_robot_space
-#                  0.5); full: their whole space (1.0)
+#                  0.5); full: their whole space (1.0); zero: none, only d_i0 >= 0 (0, the
+#                  calibration's collision_only; one arm, on the chosen readings)
 #   payment  step: R_prox on every step inside a space; entry: once per entry
 #                  (reward.proxemic_payment)
 #   frame    world, heading or goal (observation.frame)
@@ -36,3 +37,4 @@ variants:
   - {name: full_entry_world, set: [sim.human_robot_space=1, reward.proxemic_payment=per_entry, observation.frame=world]}
   - {name: full_entry_heading, set: [sim.human_robot_space=1, reward.proxemic_payment=per_entry, observation.frame=heading]}
   - {name: full_entry_goal, set: [sim.human_robot_space=1, reward.proxemic_payment=per_entry, observation.frame=goal]}
+  - {name: zero_entry_goal, set: [sim.human_robot_space=0, reward.proxemic_payment=per_entry, observation.frame=goal]}

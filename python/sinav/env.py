@@ -103,9 +103,10 @@ def make(name_or_config, *, render_mode=None, overrides=(), render_width=640, re
     """An environment from a built-in scenario name, a YAML file or a sinav.Config.
 
     name_or_config: "circle_crossing", "circle_crossing_ho", "circle_crossing_he",
-        "passing_prox", "passing_noprox", "square_crossing"; a recorded ETH/UCY scene "eth",
-        "hotel", "univ", "zara1", "zara2" (or with "_reactive"; sinav.scenario_names() lists
-        them all); a scene file (.yaml with robot and
+        "passing_prox", "passing_noprox", "standing_prox", "standing_noprox", "square_crossing";
+        a recorded ETH/UCY scene "eth", "hotel", "univ", "zara1", "zara2" (or with "_reactive";
+        sinav.scenario_names() lists them all); a mixture of those, "circle_crossing*4+hotel+
+        univ" (one part per episode, docs/scenarios.md); a scene file (.yaml with robot and
         humans); an experiment config (.yaml with scenario/observation/reward/... sections, as
         `sinav train` reads); or a Config from sinav.load_config.
     overrides: ["key.path=value", ...] in YAML syntax, as `--set` on the command line.

@@ -190,3 +190,14 @@ def test_recorded_scenes_are_scenarios():
     assert np.array_equal(again["obs"], first)
     with pytest.raises(ValueError, match="zara3"):
         sinav.make("zara3")
+
+
+def test_mixtures_are_scenarios():
+    # A mixture draws one part per episode (docs/scenarios.md): here the circle crossing (7
+    # humans, never more) or zara1 (up to 20 people at once: more than 7 rows in some episode).
+    env = sinav.make("circle_crossing*2+zara1", max_humans=20)
+    most = [int(env.reset(seed=s)[0]["mask"].sum()) for s in range(12)]
+    assert max(most) <= 20 and any(m == 7 for m in most)
+    assert any(m != 7 for m in most)
+    with pytest.raises(ValueError, match="part 'zara9'"):
+        sinav.make("circle_crossing+zara9")

@@ -222,12 +222,16 @@ std::string config_keys_markdown(const std::string& section) {
     std::string kinds;
     for (const std::string& n : scenario_names()) kinds += "`" + n + "`, ";
     t.rows += "| `name` | `circle_crossing` | | " + kinds +
-              "or a scene file path ending in `.yaml`/`.yml` | the scenario (docs/scenarios.md). "
-              "`circle_crossing` draws HO or HE with probability 1/2 each |\n"
-              "| `humans` | 7 (passing: 2; scene file: its count) | | " +
+              "a recorded scene (`eth`, `hotel`, `univ`, `zara1`, `zara2`, each also `_reactive`), "
+              "a mixture of these joined by `+` with optional weights `*W` "
+              "(`circle_crossing*4+hotel+univ`), or a scene file path ending in `.yaml`/`.yml` | "
+              "the scenario (docs/scenarios.md). `circle_crossing` draws HO or HE with probability "
+              "1/2 each; a mixture draws one part per episode |\n"
+              "| `humans` | 7 (passing, standing: 2; scene file: its count) | | " +
               IntRange{1, kMaxHumans}.allowed() +
-              " | number of humans. Passing has exactly 2; a scene file fixes its own count (a "
-              "different value is an error) |\n"
+              " | number of humans. Passing and standing have exactly 2; a scene file fixes its "
+              "own count (a different value is an error); a recorded scene has none to set; a "
+              "mixture's are those of its circle or square crossing |\n"
               "| `humans_distribution` | | | map, below | the random humans' parameters, each "
               "drawn uniformly from `[min, max]` per human |\n"
               "| `robot` | | | map, below | the robot |\n";

@@ -78,8 +78,8 @@ void for_each_field(ScenarioSpec& s, FieldVisitor& v) {
   v.begin_section("robot");
   for_each_field(s.robot, v);
   v.end_section();
-  if (auto* c = std::get_if<CircleCrossing>(&s.kind)) for_each_field(*c, v);
-  if (auto* q = std::get_if<SquareCrossing>(&s.kind)) for_each_field(*q, v);
+  if (auto* c = find_kind<CircleCrossing>(s)) for_each_field(*c, v);
+  if (auto* q = find_kind<SquareCrossing>(s)) for_each_field(*q, v);
 }
 
 void for_each_field(ObservationConfig& o, FieldVisitor& v) {

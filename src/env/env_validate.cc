@@ -26,7 +26,7 @@ void check_humans(int humans) {
 
 void validate_scenario(const ScenarioSpec& spec) {
   check_fields(spec, "scenario");
-  if (const auto* c = std::get_if<CircleCrossing>(&spec.kind)) {
+  if (const auto* c = find_kind<CircleCrossing>(spec)) {
     check_humans(c->num_humans);
     if (c->goals == CircleGoals::kUniform && c->min_goal_distance > 2.0 * c->radius) {
       std::ostringstream v;
@@ -34,7 +34,7 @@ void validate_scenario(const ScenarioSpec& spec) {
         << "scenario.circle_radius = " << 2.0 * c->radius << " m)";
       fail("scenario.min_goal_distance", v.str());
     }
-  } else if (const auto* q = std::get_if<SquareCrossing>(&spec.kind)) {
+  } else if (const auto* q = find_kind<SquareCrossing>(spec)) {
     check_humans(q->num_humans);
   } else if (const auto* f = std::get_if<FileScenario>(&spec.kind)) {
     if (f->agents.empty()) fail("scenario.name", "= " + f->path + ": the scene has no robot");

@@ -23,7 +23,10 @@ Vec2 recorded_position(const Recording& r, const RecordedPerson& p, double t) {
 
 namespace {
 
-constexpr int kMaxDraws = 1000;
+// univ (up to 75 people at once) accepts about 1 draw in 200: 1,000 draws failed for 1 episode
+// seed in 1,000 and stopped a training run; 100,000 draws fail with probability ~e^-500. An
+// episode found within the first 1,000 draws is the same as before.
+constexpr int kMaxDraws = 100000;
 constexpr double kEps = 1e-9;
 constexpr int kMinCrossings = 2;  // recorded people who cross the robot's straight path
 

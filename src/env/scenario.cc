@@ -1,5 +1,6 @@
 #include "sinav/env/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -106,15 +107,17 @@ Scene build(const ScenarioSpec& spec, const CircleCrossing& cc, Rng& rng) {
 Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
   Scene scene;
   scene.agents.push_back(make_robot(spec.robot, {-5.0, 0.0}, {5.0, 0.0}));
-  // Two humans walking the other way, the second 3 m behind the first, on either side of the axis.
-  const struct {
+  struct Human {
     Vec2 start, goal;
-    double v_pref;
-  } humans[] = {
-      {{3.0, 0.25}, {-7.0, 0.25}, 0.8},
-      {{6.0, -0.25}, {-4.0, -0.25}, 0.8},
+    double v_pref, heading;
   };
-  for (const auto& hd : humans) {
+  // Walking: the other way, the second 3 m behind the first, on either side of the axis.
+  // Standing: two people 1.15 m apart facing each other, the robot's axis through the first.
+  const Human walking[] = {{{3.0, 0.25}, {-7.0, 0.25}, 0.8, kPi},
+                           {{6.0, -0.25}, {-4.0, -0.25}, 0.8, kPi}};
+  const Human standing[] = {{{0.0, 0.25}, {0.0, 0.25}, 0.1, -0.5 * kPi},
+                            {{0.0, -0.9}, {0.0, -0.9}, 0.1, 0.5 * kPi}};
+  for (const Human& hd : p.standing ? standing : walking) {
     AgentParams h;
     h.start = hd.start;
     h.goal = hd.goal;
@@ -122,7 +125,7 @@ Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
     h.v_pref = hd.v_pref;
     h.cooperation = 0.5;
     h.r_prox = p.r_prox;
-    h.start_heading = kPi;
+    h.start_heading = hd.heading;
     scene.agents.push_back(h);
   }
   return scene;
@@ -166,12 +169,26 @@ Scene build(const ScenarioSpec&, const FileScenario& f, Rng&) {
   return scene;
 }
 
+Scene build(const ScenarioSpec& spec, const ScenarioMixture& m, Rng& rng) {
+  double total = 0.0;
+  for (double w : m.weights) total += w;
+  const double u = rng.uniform() * total;
+  size_t i = 0;  // the first part whose cumulative weight exceeds u
+  double sum = m.weights[0];
+  while (i + 1 < m.parts.size() && u >= sum) sum += m.weights[++i];
+  ScenarioSpec part = m.parts[i];
+  part.humans = spec.humans;  // the mixture's settings, not the part's
+  part.robot = spec.robot;
+  part.sim = spec.sim;
+  return std::visit([&](const auto& kind) { return build(part, kind, rng); }, part.kind);
+}
+
 }  // namespace
 
 const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names = {"circle_crossing",    "circle_crossing_ho",
-                                                 "circle_crossing_he", "passing_prox",
-                                                 "passing_noprox",     "square_crossing"};
+  static const std::vector<std::string> names = {
+      "circle_crossing", "circle_crossing_ho", "circle_crossing_he", "passing_prox",
+      "passing_noprox",  "standing_prox",      "standing_noprox",    "square_crossing"};
   return names;
 }
 
@@ -193,11 +210,13 @@ ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
       return spec;
     }
   }
-  if (name == "passing_prox" || name == "passing_noprox") {
+  if (name == "passing_prox" || name == "passing_noprox" || name == "standing_prox" ||
+      name == "standing_noprox") {
     if (num_humans >= 0 && num_humans != 2) {
       throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
     }
-    spec.kind = Passing{name == "passing_prox" ? 0.8 : 0.0};
+    const bool prox = name == "passing_prox" || name == "standing_prox";
+    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0};
     return spec;
   }
   if (name == "square_crossing") {
@@ -219,10 +238,20 @@ int scenario_num_humans(const ScenarioSpec& spec) {
     int operator()(const SquareCrossing& s) const { return s.num_humans; }
     int operator()(const FileScenario& f) const { return static_cast<int>(f.agents.size()) - 1; }
     int operator()(const RecordedScene& r) const { return r.max_people; }
+    int operator()(const ScenarioMixture& m) const {
+      int most = 0;
+      for (const ScenarioSpec& part : m.parts) most = std::max(most, scenario_num_humans(part));
+      return most;
+    }
   };
   return std::visit(Visitor{}, spec.kind);
 }
 
+int scenario_generated_humans(const ScenarioSpec& spec) {
+  if (const auto* c = find_kind<CircleCrossing>(spec)) return c->num_humans;
+  if (const auto* q = find_kind<SquareCrossing>(spec)) return q->num_humans;
+  return -1;
+}
 
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Rng rng(seed);

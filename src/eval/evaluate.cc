@@ -89,7 +89,7 @@ EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& polic
   cfg.observation = policy.observation;
   if (cfg.observation.max_humans <= 0) cfg.observation.max_humans = std::max(humans, 1);
   // A recorded crowd varies from step to step: the policy sees its closest max_humans people.
-  if (humans > cfg.observation.max_humans && !std::holds_alternative<RecordedScene>(scenario.kind)) {
+  if (humans > cfg.observation.max_humans && !has_recorded_part(scenario)) {
     throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +
                                 " humans but policy " + policy.name + " observes at most " +
                                 std::to_string(cfg.observation.max_humans));

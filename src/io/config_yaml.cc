@@ -71,6 +71,22 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
              std::to_string(humans) + " does not match the scene file, which has " +
                  std::to_string(file_humans) + " humans");
     }
+  } else if (is_mixture_name(name)) {
+    try {
+      *spec = mixture_scenario(name);
+    } catch (const std::exception& e) {
+      m.fail(name_node, "name", e.what());
+    }
+    if (humans_given) {
+      auto* c = find_kind<CircleCrossing>(*spec);
+      auto* q = find_kind<SquareCrossing>(*spec);
+      if (c == nullptr && q == nullptr) {
+        m.fail(m.node("humans"), "humans",
+               "does not apply: the mixture '" + name + "' has no circle or square crossing");
+      }
+      if (c != nullptr) c->num_humans = humans;
+      if (q != nullptr) q->num_humans = humans;
+    }
   } else if (is_recorded_scene_name(name)) {
     if (humans_given) {
       m.fail(m.node("humans"), "humans",
@@ -88,7 +104,8 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
     if (!known) {
       m.fail(name_node, "name",
              "'" + name + "' is not allowed (allowed: " + join(all_scenario_names()) +
-                 ", or a scene file path ending in .yaml)");
+                 ", a mixture of them joined by '+' (docs/scenarios.md), or a scene file path "
+                 "ending in .yaml)");
     }
     *spec = scenario_by_name(name);
     if (humans_given) {
@@ -236,9 +253,13 @@ std::string experiment_config_to_yaml(const ExperimentConfig& config) {
   const auto* file = std::get_if<FileScenario>(&spec.kind);
   o << "scenario:\n";
   o << "  name: " << (file ? quoted(file->path) : spec.name) << "\n";
-  // A recorded scene's people come from the recording (the key would be refused on reading).
-  if (!std::holds_alternative<RecordedScene>(spec.kind)) {
-    o << "  humans: " << scenario_num_humans(spec) << "\n";
+  // A recorded scene's people come from the recording (the key would be refused on reading);
+  // a mixture's `humans` are its circle or square part's.
+  const bool generated = !std::holds_alternative<RecordedScene>(spec.kind) &&
+                         !std::holds_alternative<ScenarioMixture>(spec.kind);
+  if (generated || scenario_generated_humans(spec) >= 0) {
+    o << "  humans: " << (generated ? scenario_num_humans(spec) : scenario_generated_humans(spec))
+      << "\n";
   }
   io::YamlFieldWriter scenario(o, 1);
   for_each_field(spec, scenario);
@@ -254,7 +275,10 @@ std::string experiment_config_fingerprint(const ExperimentConfig& config,
   ScenarioSpec& spec = cfg.env.scenario;
   o << "scenario.name = " << spec.name << "\n";
   o << "scenario.humans = " << scenario_num_humans(spec) << "\n";
-  if (const auto* c = std::get_if<CircleCrossing>(&spec.kind)) {
+  if (std::holds_alternative<ScenarioMixture>(spec.kind)) {
+    o << "scenario.generated_humans = " << scenario_generated_humans(spec) << "\n";
+  }
+  if (const auto* c = find_kind<CircleCrossing>(spec)) {
     o << "scenario.proxemics = " << static_cast<int>(c->proxemics) << "\n";
   } else if (const auto* p = std::get_if<Passing>(&spec.kind)) {
     o << "scenario.passing_r_prox = " << io::shortest(p->r_prox) << "\n";

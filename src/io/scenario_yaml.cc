@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <stdexcept>
 
@@ -121,7 +122,68 @@ bool is_scene_file(const std::string& path) {
   }
 }
 
+bool is_mixture_name(const std::string& name) {
+  return !is_scene_path(name) && name.find('+') != std::string::npos;
+}
+
+ScenarioSpec mixture_scenario(const std::string& name) {
+  ScenarioMixture mix;
+  int generated = 0;
+  size_t begin = 0;
+  while (begin <= name.size()) {
+    const size_t end = std::min(name.find('+', begin), name.size());
+    std::string part = name.substr(begin, end - begin);
+    begin = end + 1;
+    const std::string where = "mixture '" + name + "', part '" + part + "': ";
+    double weight = 1.0;
+    if (const size_t star = part.find('*'); star != std::string::npos) {
+      const std::string w = part.substr(star + 1);
+      char* stop = nullptr;
+      weight = std::strtod(w.c_str(), &stop);
+      if (w.empty() || *stop != '\0' || !std::isfinite(weight) || weight <= 0.0) {
+        throw std::invalid_argument(where + "the weight after '*' must be a number > 0");
+      }
+      part.resize(star);
+    }
+    if (is_scene_path(part)) {
+      throw std::invalid_argument(where + "a scene file cannot be part of a mixture");
+    }
+    ScenarioSpec spec;
+    try {
+      spec = resolve_scenario(part);
+    } catch (const std::exception& e) {
+      throw std::invalid_argument(where + e.what());
+    }
+    if (std::holds_alternative<CircleCrossing>(spec.kind) ||
+        std::holds_alternative<SquareCrossing>(spec.kind)) {
+      if (++generated > 1) {
+        throw std::invalid_argument(where +
+                                    "a mixture holds at most one circle or square "
+                                    "crossing (their keys are the mixture's)");
+      }
+    }
+    mix.parts.push_back(std::move(spec));
+    mix.weights.push_back(weight);
+  }
+  ScenarioSpec spec;
+  spec.name = name;
+  spec.kind = std::move(mix);
+  return spec;
+}
+
 ScenarioSpec resolve_scenario(const std::string& name, int num_humans) {
+  if (is_mixture_name(name)) {
+    ScenarioSpec spec = mixture_scenario(name);
+    if (num_humans >= 0) {
+      if (scenario_generated_humans(spec) < 0) {
+        throw std::invalid_argument("mixture " + name +
+                                    " has no circle or square crossing; --humans cannot apply");
+      }
+      if (auto* c = find_kind<CircleCrossing>(spec)) c->num_humans = num_humans;
+      if (auto* q = find_kind<SquareCrossing>(spec)) q->num_humans = num_humans;
+    }
+    return spec;
+  }
   if (is_recorded_scene_name(name)) {
     if (num_humans >= 0) {
       throw std::invalid_argument("recorded scene " + name +
@@ -135,7 +197,7 @@ ScenarioSpec resolve_scenario(const std::string& name, int num_humans) {
       std::string valid;
       for (const std::string& n : all_scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
       throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid +
-                                  ", or a path ending in .yaml)");
+                                  ", a mixture of them joined by '+', or a path ending in .yaml)");
     }
     return scenario_by_name(name, num_humans);
   }

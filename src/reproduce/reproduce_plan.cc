@@ -36,7 +36,8 @@ const std::vector<ReproduceMethod>& reproduce_methods() {
 
 const std::vector<std::string>& reproduce_scenarios() {
   static const std::vector<std::string> scenarios = {"circle_crossing_ho", "circle_crossing_he",
-                                                     "passing_prox", "passing_noprox"};
+                                                     "passing_prox",       "passing_noprox",
+                                                     "standing_prox",      "standing_noprox"};
   return scenarios;
 }
 
@@ -84,7 +85,7 @@ ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& 
   spec.humans = trained.humans;
   spec.robot = trained.robot;
   auto* circle = std::get_if<CircleCrossing>(&spec.kind);
-  const auto* trained_circle = std::get_if<CircleCrossing>(&trained.kind);
+  const auto* trained_circle = find_kind<CircleCrossing>(trained);
   if (circle != nullptr && trained_circle != nullptr) {
     const ProxemicMode mode = circle->proxemics;
     *circle = *trained_circle;
@@ -104,7 +105,7 @@ std::string describe_world(const ExperimentConfig& config) {
       s.human_at_goal == HumanAtGoal::kReturn ? "walk on from their goals" : "stand at their goals",
       human_human_space_name(s.human_human_space));
   std::string out = buf;
-  if (const auto* c = std::get_if<CircleCrossing>(&config.env.scenario.kind)) {
+  if (const auto* c = find_kind<CircleCrossing>(config.env.scenario)) {
     out +=
         std::string("; circle-crossing goals ") + circle_goals_names()[static_cast<int>(c->goals)];
   }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sinav/reproduce/reproduce.h"
+
 namespace sinav {
 namespace {
 
@@ -144,8 +146,7 @@ Table training_table(const ReproduceReport& r) {
 
 std::vector<Table> all_tables(const ReproduceReport& r) {
   std::vector<Table> tables = {table2(r)};
-  for (const char* s : {"circle_crossing_ho", "circle_crossing_he", "passing_prox",
-                        "passing_noprox"}) {
+  for (const std::string& s : reproduce_scenarios()) {
     tables.push_back(scenario_table(r, s));
   }
   tables.push_back(training_table(r));

@@ -75,5 +75,22 @@ TEST(BaselineEpisode, LedgerAgreesWithTheObservedEvents) {
   }
 }
 
+// Fig. 6's contrast in the world where humans keep their whole space from the robot: walking
+// humans step out of the way of a robot that drives straight on, standing ones cannot.
+TEST(BaselineEpisode, StandingPeopleCannotGiveWayWalkingOnesDo) {
+  auto entries = [](const std::string& name) {
+    ScenarioSpec spec = scenario_by_name(name);
+    spec.sim.human_robot_space = 1.0;
+    SimWorkspace ws;
+    const EpisodeLedger l = run_baseline_episode(make_scene(spec, 0), BaselinePolicy::kStraight, ws,
+                                                 [](const World&, const StepEvents*) {});
+    EXPECT_EQ(l.end, EpisodeEnd::kSuccess) << name;
+    return l.proxemic_entries;
+  };
+  EXPECT_EQ(entries("passing_prox"), 0);
+  EXPECT_EQ(entries("standing_prox"), 2);
+  EXPECT_EQ(entries("standing_noprox"), 0);
+}
+
 }  // namespace
 }  // namespace sinav

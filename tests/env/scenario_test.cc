@@ -21,12 +21,14 @@ class BuiltInScenario : public ::testing::TestWithParam<std::string> {};
 
 bool is_circle(const std::string& n) { return n.rfind("circle_crossing", 0) == 0; }
 bool is_passing(const std::string& n) { return n.rfind("passing", 0) == 0; }
+bool is_standing(const std::string& n) { return n.rfind("standing", 0) == 0; }
+bool is_fixed(const std::string& n) { return is_passing(n) || is_standing(n); }
 
 TEST_P(BuiltInScenario, DrawsValidScenes) {
   const std::string name = GetParam();
   const ScenarioSpec spec = scenario_by_name(name);
   const int humans = scenario_num_humans(spec);
-  EXPECT_EQ(humans, is_passing(name) ? 2 : 7);
+  EXPECT_EQ(humans, is_fixed(name) ? 2 : 7);
   int homogeneous_scenes = 0;
   for (uint64_t seed = 0; seed < 200; ++seed) {
     const Scene s = make_scene(spec, seed);
@@ -50,7 +52,7 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
       EXPECT_EQ(h.radius, 0.3);
       EXPECT_EQ(h.policy, HumanPolicy::kOrca);
       all_same_r_prox = all_same_r_prox && h.r_prox == s.agents[1].r_prox;
-      if (is_passing(name)) continue;
+      if (is_fixed(name)) continue;
       EXPECT_GE(h.v_pref, 0.5);
       EXPECT_LE(h.v_pref, 1.0);
       EXPECT_GE(h.cooperation, 0.3);
@@ -87,6 +89,19 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
         EXPECT_EQ(h.start.y, h.goal.y);        // parallel to it
       }
       EXPECT_GT(s.agents[2].start.x, s.agents[1].start.x);  // one after the other
+    }
+    if (is_standing(name)) {
+      EXPECT_EQ(robot.start, Vec2(-5, 0));
+      EXPECT_EQ(robot.goal, Vec2(5, 0));
+      for (int i = 1; i <= 2; ++i) {
+        const AgentParams& h = s.agents[i];
+        EXPECT_EQ(h.r_prox, name == "standing_prox" ? 0.8 : 0.0);
+        EXPECT_EQ(h.start, h.goal);  // standing
+        EXPECT_LE(h.v_pref, 0.1);    // barely moving
+        EXPECT_EQ(h.start.x, 0.0);   // across the robot's path
+      }
+      // The robot's axis runs through the first person's disc.
+      EXPECT_LT(std::fabs(s.agents[1].start.y), s.agents[1].radius + robot.radius);
     }
   }
   if (name == "circle_crossing_ho") {
@@ -136,7 +151,7 @@ TEST(CircleCrossing, UniformGoalsKeepTheMinimumDistanceAndSpread) {
 TEST_P(BuiltInScenario, SeedFixesTheScene) {
   const ScenarioSpec spec = scenario_by_name(GetParam());
   EXPECT_TRUE(same_scene(make_scene(spec, 42), make_scene(spec, 42)));
-  if (is_passing(GetParam())) {
+  if (is_fixed(GetParam())) {
     EXPECT_TRUE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));  // deterministic layout
   } else {
     EXPECT_FALSE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));

@@ -151,6 +151,16 @@ TEST(RecordedScenes, OneSeedOneEpisode) {
   EXPECT_EQ(run(a), run(b));
 }
 
+// univ accepts about 1 draw in 200: these seeds found no episode within 1,000 draws (the limit
+// before 2026-12-17), which stopped a training run on a mixture with univ.
+TEST(RecordedScenes, DenseSceneFindsAnEpisodeForEverySeed) {
+  const ScenarioSpec spec = recorded_scenario("univ");
+  for (uint64_t seed : {1000187u, 1000558u, 1001420u}) {
+    const Scene s = make_scene(spec, seed);
+    EXPECT_GT(s.num_humans(), 0) << seed;
+  }
+}
+
 // The robot's start and goal are clear of everyone for the whole window.
 TEST(RecordedScenes, StartAndGoalAreClear) {
   for (const char* name : {"eth", "hotel", "univ", "zara1", "zara2"}) {

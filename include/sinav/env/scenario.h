@@ -52,10 +52,13 @@ struct CircleCrossing {
   ProxemicMode proxemics = ProxemicMode::kMixed;
 };
 
-// A pedestrian zone: the robot walks 10 m along the x axis; two humans come the other way, one
-// after the other, slightly off the axis. Deterministic.
+// A pedestrian zone: the robot walks 10 m along the x axis past two humans. Deterministic.
+//   walking (passing_*): they come the other way, one after the other, slightly off the axis;
+//   standing (standing_*): they stand talking across the robot's path and barely move (0.1 m/s),
+//     so they cannot simply give way (Fig. 6's contrast in a world where walking humans do).
 struct Passing {
   double r_prox = 0.8;  // m, both humans
+  bool standing = false;
 };
 
 // CrowdNav's square crossing: humans start and end on opposite halves of a square.
@@ -85,8 +88,21 @@ struct RecordedScene {
   int max_people = 0;       // the most people in one frame of any recording (scenario_num_humans)
 };
 
-using ScenarioKind =
-    std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario, RecordedScene>;
+struct ScenarioSpec;
+
+// Several scenarios, one drawn per episode with probability weight / sum of weights (its name:
+// `circle_crossing*3+hotel+univ`, io/scenario_yaml.h). Each part is built with the mixture's own
+// humans distribution, robot and sim settings (its part's are ignored), so one config describes
+// them all. For training across scenes, e.g. recorded ones with the circle crossing
+// (docs/recorded.md). At most one part is a circle or square crossing (its keys are the
+// mixture's); no part is a mixture or a scene file.
+struct ScenarioMixture {
+  std::vector<ScenarioSpec> parts;  // complete below; used only after ScenarioSpec is
+  std::vector<double> weights;      // > 0, one per part
+};
+
+using ScenarioKind = std::variant<CircleCrossing, Passing, SquareCrossing, FileScenario,
+                                  RecordedScene, ScenarioMixture>;
 
 struct ScenarioSpec {
   std::string name;
@@ -96,8 +112,33 @@ struct ScenarioSpec {
   SimConfig sim;
 };
 
+// The scenario's `Kind`: its own kind, or the first mixture part of that kind; nullptr if none.
+// (A mixture's circle or square part carries the keys scenario.humans, goals, ... of the config.)
+template <class Kind>
+const Kind* find_kind(const ScenarioSpec& spec) {
+  if (const auto* k = std::get_if<Kind>(&spec.kind)) return k;
+  if (const auto* m = std::get_if<ScenarioMixture>(&spec.kind)) {
+    for (const ScenarioSpec& part : m->parts) {
+      if (const auto* k = std::get_if<Kind>(&part.kind)) return k;
+    }
+  }
+  return nullptr;
+}
+template <class Kind>
+Kind* find_kind(ScenarioSpec& spec) {
+  return const_cast<Kind*>(find_kind<Kind>(static_cast<const ScenarioSpec&>(spec)));
+}
+
+// Whether the scenario draws (some of) its episodes from recordings: a recorded scene, or a
+// mixture with one. Their crowds change size, so a policy sees their closest people only.
+inline bool has_recorded_part(const ScenarioSpec& spec) { return find_kind<RecordedScene>(spec); }
+
+// The number of humans of the scenario's circle or square crossing (what `scenario.humans`
+// sets), or -1 when it has none.
+int scenario_generated_humans(const ScenarioSpec& spec);
+
 // The built-in names: circle_crossing (HO/HE mix), circle_crossing_ho, circle_crossing_he,
-// passing_prox, passing_noprox, square_crossing.
+// passing_prox, passing_noprox, standing_prox, standing_noprox, square_crossing.
 const std::vector<std::string>& scenario_names();
 
 // A built-in scenario by name (scene files: io/scenario_yaml.h's resolve_scenario). num_humans < 0

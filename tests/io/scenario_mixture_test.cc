@@ -1,0 +1,104 @@
+// Mixtures of scenarios (ScenarioMixture, io/scenario_yaml.h's mixture_scenario): each episode
+// draws one part with its weight; every part takes the mixture's humans, robot and sim settings;
+// the name's errors name the part; a config with a mixture reads back as it was written.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "error_of.h"
+#include "fixtures.h"
+#include "sinav/io/config_yaml.h"
+#include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_yaml.h"
+
+namespace sinav {
+namespace {
+
+using test::error_of;
+
+TEST(ScenarioMixture, DrawsEachPartWithItsWeight) {
+  const ScenarioSpec spec = resolve_scenario("circle_crossing*3+hotel");
+  ASSERT_TRUE(std::holds_alternative<ScenarioMixture>(spec.kind));
+  EXPECT_EQ(scenario_num_humans(spec), scenario_num_humans(recorded_scenario("hotel")));
+  int recorded = 0;
+  const int n = 2000;
+  for (uint64_t seed = 0; seed < n; ++seed) {
+    const Scene s = make_scene(spec, seed);
+    recorded += s.tracks.empty() ? 0 : 1;
+    if (s.tracks.empty()) {
+      EXPECT_EQ(s.num_humans(), 7) << seed;
+    }
+  }
+  // 1/4 of the episodes in hotel: binomial standard deviation ~0.0097.
+  EXPECT_NEAR(static_cast<double>(recorded) / n, 0.25, 0.04);
+}
+
+TEST(ScenarioMixture, OneSeedOneEpisode) {
+  const ScenarioSpec spec = resolve_scenario("zara1+circle_crossing_he");
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    EXPECT_TRUE(test::same_scene(make_scene(spec, seed), make_scene(spec, seed))) << seed;
+  }
+}
+
+// The parts are built with the mixture's settings, not their own.
+TEST(ScenarioMixture, PartsTakeTheMixtureSettings) {
+  ScenarioSpec spec = resolve_scenario("circle_crossing+zara1");
+  spec.humans.radius = 0.2;
+  spec.humans.r_prox_min = spec.humans.r_prox_max = 0.4;
+  spec.robot.v_pref = 0.7;
+  spec.sim.dt = 0.1;
+  bool seen_recorded = false, seen_circle = false;
+  for (uint64_t seed = 0; seed < 20; ++seed) {
+    const Scene s = make_scene(spec, seed);
+    (s.tracks.empty() ? seen_circle : seen_recorded) = true;
+    EXPECT_EQ(s.config.dt, 0.1);
+    EXPECT_EQ(s.agents[0].v_pref, 0.7);
+    for (int i = 1; i < s.num_agents(); ++i) {
+      EXPECT_EQ(s.agents[i].radius, 0.2) << seed;
+      EXPECT_EQ(s.agents[i].r_prox, 0.4) << seed;
+    }
+  }
+  EXPECT_TRUE(seen_recorded);
+  EXPECT_TRUE(seen_circle);
+}
+
+TEST(ScenarioMixture, ErrorsNameThePart) {
+  auto err = [](const std::string& name) { return error_of([&] { resolve_scenario(name); }); };
+  EXPECT_NE(err("hotel+zara9").find("part 'zara9'"), std::string::npos) << err("hotel+zara9");
+  EXPECT_NE(err("hotel*0+eth").find("weight"), std::string::npos);
+  EXPECT_NE(err("hotel*x+eth").find("weight"), std::string::npos);
+  EXPECT_NE(err("hotel*nan+eth").find("weight"), std::string::npos);
+  EXPECT_NE(err("hotel+").find("part ''"), std::string::npos);
+  EXPECT_NE(err("circle_crossing+square_crossing").find("at most one"), std::string::npos);
+  EXPECT_NE(err("a.yaml+hotel").find("scene file"), std::string::npos);
+  EXPECT_NE(error_of([] { resolve_scenario("hotel+eth", 5); }).find("--humans"), std::string::npos);
+  EXPECT_GE(scenario_num_humans(resolve_scenario("circle_crossing+eth", 11)), 11);
+  EXPECT_EQ(scenario_generated_humans(resolve_scenario("circle_crossing+eth", 11)), 11);
+}
+
+TEST(ScenarioMixture, ConfigReadsBackAsWritten) {
+  const ExperimentConfig c = parse_experiment_config(
+      "scenario: {name: 'circle_crossing*4+hotel+univ', humans: 5, goals: antipodal}\n"
+      "observation: {max_humans: 7}\n",
+      "mix.yaml");
+  const auto* circle = find_kind<CircleCrossing>(c.env.scenario);
+  ASSERT_NE(circle, nullptr);
+  EXPECT_EQ(circle->num_humans, 5);
+  EXPECT_EQ(circle->goals, CircleGoals::kAntipodal);
+  EXPECT_EQ(c.env.observation.max_humans, 7);
+  const std::string yaml = experiment_config_to_yaml(c);
+  const ExperimentConfig back = parse_experiment_config(yaml, "back.yaml");
+  EXPECT_EQ(experiment_config_to_yaml(back), yaml);
+  EXPECT_EQ(experiment_config_fingerprint(back, {}), experiment_config_fingerprint(c, {}));
+
+  const std::string no_circle = error_of(
+      [] { parse_experiment_config("scenario: {name: 'hotel+eth', humans: 5}", "m.yaml"); });
+  EXPECT_NE(no_circle.find("no circle or square crossing"), std::string::npos) << no_circle;
+  const std::string bad =
+      error_of([] { parse_experiment_config("scenario: {name: 'hotel+nowhere'}", "m.yaml"); });
+  EXPECT_NE(bad.find("m.yaml:1"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("part 'nowhere'"), std::string::npos) << bad;
+}
+
+}  // namespace
+}  // namespace sinav
