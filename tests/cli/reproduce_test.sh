@@ -28,9 +28,9 @@ check "Table II in the report" grep -q "Table II" "$out/report.md"
 check "paper numbers beside ours" grep -q "1.14 ± 0.04" "$out/report.md"
 for m in si sa_k0 sa_k15; do
   check "model for $m" test -s "$out/train/${m}_seed0/model.pt"
-  check "eval json for $m" python3 -c "import json,sys; d=json.load(open('$out/eval/${m}_seed0.json')); sys.exit(0 if len(d)==4 and all(x['episodes']==2 for x in d) else 1)"
+  check "eval json for $m" python3 -c "import json,sys; d=json.load(open('$out/eval/${m}_seed0.json')); sys.exit(0 if len(d)==6 and all(x['episodes']==2 for x in d) else 1)"
 done
-for f in training_success circle_crossing_ho circle_crossing_he passing_prox passing_noprox; do
+for f in training_success circle_crossing_ho circle_crossing_he passing_prox passing_noprox standing_prox standing_noprox; do
   check "figure $f is a PNG" python3 -c "import sys; sys.exit(0 if open('$out/figures/$f.png','rb').read(8)==b'\x89PNG\r\n\x1a\n' else 1)"
 done
 check "html embeds the figures" grep -q "data:image/png;base64" "$out/report.html"
