@@ -56,6 +56,11 @@ def parse_args(argv=None):
     p.add_argument("--threads", type=int, default=1, help="sinav VecEnv worker threads (default: 1)")
     p.add_argument("--csv", metavar="FILE", help="per-rollout log: steps, fps, success rate, ...")
     p.add_argument("--json", action="store_true", help="print one JSON line with the results")
+    p.add_argument("--eval", type=int, default=0, metavar="EPISODES",
+                   help="after training, evaluate the deterministic policy with sinav.evaluate on "
+                        "circle_crossing_ho and _he in the config's world, EPISODES each, the "
+                        "scenes of `sinav eval --seed 1000` (default: no evaluation)")
+    p.add_argument("--save", metavar="FILE", help="save the trained SB3 model (a .zip)")
     p.add_argument("--verbose", type=int, default=0, help="SB3 verbosity (1: its log table)")
     p.add_argument("--check", action="store_true",
                    help="check the wrapper and the masked LSTM instead of training (exit 1 on failure)")
@@ -318,6 +323,27 @@ def rates(env, model) -> dict:
     }
 
 
+def evaluate(args, model) -> dict:
+    """sinav.evaluate (the C++ evaluator, Table II's metrics) of the deterministic SB3 policy."""
+    import numpy as np
+
+    import sinav
+
+    def act(obs, mask):
+        action, _ = model.predict({"obs": obs[None], "mask": mask[None]}, deterministic=True)
+        return np.asarray(action[0], dtype=np.float32)
+
+    out = {}
+    for scenario in ("circle_crossing_ho", "circle_crossing_he"):
+        config = sinav.load_config(args.config, list(args.overrides) + [f"scenario.name={scenario}"])
+        s = sinav.evaluate(config, act, episodes=args.eval, seed=1000)["summary"]
+        out[scenario] = {k: s[k] for k in ("success", "collisions", "timeouts", "proxemic_entries",
+                                           "proxemic_violations")}
+        out[scenario]["time_ratio_robot"] = round(s["time_ratio_robot"]["mean"], 4)
+        out[scenario]["human_return"] = round(s["human_return"]["mean"], 4)
+    return out
+
+
 def train(args) -> int:
     import stable_baselines3
     import torch
@@ -337,6 +363,10 @@ def train(args) -> int:
         "wrapper_s": round(env.step_seconds - env.env_seconds, 3),
         **rates(env, model),
     }
+    if args.save:
+        model.save(args.save)
+    if args.eval > 0:
+        out["eval"] = evaluate(args, model)
     if args.json:
         print(json.dumps(out))
     else:
@@ -344,6 +374,8 @@ def train(args) -> int:
               f"(sinav step {100 * out['env_share']:.1f} %), {out['episodes']} episodes, "
               f"success rate {out['success_rate']} (last 100), collision {out['collision_rate']}, "
               f"timeout {out['timeout_rate']}, return {out['ep_rew_mean']}, length {out['ep_len_mean']}")
+        for scenario, m in out.get("eval", {}).items():
+            print(f"  {scenario}: {m}")
     return 0
 
 
