@@ -143,6 +143,10 @@ SweepPlan parse_sweep_plan(const std::string& text, const std::string& path) {
   plan.name = top.text("name", fs::path(path).stem().string());
   plan.out = top.text("out", "runs/sweeps/" + plan.name);
   if (plan.out.empty()) top.fail(top.node("out"), "out", "must be a directory name");
+  // Written as the directory it names (runs/../eps/x is eps/x), so that every cell's directory is
+  // a plain path under it (fuzz_sweep_plan).
+  plan.out = fs::path(plan.out).lexically_normal().string();
+  if (plan.out.size() > 1 && plan.out.back() == '/') plan.out.pop_back();
   read_configs(top, fs::path(path).parent_path(), &plan);
   read_seeds(top, &plan);
   plan.set = io::override_list(top, "set");

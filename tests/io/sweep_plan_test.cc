@@ -114,6 +114,18 @@ TEST_F(SweepPlanFile, NamesThatAreNotPlainDirectoriesAreRefused) {
             std::string::npos);
 }
 
+// `out` is the directory it names: a plan found by fuzz_sweep_plan wrote `runs/../eps/x`, and its
+// cells' directories held a "/../".
+TEST_F(SweepPlanFile, OutIsTheDirectoryItNames) {
+  for (const auto& [out, normal] : std::vector<std::pair<std::string, std::string>>{
+           {"runs/../eps/x", "eps/x"}, {"runs/./a/", "runs/a"}, {"a/b/../..", "."}}) {
+    const SweepPlan p =
+        load_sweep_plan(plan("out: " + out + "\nconfigs: [configs/a.yaml]\nseeds: 1\n"));
+    EXPECT_EQ(p.out, normal) << out;
+    EXPECT_EQ(p.cell(0).run_dir.find("/../"), std::string::npos) << p.cell(0).run_dir;
+  }
+}
+
 // A million cells cost nothing to read: cells are made on demand, and a cell's config is loaded
 // only when that cell is asked for.
 TEST_F(SweepPlanFile, AHugePlanIsReadWithoutItsCells) {
