@@ -253,6 +253,14 @@ int scenario_generated_humans(const ScenarioSpec& spec) {
   return -1;
 }
 
+bool set_scenario_generated_humans(ScenarioSpec& spec, int humans) {
+  auto* c = find_kind<CircleCrossing>(spec);
+  auto* q = find_kind<SquareCrossing>(spec);
+  if (c != nullptr) c->num_humans = humans;
+  if (q != nullptr) q->num_humans = humans;
+  return c != nullptr || q != nullptr;
+}
+
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Rng rng(seed);
   Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);

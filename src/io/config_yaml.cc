@@ -77,15 +77,9 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
     } catch (const std::exception& e) {
       m.fail(name_node, "name", e.what());
     }
-    if (humans_given) {
-      auto* c = find_kind<CircleCrossing>(*spec);
-      auto* q = find_kind<SquareCrossing>(*spec);
-      if (c == nullptr && q == nullptr) {
-        m.fail(m.node("humans"), "humans",
-               "does not apply: the mixture '" + name + "' has no circle or square crossing");
-      }
-      if (c != nullptr) c->num_humans = humans;
-      if (q != nullptr) q->num_humans = humans;
+    if (humans_given && !set_scenario_generated_humans(*spec, humans)) {
+      m.fail(m.node("humans"), "humans",
+             "does not apply: the mixture '" + name + "' has no circle or square crossing");
     }
   } else if (is_recorded_scene_name(name)) {
     if (humans_given) {
@@ -109,8 +103,7 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
     }
     *spec = scenario_by_name(name);
     if (humans_given) {
-      if (auto* c = std::get_if<CircleCrossing>(&spec->kind)) c->num_humans = humans;
-      if (auto* s = std::get_if<SquareCrossing>(&spec->kind)) s->num_humans = humans;
+      set_scenario_generated_humans(*spec, humans);
       if (std::holds_alternative<Passing>(spec->kind) && humans != 2) {
         m.fail(m.node("humans"), "humans",
                std::to_string(humans) + " is not allowed (allowed: 2; " + name +
@@ -254,13 +247,12 @@ std::string experiment_config_to_yaml(const ExperimentConfig& config) {
   o << "scenario:\n";
   o << "  name: " << (file ? quoted(file->path) : spec.name) << "\n";
   // A recorded scene's people come from the recording (the key would be refused on reading);
-  // a mixture's `humans` are its circle or square part's.
-  const bool generated = !std::holds_alternative<RecordedScene>(spec.kind) &&
-                         !std::holds_alternative<ScenarioMixture>(spec.kind);
-  if (generated || scenario_generated_humans(spec) >= 0) {
-    o << "  humans: " << (generated ? scenario_num_humans(spec) : scenario_generated_humans(spec))
-      << "\n";
-  }
+  // a mixture's `humans` are its circle or square part's, if it has one.
+  const int humans = std::holds_alternative<RecordedScene>(spec.kind) ? -1
+                     : std::holds_alternative<ScenarioMixture>(spec.kind)
+                         ? scenario_generated_humans(spec)
+                         : scenario_num_humans(spec);
+  if (humans >= 0) o << "  humans: " << humans << "\n";
   io::YamlFieldWriter scenario(o, 1);
   for_each_field(spec, scenario);
   io::YamlFieldWriter rest(o, 0);

@@ -174,13 +174,9 @@ ScenarioSpec mixture_scenario(const std::string& name) {
 ScenarioSpec resolve_scenario(const std::string& name, int num_humans) {
   if (is_mixture_name(name)) {
     ScenarioSpec spec = mixture_scenario(name);
-    if (num_humans >= 0) {
-      if (scenario_generated_humans(spec) < 0) {
-        throw std::invalid_argument("mixture " + name +
-                                    " has no circle or square crossing; --humans cannot apply");
-      }
-      if (auto* c = find_kind<CircleCrossing>(spec)) c->num_humans = num_humans;
-      if (auto* q = find_kind<SquareCrossing>(spec)) q->num_humans = num_humans;
+    if (num_humans >= 0 && !set_scenario_generated_humans(spec, num_humans)) {
+      throw std::invalid_argument("mixture " + name +
+                                  " has no circle or square crossing; --humans cannot apply");
     }
     return spec;
   }

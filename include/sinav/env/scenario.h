@@ -137,6 +137,9 @@ inline bool has_recorded_part(const ScenarioSpec& spec) { return find_kind<Recor
 // sets), or -1 when it has none.
 int scenario_generated_humans(const ScenarioSpec& spec);
 
+// Sets the number of humans of the scenario's circle or square crossing; false when it has none.
+bool set_scenario_generated_humans(ScenarioSpec& spec, int humans);
+
 // The built-in names: circle_crossing (HO/HE mix), circle_crossing_ho, circle_crossing_he,
 // passing_prox, passing_noprox, standing_prox, standing_noprox, square_crossing.
 const std::vector<std::string>& scenario_names();
