@@ -32,7 +32,8 @@ std::shared_ptr<PolicyRunner> runner_for(const std::string& path) {
 RobotPolicy load_robot_policy(const std::string& arg) {
   if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
-    throw UsageError("unknown policy '" + arg + "' (valid: orca, straight, still, or a MODEL.pt file)");
+    throw UsageError("unknown policy '" + arg +
+                     "' (valid: orca, straight, still, oracle, predictive, or a MODEL.pt file)");
   }
   std::error_code ec;
   if (std::filesystem::is_directory(arg, ec)) {

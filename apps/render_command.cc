@@ -64,7 +64,8 @@ int run_render(const RenderArgs& args) {
 void add_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Draw one episode as a figure or an HTML replay");
-  sub->add_option("--policy", args->policy, "orca, straight, still, or a trained MODEL.pt")
+  sub->add_option("--policy", args->policy,
+                  "orca, straight, still, oracle, predictive, or a trained MODEL.pt")
       ->capture_default_str();
   sub->add_option("--scenario", args->scenario, "scenario name or FILE.yaml")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed (as for sinav eval)");

@@ -97,10 +97,12 @@ void add_simulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand("simulate", "Run episodes with a non-learning robot policy");
   sub->add_option("--scenario", args->scenario,
-                  "circle_crossing[_ho|_he], passing_prox, passing_noprox, square_crossing, or "
-                  "FILE.yaml")
+                  "a built-in or recorded scene, a mixture, or FILE.yaml (docs/scenarios.md)")
       ->capture_default_str();
-  sub->add_option("--robot", args->robot, "orca or straight")->capture_default_str();
+  sub->add_option("--robot", args->robot,
+                  "orca, straight, still, or (holonomic, among replayed people) oracle, "
+                  "predictive")
+      ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "number of episodes")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed (episode e uses a stream derived from it)");
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");

@@ -12,3 +12,7 @@ target_link_libraries(sinav_bench_env PRIVATE sinav_core benchmark::benchmark)
 add_executable(sinav_bench_nn nn_bench.cc)
 target_include_directories(sinav_bench_nn PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sinav_bench_nn PRIVATE sinav_nn benchmark::benchmark)
+
+# The oracle's and the predictive robot's plans on the recorded scenes (docs/recorded.md).
+add_executable(sinav_bench_planner planner_bench.cc)
+target_link_libraries(sinav_bench_planner PRIVATE sinav_core benchmark::benchmark)

@@ -201,3 +201,16 @@ def test_mixtures_are_scenarios():
     assert any(m != 7 for m in most)
     with pytest.raises(ValueError, match="part 'zara9'"):
         sinav.make("circle_crossing+zara9")
+
+
+def test_planning_robots_by_name():
+    # The oracle and predictive robots (docs/recorded.md) through the C++ evaluator: the oracle
+    # crosses zara1 without a collision; both refuse the unicycle with the key to set.
+    if not sinav.features().get("evaluate"):
+        pytest.skip("this module has no evaluator")
+    holonomic = sinav.load_config("zara1", overrides=["sim.kinematics=holonomic"])
+    result = sinav.evaluate(holonomic, "oracle", episodes=5, seed=1000)
+    assert result["summary"]["collisions"] == 0
+    assert result["summary"]["success"] == 5
+    with pytest.raises(ValueError, match="sim.kinematics=holonomic"):
+        sinav.evaluate(sinav.load_config("zara1"), "predictive", episodes=1)

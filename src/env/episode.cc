@@ -32,8 +32,9 @@ EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, Si
   if (observer) observer(world, nullptr);
   EpisodeLedger stats;
   stats.straight_distance = norm(scene.agents[0].goal - scene.agents[0].start);
+  BaselineDriver driver(policy);
   while (stats.end == EpisodeEnd::kRunning) {
-    const Vec2 desired = baseline_desired_velocity(policy, scene, world, ws.per_thread[0]);
+    const Vec2 desired = driver.desired_velocity(scene, world);
     const RobotMotion motion =
         robot_motion_from_action(scene, world, action_toward(scene, world, desired));
     step_world(scene, world, motion, ws);

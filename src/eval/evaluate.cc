@@ -72,9 +72,9 @@ void human_ratios(const Scene& scene, const World& world, const ArrivalTracker& 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
   RobotPolicy p;
   p.name = baseline_policy_names()[static_cast<int>(policy)];
-  auto scratch = std::make_shared<AgentScratch>();
-  p.act = [policy, scratch](const Env& env, const float*, const float*, float* action) {
-    const Vec2 desired = baseline_desired_velocity(policy, env.scene(), env.world(), *scratch);
+  auto driver = std::make_shared<BaselineDriver>(policy);
+  p.act = [driver](const Env& env, const float*, const float*, float* action) {
+    const Vec2 desired = driver->desired_velocity(env.scene(), env.world());
     const Vec2 a = action_toward(env.scene(), env.world(), desired);
     action[0] = static_cast<float>(a.x);
     action[1] = static_cast<float>(a.y);
@@ -130,6 +130,13 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
     arrivals.update(env.world());
     record_step(record, env.world(), &env.info().events, true);
     m.closest_approach = std::min(m.closest_approach, env.info().events.min_robot_surface);
+    if (!scene.tracks.empty()) {
+      for (const int i : env.info().events.robot_collisions) {
+        const double in_scene =
+            static_cast<double>(env.world().step - scene.tracks[i].first_step) * scene.config.dt;
+        m.hit_by_newcomer = m.hit_by_newcomer || in_scene < kNewcomerSeconds - 1e-9;
+      }
+    }
   }
   const EpisodeLedger& ep = env.info().episode;
   static_cast<EpisodeLedger&>(m) = ep;

@@ -15,7 +15,15 @@
 namespace sinav {
 namespace {
 
-constexpr int64_t kFrameStep = 10;  // frames between two annotations (0.4 s)
+constexpr int64_t kFrameStep = 10;  // frame numbers between two annotations
+
+// biwi_eth's annotations are 10 frame numbers apart like the others', but they were resampled
+// (linearly) from the original ETH annotation, whose 0.4 s steps are 6 frames apart (the
+// dataset's info.txt; Trajectron++ issue #67, Social-GAN issue #84): 10 frames are 2/3 s. Read
+// at 0.4 s, its people walk at a median 2.45 m/s (the other files: 0.5-1.3 m/s).
+double seconds_per_frame_of(const std::string& name) {
+  return name == "biwi_eth" ? 0.4 / 6.0 : 0.4 / 10.0;
+}
 
 [[noreturn]] void fail(const std::string& source, int64_t line, const std::string& what) {
   throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + what);
@@ -44,6 +52,7 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
   if (rec.name.size() > 4 && rec.name.compare(rec.name.size() - 4, 4, ".txt") == 0) {
     rec.name.resize(rec.name.size() - 4);
   }
+  rec.seconds_per_frame = seconds_per_frame_of(rec.name);
   std::unordered_map<int64_t, OpenTrack> by_id;
   std::istringstream in(text);
   std::string raw;

@@ -262,12 +262,23 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   ReportTable t;
   t.title = "Recorded pedestrians (ETH/UCY): seed-0 models, " + std::to_string(options.episodes) +
             " episodes per scene";
-  t.header = {"robot", "scene", "success", "collisions", "timeouts", "violations (entries)",
-              "closest approach (m)", "time ratio robot"};
-  t.note = "replay: the recorded people walk their tracks and never avoid the robot; _reactive: "
-           "they follow their tracks by ORCA with personal space and give way. `still` stands at "
-           "its start (nobody passes within 1 m of it: the floor is 0 collisions). "
-           "docs/recorded.md";
+  t.header = {"robot",
+              "scene",
+              "success",
+              "collisions",
+              "of them newcomers",
+              "timeouts",
+              "violations (entries)",
+              "closest approach (m)",
+              "time ratio robot"};
+  t.note =
+      "replay: the recorded people walk their tracks and never avoid the robot; _reactive: "
+      "they follow their tracks by ORCA with personal space and give way. `still` stands at "
+      "its start (nobody passes within 1 m of it: the floor is 0 collisions). "
+      "`oracle` knows the people's future and plans the earliest collision-free crossing "
+      "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
+      "`predictive` (holonomic) replans every step with people at their current velocity. "
+      "Newcomers: people in the scene for less than 1 s when hit. docs/recorded.md";
   std::vector<std::pair<std::string, RobotPolicy>> robots;
   for (const ReproduceRun& run : runs) {
     if (run.seed != 0) continue;
@@ -276,21 +287,28 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
                                                        method.label)});
   }
   const size_t learned = robots.size();
-  for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill}) {
+  for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
+                           BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
     robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b)});
   }
+  const size_t planners = robots.size() - 2;  // the last two plan, holonomically
+  const size_t oracle = robots.size() - 1;    // and the oracle among replayed people only
   const ExperimentConfig& world = runs.front().config;
+  ExperimentConfig holonomic = world;
+  holonomic.env.scenario.sim.kinematics = Kinematics::kHolonomic;
   std::map<std::string, std::vector<EpisodeRecord>> figures;
   for (const std::string& scene : recorded_scene_names()) {
+    const bool reactive = scene.find("_reactive") != std::string::npos;
     for (size_t k = 0; k < robots.size(); ++k) {
-      const EvalResult r = evaluate_in_world(scene, world, robots[k].second, options,
-                                             k < learned ? 1 : 0);
+      if (k == oracle && reactive) continue;
+      const EvalResult r = evaluate_in_world(scene, k >= planners ? holonomic : world,
+                                             robots[k].second, options, k < learned ? 1 : 0);
       const ScenarioMetrics& m = r.summary;
       char closest[32];
       std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
       t.rows.push_back({robots[k].first, scene, std::to_string(m.success),
-                        std::to_string(m.collisions), std::to_string(m.timeouts),
-                        std::to_string(m.proxemic_entries), closest,
+                        std::to_string(m.collisions), std::to_string(m.collisions_with_newcomers),
+                        std::to_string(m.timeouts), std::to_string(m.proxemic_entries), closest,
                         mean_pm_std(m.time_ratio_robot)});
       if (!r.records.empty()) figures[scene].push_back(r.records[0]);
     }

@@ -34,25 +34,48 @@ Vec2 action_toward(const Scene& scene, const World& world, Vec2 desired) {
   return {2.0 * v / v_pref - 1.0, turn / kMaxTurnPerStep};
 }
 
+// By enum value.
 const std::vector<std::string>& baseline_policy_names() {
-  static const std::vector<std::string> names = {"orca", "straight", "still"};
+  static const std::vector<std::string> names = {"orca", "straight", "still", "oracle",
+                                                 "predictive"};
   return names;
 }
 
 BaselinePolicy parse_baseline_policy(const std::string& name) {
-  if (name == "orca") return BaselinePolicy::kOrca;
-  if (name == "straight") return BaselinePolicy::kStraight;
-  if (name == "still") return BaselinePolicy::kStill;
-  throw std::invalid_argument("unknown robot policy '" + name + "' (valid: orca, straight, still)");
+  const std::vector<std::string>& names = baseline_policy_names();
+  std::string valid;
+  for (size_t k = 0; k < names.size(); ++k) {
+    if (names[k] == name) return static_cast<BaselinePolicy>(k);
+    valid += (k == 0 ? "" : ", ") + names[k];
+  }
+  throw std::invalid_argument("unknown robot policy '" + name + "' (valid: " + valid + ")");
 }
 
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
                                AgentScratch& scratch) {
-  if (policy == BaselinePolicy::kStill) return {};
-  if (policy == BaselinePolicy::kStraight) {
-    return preferred_velocity(scene, world, 0);
+  switch (policy) {
+    case BaselinePolicy::kStill:
+      return {};
+    case BaselinePolicy::kStraight:
+      return preferred_velocity(scene, world, 0);
+    case BaselinePolicy::kOrca:
+      return orca_agent_velocity(scene, world, 0, nullptr, scratch);
+    case BaselinePolicy::kOracle:
+    case BaselinePolicy::kPredictive:
+      break;
   }
-  return orca_agent_velocity(scene, world, 0, nullptr, scratch);
+  throw std::logic_error("a planning robot follows a plan: drive it with a BaselineDriver");
+}
+
+Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
+  if (policy_ == BaselinePolicy::kOracle) {
+    if (world.step == 0) plan_ = plan_oracle(scene);
+  } else if (policy_ == BaselinePolicy::kPredictive) {
+    plan_ = plan_predictive(scene, world);
+  } else {
+    return baseline_desired_velocity(policy_, scene, world, scratch_);
+  }
+  return plan_desired_velocity(plan_, scene, world);
 }
 
 }  // namespace sinav

@@ -152,6 +152,15 @@ run "simulate --set bad key" 2 simulate --episodes 1 --set sim.human_robot_spaec
 run "eval --set" 0 eval --policy straight --scenario passing_prox --episodes 1 \
   --set sim.human_robot_space=0.5 && expect_in "eval --set" "$TMP/out" passing_prox
 
+# The planning robots and the shield (docs/recorded.md): the oracle needs the holonomic robot and
+# says so; with it, it crosses; any policy takes --shield.
+run "oracle on the unicycle" 1 eval --policy oracle --scenario zara1 --episodes 1 &&
+  expect_in "oracle on the unicycle" "$TMP/err" "sim.kinematics=holonomic"
+run "oracle" 0 eval --policy oracle --scenario zara1 --episodes 2 --json \
+  --set sim.kinematics=holonomic && expect_in "oracle" "$TMP/out" '"collisions": 0'
+run "eval --shield" 0 eval --policy straight --shield --scenario zara1 --episodes 2 --json &&
+  expect_in "eval --shield" "$TMP/out" '"policy": "straight+shield"' collisions_with_newcomers
+
 # sinav calibrate on the shipped plan, a few episodes: every world and every table.
 if run "calibrate" 0 calibrate "$SRC/configs/calibration.yaml" --episodes 3 --out "$TMP/cal.md"; then
   expect_in "calibrate tables" "$TMP/cal.md" "crowd alone" "Robots that ignore" "Passing" \

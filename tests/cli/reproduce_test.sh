@@ -43,6 +43,7 @@ check "the log-std deviation is named" grep -q "log-std -1" "$out/report.md"
 check "the CPU is named" grep -qF "Machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')" "$out/report.md"
 check "recorded pedestrians table" grep -q "Recorded pedestrians (ETH/UCY)" "$out/report.md"
 check "recorded scene rows" grep -q "| zara2_reactive |" "$out/report.md"
+check "oracle row (the floor)" grep -q "| oracle | univ |" "$out/report.md"
 check "recorded figure" test -s "$out/figures/recorded_zara1.png"
 check "baselines have no warm-up" grep -q "reward_warmup_steps: 0 " "$out/train/sa_k0_seed0/config.yaml"
 

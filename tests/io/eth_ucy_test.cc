@@ -5,9 +5,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "fixtures.h"
 #include "sinav/base/rng.h"
@@ -45,6 +47,26 @@ INSTANTIATE_TEST_SUITE_P(
                       Counts{"crowds_zara01", 148, 872, 20}, Counts{"crowds_zara02", 204, 1052, 20},
                       Counts{"crowds_zara03", 137, 754, 18}, Counts{"students001", 415, 444, 75},
                       Counts{"students003", 434, 541, 52}, Counts{"uni_examples", 118, 734, 9}));
+
+// The time base makes people walk: the median speed between annotations of every file is a
+// walking speed (biwi_eth read at 0.4 s per 10 frames gives 2.45 m/s; docs/recorded.md).
+TEST(EthUcyReader, PeopleWalkAtWalkingSpeed) {
+  for (const char* file : {"biwi_eth", "biwi_hotel", "crowds_zara01", "crowds_zara02",
+                           "crowds_zara03", "students001", "students003", "uni_examples"}) {
+    const Recording r = read_eth_ucy(kData + file + ".txt");
+    const double step_s = static_cast<double>(r.frame_step) * r.seconds_per_frame;
+    std::vector<double> speeds;
+    for (const RecordedPerson& p : r.people) {
+      for (size_t k = 1; k < p.points.size(); ++k) {
+        speeds.push_back(norm(p.points[k] - p.points[k - 1]) / step_s);
+      }
+    }
+    std::nth_element(speeds.begin(), speeds.begin() + speeds.size() / 2, speeds.end());
+    const double median = speeds[speeds.size() / 2];
+    EXPECT_GT(median, 0.4) << file;
+    EXPECT_LT(median, 1.6) << file;
+  }
+}
 
 std::string error_of(const std::string& text) {
   try {

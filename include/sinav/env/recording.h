@@ -20,7 +20,7 @@ struct RecordedPerson {
 struct Recording {
   std::string name;                    // the file's stem, e.g. biwi_eth
   int64_t frame_step = 10;             // frames between two annotations of a person
-  double seconds_per_frame = 0.04;     // 0.4 s per 10 frames
+  double seconds_per_frame = 0.04;     // 0.4 s per 10 frames (biwi_eth: 2/3 s)
   std::vector<RecordedPerson> people;  // by first frame, then id
   int64_t annotated_frames = 0;        // distinct frames with anybody in them
   int max_people_in_frame = 0;

@@ -30,7 +30,14 @@ struct EpisodeMetrics : EpisodeLedger {
   int humans_arrived = 0;
   double closest_approach = kNoHumans;  // m, smallest robot-human surface distance while the
                                         // robot is active (kNoHumans in a scene without humans)
+  bool hit_by_newcomer = false;  // the collision was with a recorded person who had been in the
+                                 // scene for less than kNewcomerSeconds
 };
+
+// A recorded person who appears within reach of the robot (coming out of a door, or annotated
+// late) cannot be foreseen by a robot that sees only the present; collisions with people in the
+// scene for less than this long are counted apart (docs/recorded.md).
+constexpr double kNewcomerSeconds = 1.0;
 
 struct MeanStd {
   double mean = 0.0;
@@ -49,6 +56,7 @@ MeanStd mean_std(const std::vector<double>& values);
   X(int, success)                                                                  \
   X(int, collisions)                                                               \
   X(int, timeouts)                                                                 \
+  X(int, collisions_with_newcomers) /* with a person there < kNewcomerSeconds */   \
   X(long long, proxemic_violations) /* human-steps inside a personal space */      \
   X(long long, proxemic_entries)    /* each intrusion once (compares with the paper) */ \
   X(MeanStd, distance_ratio_robot)                                                 \
@@ -84,7 +92,8 @@ struct ScenarioMetrics {
   X(human_return, e.human_return, 6)                                               \
   X(human_human_collisions, e.human_human_collisions, 0)                           \
   X(human_human_violations, e.human_human_violations, 0)                           \
-  X(closest_approach, e.closest_approach, 6) /* m; inf in a scene without humans */
+  X(closest_approach, e.closest_approach, 6) /* m; inf in a scene without humans */ \
+  X(hit_by_newcomer, e.hit_by_newcomer ? 1 : 0, 0)
 
 // The mean of `values`, or `empty` when there are none.
 double mean_or(const std::vector<double>& values, double empty);

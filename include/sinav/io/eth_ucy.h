@@ -14,7 +14,9 @@ namespace sinav {
 // Reads one recording. Errors (std::invalid_argument) name the file and line: a line without
 // four numbers, a non-finite or non-integer frame or id, a frame going backwards, a person seen
 // twice in one frame, a person whose annotations are not contiguous (every track in the eight
-// files is: a gap is refused, not interpolated across).
+// files is: a gap is refused, not interpolated across). The time base is 0.4 s per 10 frames,
+// except biwi_eth's 2/3 s per 10 frames (docs/recorded.md: the file was resampled from the
+// original's 6-frame, 0.4 s steps).
 Recording parse_eth_ucy(const std::string& text, const std::string& source_name);
 Recording read_eth_ucy(const std::string& path);
 

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "sinav/sim/oracle.h"
 #include "sinav/sim/sim.h"
 
 namespace sinav {
@@ -26,14 +27,30 @@ enum class BaselinePolicy {
   kOrca,      // the robot avoids like a human, with no personal space
   kStraight,  // full speed straight at the goal
   kStill,     // stands at its start: how often the others walk into a robot that does nothing
+  kOracle,    // knows the recorded people's future: the earliest collision-free arrival (oracle.h)
+  kPredictive,  // replans every step, people predicted at their current velocity (oracle.h)
 };
 
 const std::vector<std::string>& baseline_policy_names();
 // Throws std::invalid_argument listing the valid names.
 BaselinePolicy parse_baseline_policy(const std::string& name);
 
-// The velocity the baseline wants for the robot in this state.
+// The velocity the baseline wants for the robot in this state; the planning robots (oracle,
+// predictive) need a BaselineDriver (std::logic_error here).
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
                                AgentScratch& scratch);
+
+// A baseline through an episode: the stateless ones above, the oracle's plan made at step 0 of
+// every episode, the predictive robot's every step (the planners' errors are thrown from here).
+class BaselineDriver {
+ public:
+  explicit BaselineDriver(BaselinePolicy policy) : policy_(policy) {}
+  Vec2 desired_velocity(const Scene& scene, const World& world);
+
+ private:
+  BaselinePolicy policy_;
+  AgentScratch scratch_;
+  OraclePlan plan_;
+};
 
 }  // namespace sinav

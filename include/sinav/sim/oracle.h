@@ -1,0 +1,60 @@
+// Two planning robots (docs/recorded.md). Among recorded people who replay their tracks the
+// future is known: the oracle searches for the earliest collision-free arrival once, and its
+// timeouts measure in how many episodes no robot of the same speed could cross without a
+// collision, the floor a learned robot is judged against. The predictive robot knows only the
+// present: it replans every step with people predicted at their current velocity for
+// kPredictHorizon seconds, what a robot with a constant-velocity prediction can do.
+//
+// The search is a reachability sweep over space-time: the robot's positions are the cells of a
+// grid (kOracleCell) aligned with the line from where it plans to its goal, in a band around it;
+// each step it moves to any cell within v_pref * dt (holonomic), never to a cell closer than the
+// robot's and a person's radii plus kOracleClearance to that person at that step. The first step
+// at which a cell within the goal tolerance is reachable is the arrival; the path back is the
+// plan. No arrival within the time limit: the path to the cell closest to the goal at the last
+// step anything is reachable (the oracle: its start, which the episode rule keeps clear).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "sinav/base/math.h"
+#include "sinav/sim/world.h"
+
+namespace sinav {
+
+constexpr double kOracleCell = 0.05;       // m, grid spacing
+constexpr double kOracleClearance = 0.02;  // m, kept beyond touching (float drift, the sim's <= 0)
+constexpr double kOracleBehind = 2.0;      // m, the band reaches this far behind the start,
+constexpr double kOracleBeyond = 2.0;      // m, beyond the goal,
+constexpr double kOracleHalfWidth = 4.0;   // m, and to either side of the line
+constexpr double kPredictHorizon = 2.0;    // s, the predictive robot's constant-velocity horizon
+// m/s: the clearance kept from a predicted person grows by this with how far ahead it is
+// predicted (hemmed in so, the robot plans with kOracleClearance; hemmed in even then, it steps
+// to where the nearest predicted person is farthest).
+constexpr double kPredictClearanceGrowth = 0.25;
+
+struct OraclePlan {
+  int64_t first_step = 0;       // the step positions[0] belongs to
+  std::vector<Vec2> positions;  // m, per step from first_step (where the robot planned from)
+  bool arrives = false;         // whether the last position is at the goal
+};
+
+// Throws std::invalid_argument when the scene's people do not all replay recorded tracks (their
+// future would depend on the robot) or the robot is not holonomic (the plan's sharp turns).
+OraclePlan plan_oracle(const Scene& scene);
+
+// The predictive robot's plan from the robot's position now. Throws std::invalid_argument when
+// the robot is not holonomic.
+OraclePlan plan_predictive(const Scene& scene, const World& world);
+
+// How long (s, at most kPredictHorizon + dt) the robot stays clear of the people, predicted as
+// the predictive robot does, if its next position is `next`: 0 when `next` itself is too close,
+// else the next step plus the steps a holonomic path from there stays clear (a relaxation of the
+// unicycle's, which turns at most pi/3 a step). The safety shield's test (eval/shield.h).
+double safe_seconds_after(const Scene& scene, const World& world, Vec2 next);
+
+// The velocity that takes the robot from where it is now to the plan's next position; zero once
+// the plan has ended.
+Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world);
+
+}  // namespace sinav

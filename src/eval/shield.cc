@@ -1,0 +1,116 @@
+#include "sinav/eval/shield.h"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "sinav/sim/oracle.h"
+
+namespace sinav {
+namespace {
+
+// The actions the shield may take instead, and the ones a continuation may hold: every
+// combination of 5 speeds and 9 turns (the unicycle's; for the holonomic robot the same grid is a
+// set of velocities), the stop included.
+std::vector<Vec2> action_fan() {
+  std::vector<Vec2> fan;
+  for (double a0 : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
+    for (double a1 : {-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0}) fan.push_back({a0, a1});
+  }
+  return fan;
+}
+
+// The people present now, predicted at their current velocity: position and the distance the
+// robot's centre must keep, per step ahead (1..steps).
+struct Prediction {
+  int steps = 0;
+  std::vector<std::vector<Vec2>> at;      // [step - 1][person]
+  std::vector<std::vector<double>> keep;  // m
+};
+
+Prediction predict(const Scene& scene, const World& world) {
+  const double dt = scene.config.dt;
+  Prediction p;
+  p.steps = static_cast<int>(std::lround(kPredictHorizon / dt));
+  p.at.resize(p.steps);
+  p.keep.resize(p.steps);
+  // Beyond this nobody can come near within the horizon (both at 2.5 m/s).
+  const double relevant = 2.0 * 2.5 * kPredictHorizon + 2.0;
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    if (!agent_present(scene, world.step, i)) continue;
+    if (norm(world.pos[i] - world.pos[0]) > relevant) continue;
+    for (int k = 1; k <= p.steps; ++k) {
+      const double ahead = k * dt;
+      p.at[k - 1].push_back(world.pos[i] + world.vel[i] * ahead);
+      p.keep[k - 1].push_back(scene.agents[0].radius + scene.agents[i].radius + kOracleClearance +
+                              kPredictClearanceGrowth * ahead);
+    }
+  }
+  return p;
+}
+
+// Steps the robot stays clear of the prediction taking `first` now and holding `then` after it.
+int clear_steps(const Scene& scene, const World& world, const Prediction& p, Vec2 first,
+                Vec2 then) {
+  World robot;  // robot_motion_from_action reads the heading only
+  robot.robot_heading = world.robot_heading;
+  Vec2 pos = world.pos[0];
+  for (int k = 1; k <= p.steps; ++k) {
+    const RobotMotion m = robot_motion_from_action(scene, robot, k == 1 ? first : then);
+    robot.robot_heading = m.heading;
+    pos += m.velocity * scene.config.dt;
+    for (size_t j = 0; j < p.at[k - 1].size(); ++j) {
+      if (norm(pos - p.at[k - 1][j]) <= p.keep[k - 1][j]) return k - 1;
+    }
+  }
+  return p.steps;
+}
+
+// The longest any continuation of `first` stays clear.
+int best_clear_steps(const Scene& scene, const World& world, const Prediction& p,
+                     const std::vector<Vec2>& fan, Vec2 first) {
+  int best = 0;
+  for (const Vec2& then : fan) {
+    best = std::max(best, clear_steps(scene, world, p, first, then));
+    if (best == p.steps) break;
+  }
+  return best;
+}
+
+}  // namespace
+
+RobotPolicy shielded_policy(RobotPolicy inner) {
+  RobotPolicy p = inner;
+  p.name = inner.name + "+shield";
+  const std::vector<Vec2> fan = action_fan();
+  p.act = [inner = std::move(inner), fan](const Env& env, const float* obs, const float* mask,
+                                          float* action) {
+    inner.act(env, obs, mask, action);
+    const Scene& scene = env.scene();
+    const World& world = env.world();
+    const Prediction prediction = predict(scene, world);
+    const Vec2 wanted{action[0], action[1]};
+    if (best_clear_steps(scene, world, prediction, fan, wanted) == prediction.steps) return;
+    // The fan by closeness to the wanted action: the first that stays clear, else the longest.
+    std::vector<std::pair<double, Vec2>> order;
+    for (const Vec2& a : fan) order.push_back({norm(a - wanted), a});
+    std::stable_sort(order.begin(), order.end(),
+                     [](const auto& x, const auto& y) { return x.first < y.first; });
+    Vec2 best = wanted;
+    int longest = -1;
+    for (const auto& [distance, a] : order) {
+      const int s = best_clear_steps(scene, world, prediction, fan, a);
+      if (s > longest) {
+        longest = s;
+        best = a;
+      }
+      if (s == prediction.steps) break;
+    }
+    action[0] = static_cast<float>(best.x);
+    action[1] = static_cast<float>(best.y);
+  };
+  return p;
+}
+
+}  // namespace sinav

@@ -1,0 +1,307 @@
+#include "sinav/sim/oracle.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace sinav {
+namespace {
+
+// Where person i is (or is predicted to be) at a step and the clearance to keep from it beyond
+// touching; false: nobody to avoid.
+using PersonAt = std::function<bool(int i, int64_t step, Vec2* at, double* clearance)>;
+
+// One bit per cell: rows along the start-goal line (u), one row per offset across it (w).
+struct Grid {
+  int width = 0, height = 0, words = 0;  // cells along u, rows along w, uint64 per row
+  int start_u = 0, start_w = 0;          // the start's cell
+  Vec2 origin, along, across;            // the start, unit vectors of u and w
+
+  Vec2 position(int u, int w) const {
+    return origin + along * (static_cast<double>(u - start_u) * kOracleCell) +
+           across * (static_cast<double>(w - start_w) * kOracleCell);
+  }
+  size_t index(int u, int w) const {
+    return static_cast<size_t>(w) * static_cast<size_t>(words) + static_cast<size_t>(u / 64);
+  }
+};
+
+using Layer = std::vector<uint64_t>;
+
+bool test(const Grid& g, const Layer& l, int u, int w) {
+  return (l[g.index(u, w)] >> (u % 64)) & 1u;
+}
+
+// dst |= src shifted by du cells along u (|du| < 64), row by row.
+void or_shifted_row(const uint64_t* src, uint64_t* dst, int words, int du) {
+  for (int k = 0; k < words; ++k) {
+    uint64_t v = 0;
+    if (du > 0) {
+      v = src[k] << du;
+      if (k > 0) v |= src[k - 1] >> (64 - du);
+    } else if (du < 0) {
+      v = src[k] >> -du;
+      if (k + 1 < words) v |= src[k + 1] << (64 + du);
+    } else {
+      v = src[k];
+    }
+    dst[k] |= v;
+  }
+}
+
+// The cells nobody is too close to at `step`.
+Layer free_cells(const Scene& scene, const Grid& g, int64_t step, const PersonAt& person_at) {
+  Layer free(static_cast<size_t>(g.height) * g.words, ~uint64_t{0});
+  const double robot_radius = scene.agents[0].radius;
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    Vec2 at;
+    double clearance = 0.0;
+    if (!person_at(i, step, &at, &clearance)) continue;
+    const Vec2 rel = at - g.origin;
+    const double pu = dot(rel, g.along) / kOracleCell + g.start_u;
+    const double pw = dot(rel, g.across) / kOracleCell + g.start_w;
+    const double reach = (robot_radius + scene.agents[i].radius + clearance) / kOracleCell;
+    const int w0 = std::max(0, static_cast<int>(std::ceil(pw - reach)));
+    const int w1 = std::min(g.height - 1, static_cast<int>(std::floor(pw + reach)));
+    for (int w = w0; w <= w1; ++w) {
+      const double dw = static_cast<double>(w) - pw;
+      const double half = std::sqrt(std::max(0.0, reach * reach - dw * dw));
+      const int u0 = std::max(0, static_cast<int>(std::ceil(pu - half)));
+      const int u1 = std::min(g.width - 1, static_cast<int>(std::floor(pu + half)));
+      for (int u = u0; u <= u1; ++u) free[g.index(u, w)] &= ~(uint64_t{1} << (u % 64));
+    }
+  }
+  return free;
+}
+
+constexpr int kEscapeDirections = 16;  // moves tried when every planned path is blocked
+
+struct Offset {  // a move, in cells
+  int du, dw;
+};
+
+struct Cell {
+  int u, w;
+};
+
+void check_planning_robot(const Scene& scene) {
+  if (scene.config.kinematics != Kinematics::kHolonomic) {
+    throw std::invalid_argument(
+        "the oracle and predictive robots move holonomically: evaluate them with "
+        "sim.kinematics=holonomic (e.g. --set sim.kinematics=holonomic)");
+  }
+}
+
+// The earliest collision-free arrival from `from` at from_step, people where person_at says,
+// searched up to until_step at most.
+OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
+                         const PersonAt& person_at,
+                         int64_t until_step = std::numeric_limits<int64_t>::max()) {
+  const AgentParams& robot = scene.agents[0];
+  const double dt = scene.config.dt;
+  const double length = norm(robot.goal - from);
+  Grid g;
+  g.origin = from;
+  g.along = length > 0.0 ? (robot.goal - from) / length : Vec2{1.0, 0.0};
+  g.across = {-g.along.y, g.along.x};
+  g.start_u = static_cast<int>(std::ceil(kOracleBehind / kOracleCell));
+  g.start_w = static_cast<int>(std::ceil(kOracleHalfWidth / kOracleCell));
+  g.width = g.start_u + static_cast<int>(std::ceil((length + kOracleBeyond) / kOracleCell)) + 1;
+  g.height = 2 * g.start_w + 1;
+  g.words = (g.width + 63) / 64;
+
+  // Every move of at most v_pref dt (in cells), the stay first.
+  const double step_cells = robot.v_pref * dt / kOracleCell;
+  const int reach = static_cast<int>(std::floor(step_cells + 1e-9));
+  if (reach >= 64) throw std::invalid_argument("the planning robot's step spans 64 cells or more");
+  std::vector<Offset> moves = {{0, 0}};
+  for (int dw = -reach; dw <= reach; ++dw) {
+    for (int du = -reach; du <= reach; ++du) {
+      if ((du != 0 || dw != 0) && du * du + dw * dw <= step_cells * step_cells + 1e-9) {
+        moves.push_back({du, dw});
+      }
+    }
+  }
+
+  // The goal's cells: within the tolerance (a little inside it, for float drift).
+  std::vector<Cell> goal_cells;
+  for (int w = 0; w < g.height; ++w) {
+    for (int u = 0; u < g.width; ++u) {
+      if (norm(g.position(u, w) - robot.goal) <= scene.config.goal_tolerance - 1e-3) {
+        goal_cells.push_back({u, w});
+      }
+    }
+  }
+
+  const int64_t last_step =
+      std::min(until_step, static_cast<int64_t>(std::floor(scene.time_limit / dt + 1e-9)));
+  std::vector<Layer> reached;  // reached[k]: the cells reachable at step from_step + k
+  reached.emplace_back(static_cast<size_t>(g.height) * g.words, 0);
+  reached[0][g.index(g.start_u, g.start_w)] |= uint64_t{1} << (g.start_u % 64);
+  const uint64_t tail = g.width % 64 == 0 ? ~uint64_t{0} : (uint64_t{1} << (g.width % 64)) - 1;
+  bool arrived = false;
+  Cell end{g.start_u, g.start_w};
+  for (int64_t step = from_step + 1; step <= last_step && !arrived; ++step) {
+    const Layer& before = reached.back();
+    Layer next(before.size(), 0);
+    for (const Offset& m : moves) {
+      for (int w = std::max(0, m.dw); w < std::min(g.height, g.height + m.dw); ++w) {
+        or_shifted_row(&before[g.index(0, w - m.dw)], &next[g.index(0, w)], g.words, m.du);
+      }
+    }
+    const Layer free = free_cells(scene, g, step, person_at);
+    bool any = false;
+    for (size_t x = 0; x < next.size(); ++x) {
+      next[x] &= free[x];
+      if (x % g.words == static_cast<size_t>(g.words - 1)) next[x] &= tail;
+      any = any || next[x] != 0;
+    }
+    if (!any) break;  // hemmed in everywhere: nothing later is reachable either
+    reached.push_back(std::move(next));
+    for (const Cell& c : goal_cells) {
+      if (test(g, reached.back(), c.u, c.w)) {
+        arrived = true;
+        end = c;
+        break;
+      }
+    }
+  }
+  // No arrival: the reachable cell of the last step reached that is closest to the goal.
+  if (!arrived) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int w = 0; w < g.height; ++w) {
+      for (int u = 0; u < g.width; ++u) {
+        const double d = norm(g.position(u, w) - robot.goal);
+        if (test(g, reached.back(), u, w) && d < best) {
+          best = d;
+          end = {u, w};
+        }
+      }
+    }
+  }
+
+  // Back to the start: any move whose origin was reached one step earlier (the stay first).
+  std::vector<Cell> cells(reached.size());
+  cells.back() = end;
+  for (size_t k = reached.size() - 1; k > 0; --k) {
+    const Cell c = cells[k];
+    for (const Offset& m : moves) {
+      const int u = c.u - m.du, w = c.w - m.dw;
+      if (u < 0 || u >= g.width || w < 0 || w >= g.height) continue;
+      if (test(g, reached[k - 1], u, w)) {
+        cells[k - 1] = {u, w};
+        break;
+      }
+    }
+  }
+  OraclePlan plan;
+  plan.first_step = from_step;
+  plan.positions.push_back(from);
+  for (size_t k = 1; k < cells.size(); ++k) {
+    plan.positions.push_back(g.position(cells[k].u, cells[k].w));
+  }
+  plan.arrives = arrived;
+  return plan;
+}
+
+// The people present now, at their current velocity for kPredictHorizon, with a clearance of
+// kOracleClearance + growth per second ahead.
+PersonAt predicted_people(const Scene& scene, const World& world, double growth) {
+  const int64_t now = world.step;
+  const double dt = scene.config.dt;
+  const int64_t horizon = static_cast<int64_t>(std::lround(kPredictHorizon / dt));
+  return
+      [&scene, &world, now, dt, horizon, growth](int i, int64_t step, Vec2* at, double* clearance) {
+        if (!agent_present(scene, now, i) || step - now > horizon) return false;
+        const double ahead = static_cast<double>(step - now) * dt;
+        *at = world.pos[i] + world.vel[i] * ahead;
+        *clearance = kOracleClearance + growth * ahead;
+        return true;
+      };
+}
+
+}  // namespace
+
+OraclePlan plan_oracle(const Scene& scene) {
+  check_planning_robot(scene);
+  bool replay = !scene.tracks.empty();
+  for (int i = 1; i < scene.num_agents() && replay; ++i) {
+    replay = scene.agents[i].policy == HumanPolicy::kReplay;
+  }
+  if (!replay) {
+    throw std::invalid_argument(
+        "the oracle robot plans among recorded people who replay their "
+        "tracks (eth, hotel, univ, zara1, zara2); in scene '" +
+        scene.name + "' the people react to the robot");
+  }
+  return plan_crossing(scene, scene.agents[0].start, 0,
+                       [&](int i, int64_t step, Vec2* at, double* clearance) {
+                         if (!agent_present(scene, step, i)) return false;
+                         const Track& t = scene.tracks[i];
+                         *at = t.pos[step - t.first_step];
+                         *clearance = kOracleClearance;
+                         return true;
+                       });
+}
+
+OraclePlan plan_predictive(const Scene& scene, const World& world) {
+  check_planning_robot(scene);
+  const double dt = scene.config.dt;
+  auto plan_with = [&](double growth) {
+    return plan_crossing(scene, world.pos[0], world.step, predicted_people(scene, world, growth));
+  };
+  // Hemmed in at the next step with the wide clearance: the narrow one rather than standing.
+  OraclePlan plan = plan_with(kPredictClearanceGrowth);
+  if (plan.positions.size() == 1) plan = plan_with(0.0);
+  if (plan.positions.size() > 1) return plan;
+  // Hemmed in even so: the move that keeps farthest from everyone predicted at the next step.
+  const double step_len = scene.agents[0].v_pref * dt;
+  Vec2 best = world.pos[0];
+  double best_gap = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k <= kEscapeDirections; ++k) {
+    const double angle = 2.0 * kPi * k / kEscapeDirections;
+    const Vec2 to = k == kEscapeDirections
+                        ? world.pos[0]
+                        : world.pos[0] + Vec2{std::cos(angle), std::sin(angle)} * step_len;
+    double gap = std::numeric_limits<double>::infinity();
+    for (int i = 1; i < scene.num_agents(); ++i) {
+      if (!agent_present(scene, world.step, i)) continue;
+      gap = std::min(gap, norm(world.pos[i] + world.vel[i] * dt - to) - scene.agents[i].radius);
+    }
+    if (gap > best_gap) {
+      best_gap = gap;
+      best = to;
+    }
+  }
+  plan.positions.push_back(best);
+  return plan;
+}
+
+double safe_seconds_after(const Scene& scene, const World& world, Vec2 next) {
+  const double dt = scene.config.dt;
+  const PersonAt people = predicted_people(scene, world, kPredictClearanceGrowth);
+  const double robot_radius = scene.agents[0].radius;
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    Vec2 at;
+    double clearance = 0.0;
+    if (!people(i, world.step + 1, &at, &clearance)) continue;
+    if (norm(next - at) <= robot_radius + scene.agents[i].radius + clearance) return 0.0;
+  }
+  const int64_t horizon = static_cast<int64_t>(std::lround(kPredictHorizon / dt));
+  const OraclePlan plan =
+      plan_crossing(scene, next, world.step + 1, people, world.step + 1 + horizon);
+  if (plan.arrives) return kPredictHorizon + dt;
+  return static_cast<double>(plan.positions.size()) * dt;  // the next step and those after it
+}
+
+Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world) {
+  const int64_t next = world.step + 1 - plan.first_step;
+  if (next < 1 || next >= static_cast<int64_t>(plan.positions.size())) return {};
+  return (plan.positions[next] - world.pos[0]) / scene.config.dt;
+}
+
+}  // namespace sinav

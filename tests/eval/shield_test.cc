@@ -1,0 +1,62 @@
+// The safety shield (include/sinav/eval/shield.h, docs/recorded.md): it keeps the policy's action
+// when nobody is predicted near, and among recorded people who never avoid the robot it vetoes
+// the `straight` robot's way into them.
+#include "sinav/eval/shield.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <variant>
+
+#include "sinav/io/eth_ucy.h"
+
+namespace sinav {
+namespace {
+
+EvalResult run(const std::string& scene, const RobotPolicy& policy, int episodes) {
+  EvalOptions opt;
+  opt.episodes = episodes;
+  opt.seed = 1000;
+  return evaluate(eval_env_config(recorded_scenario(scene), policy), policy, opt);
+}
+
+TEST(Shield, VetoesTheWayIntoPeopleWhoDoNotAvoid) {
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  const RobotPolicy shielded = shielded_policy(straight);
+  EXPECT_EQ(shielded.name, "straight+shield");
+  const EvalResult bare = run("zara2", straight, 30);
+  const EvalResult safe = run("zara2", shielded, 30);
+  EXPECT_GE(bare.summary.collisions, 10);  // 73 of 100 with evaluation seed 1000
+  EXPECT_LE(safe.summary.collisions * 3, bare.summary.collisions);
+  EXPECT_GT(safe.summary.success, bare.summary.success);
+}
+
+// A policy that always asks for the same action: the shield passes it through while nobody is
+// within reach, so the shielded and the bare episode are the same.
+TEST(Shield, KeepsTheActionWhileNobodyIsNear) {
+  RobotPolicy fixed;
+  fixed.name = "fixed";
+  fixed.act = [](const Env&, const float*, const float*, float* action) {
+    action[0] = 0.3f;
+    action[1] = -0.05f;
+  };
+  // One human, who all but stands at its start on a circle of 30 m.
+  ScenarioSpec empty = scenario_by_name("circle_crossing");
+  std::get<CircleCrossing>(empty.kind).num_humans = 1;
+  std::get<CircleCrossing>(empty.kind).radius = 30.0;
+  empty.humans.v_pref_min = empty.humans.v_pref_max = 1e-4;
+  const RobotPolicy shielded = shielded_policy(fixed);
+  EvalOptions opt;
+  opt.episodes = 3;
+  const EvalResult a = evaluate(eval_env_config(empty, fixed), fixed, opt);
+  const EvalResult b = evaluate(eval_env_config(empty, shielded), shielded, opt);
+  for (int e = 0; e < 3; ++e) {
+    EXPECT_EQ(a.episodes[e].end, EpisodeEnd::kTimeout);  // it circles near its start
+    EXPECT_GT(a.episodes[e].steps, 100);
+    EXPECT_EQ(a.episodes[e].steps, b.episodes[e].steps);
+    EXPECT_EQ(a.episodes[e].robot_path_length, b.episodes[e].robot_path_length);
+  }
+}
+
+}  // namespace
+}  // namespace sinav

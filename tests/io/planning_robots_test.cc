@@ -1,0 +1,114 @@
+// The planning robots (include/sinav/sim/oracle.h, docs/recorded.md): the oracle, which knows
+// the recorded people's future, never collides and arrives; the predictive robot avoids what it
+// can foresee; both refuse scenes and kinematics they cannot plan for.
+#include <gtest/gtest.h>
+
+#include <stdexcept>
+#include <string>
+
+#include "sinav/env/episode.h"
+#include "sinav/io/eth_ucy.h"
+#include "sinav/sim/oracle.h"
+#include "sinav/sim/robot.h"
+
+namespace sinav {
+namespace {
+
+Scene holonomic_scene(const std::string& name, uint64_t seed) {
+  ScenarioSpec spec = recorded_scenario(name);
+  spec.sim.kinematics = Kinematics::kHolonomic;
+  return make_scene(spec, seed);
+}
+
+EpisodeEnd run(const Scene& scene, BaselinePolicy policy, EpisodeLedger* out = nullptr) {
+  SimWorkspace ws;
+  const EpisodeLedger e = run_baseline_episode(scene, policy, ws);
+  if (out != nullptr) *out = e;
+  return e.end;
+}
+
+TEST(OracleRobot, ArrivesWithoutACollisionAmongReplayedPeople) {
+  for (const char* name : {"eth", "hotel", "univ", "zara1", "zara2"}) {
+    int straight_collisions = 0;
+    for (uint64_t seed = 0; seed < 8; ++seed) {
+      const Scene scene = holonomic_scene(name, seed);
+      EXPECT_EQ(run(scene, BaselinePolicy::kOracle), EpisodeEnd::kSuccess)
+          << name << " seed " << seed;
+      straight_collisions += run(scene, BaselinePolicy::kStraight) == EpisodeEnd::kCollision;
+    }
+    // The scenes are not empty of danger: the robot that drives straight is hit somewhere.
+    if (std::string(name) == "univ") {
+      EXPECT_GT(straight_collisions, 0);
+    }
+  }
+}
+
+// With the people moved out of the way the plan is the straight line: it arrives within a step
+// of |goal - start| / v_pref, every step at most v_pref dt long.
+TEST(OracleRobot, TakesTheStraightLineWhenNobodyIsInTheWay) {
+  Scene scene = holonomic_scene("zara1", 3);
+  for (Track& t : scene.tracks) {
+    for (Vec2& p : t.pos) p = p + Vec2{500.0, 500.0};
+  }
+  for (int i = 1; i < scene.num_agents(); ++i) scene.agents[i].start += Vec2{500.0, 500.0};
+  const OraclePlan plan = plan_oracle(scene);
+  ASSERT_TRUE(plan.arrives);
+  const AgentParams& robot = scene.agents[0];
+  const double ideal_steps = norm(robot.goal - robot.start) / (robot.v_pref * scene.config.dt);
+  EXPECT_LE(static_cast<double>(plan.positions.size() - 1), std::ceil(ideal_steps) + 1.0);
+  for (size_t k = 1; k < plan.positions.size(); ++k) {
+    EXPECT_LE(norm(plan.positions[k] - plan.positions[k - 1]),
+              robot.v_pref * scene.config.dt + 1e-9);
+  }
+  EXPECT_LE(norm(plan.positions.back() - robot.goal), scene.config.goal_tolerance);
+}
+
+std::string error_of(const Scene& scene) {
+  try {
+    plan_oracle(scene);
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(OracleRobot, RefusesWhatItCannotPlanFor) {
+  EXPECT_NE(error_of(make_scene(recorded_scenario("eth"), 0)).find("sim.kinematics=holonomic"),
+            std::string::npos);
+  EXPECT_NE(error_of(holonomic_scene("eth_reactive", 0)).find("react"), std::string::npos);
+  ScenarioSpec circle = scenario_by_name("circle_crossing");
+  circle.sim.kinematics = Kinematics::kHolonomic;
+  EXPECT_NE(error_of(make_scene(circle, 0)).find("react"), std::string::npos);
+  SimWorkspace ws;
+  EXPECT_THROW(run_baseline_episode(make_scene(recorded_scenario("eth"), 0),
+                                    BaselinePolicy::kPredictive, ws),
+               std::invalid_argument);
+}
+
+// One person walking head-on along the robot's line: straight is hit, the predictive robot (and
+// the oracle) step aside and arrive.
+TEST(PredictiveRobot, StepsAsideForSomeoneWalkingAtIt) {
+  Scene scene;
+  scene.config.kinematics = Kinematics::kHolonomic;
+  AgentParams robot;
+  robot.start = {0.0, 0.0};
+  robot.goal = {8.0, 0.0};
+  robot.v_pref = 1.0;
+  scene.agents.push_back(robot);
+  AgentParams walker;
+  walker.policy = HumanPolicy::kReplay;
+  Track t;
+  for (int k = 0; k <= 60; ++k) t.pos.push_back({10.0 - 0.25 * k, 0.0});  // 1.25 m/s at it
+  walker.start = walker.goal = t.pos.front();
+  scene.agents.push_back(walker);
+  scene.tracks = {Track{}, t};
+  scene.time_limit = 2.0 * 8.0 + 10.0;
+  EXPECT_EQ(run(scene, BaselinePolicy::kStraight), EpisodeEnd::kCollision);
+  EpisodeLedger predictive;
+  EXPECT_EQ(run(scene, BaselinePolicy::kPredictive, &predictive), EpisodeEnd::kSuccess);
+  EXPECT_EQ(run(scene, BaselinePolicy::kOracle), EpisodeEnd::kSuccess);
+  EXPECT_LT(predictive.robot_time, 8.0 * 1.25);  // a step aside, not a wait
+}
+
+}  // namespace
+}  // namespace sinav
