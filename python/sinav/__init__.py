@@ -36,14 +36,16 @@ def model_frame(module) -> str:
     return "heading" if bool(module.ego_frame) else "world"
 
 
-def evaluate(config, policy, episodes=100, seed=0, name=""):
+def evaluate(config, policy, episodes=100, seed=0, name="", shield=False):
     """Table II metrics of a policy, with the C++ evaluator (as `sinav eval`).
 
-    config: a name, path or Config (as sinav.make); policy: "orca", "straight" or a callable
-    (obs (max_humans, row_size), mask (max_humans,)) -> action (2,). Episode e uses the scene
-    of mix_seed(seed, e). Returns {"summary": {...}, "episodes": [...]}.
+    config: a name, path or Config (as sinav.make); policy: "orca", "straight", "still",
+    "oracle", "predictive" (the last two holonomic only), a PolicyRunner or a callable
+    (obs (max_humans, row_size), mask (max_humans,)) -> action (2,). shield: wrap the policy in
+    the safety shield (`sinav eval --shield`, docs/recorded.md). Episode e uses the scene of
+    mix_seed(seed, e). Returns {"summary": {...}, "episodes": [...]}.
     """
     if not _sinav._features["evaluate"]:
         raise NotImplementedError("this build of the sinav module has no evaluator (src/eval)")
     from ._config import resolve
-    return _sinav.evaluate(resolve(config), policy, episodes, seed, name)
+    return _sinav.evaluate(resolve(config), policy, episodes, seed, name, shield)

@@ -4,6 +4,7 @@
 
 #ifdef SINAV_PY_HAS_EVAL
 #include "sinav/eval/evaluate.h"
+#include "sinav/eval/shield.h"
 #include "sinav/sim/robot.h"
 #endif
 #if defined(SINAV_PY_HAS_EVAL) && defined(SINAV_PY_HAS_RL)
@@ -49,7 +50,7 @@ py::dict episode_metrics(const EpisodeMetrics& e) {
 }
 
 py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, int episodes,
-                     uint64_t seed, const std::string& name) {
+                     uint64_t seed, const std::string& name, bool shield) {
   RobotPolicy p;
 #ifdef SINAV_PY_HAS_RL
   if (py::isinstance<PolicyRunner>(policy)) {
@@ -60,7 +61,8 @@ py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, i
     p = baseline_robot_policy(parse_baseline_policy(policy.cast<std::string>()));
   } else {
     if (!PyCallable_Check(policy.ptr())) {
-      throw py::type_error("policy must be 'orca', 'straight' or a callable (obs, mask) -> action");
+      throw py::type_error(
+          "policy must be a robot policy name, a PolicyRunner or a callable (obs, mask) -> action");
     }
     const py::ssize_t h = config.env.observation.max_humans, row = config.env.observation.row_size();
     p.name = name.empty() ? "python" : name;
@@ -72,6 +74,7 @@ py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, i
     };
   }
   if (!name.empty()) p.name = name;
+  if (shield) p = shielded_policy(p);
   EvalOptions options;
   options.episodes = episodes;
   options.seed = seed;
@@ -90,10 +93,10 @@ py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, i
 void bind_eval(py::module_& m) {
 #ifdef SINAV_PY_HAS_EVAL
   m.def("evaluate", &evaluate_py, py::arg("config"), py::arg("policy"), py::arg("episodes") = 100,
-        py::arg("seed") = 0, py::arg("name") = "",
-        "Table II metrics of a policy ('orca', 'straight', a PolicyRunner or a callable (obs, mask) "
-        "-> action) "
-        "over `episodes` episodes; episode e uses mix_seed(seed, e), as `sinav eval`.");
+        py::arg("seed") = 0, py::arg("name") = "", py::arg("shield") = false,
+        "Table II metrics of a policy (a robot policy name, a PolicyRunner or a callable (obs, "
+        "mask) -> action), with the safety shield if `shield`, over `episodes` episodes; episode "
+        "e uses mix_seed(seed, e), as `sinav eval`.");
 #else
   (void)m;
 #endif

@@ -214,3 +214,8 @@ def test_planning_robots_by_name():
     assert result["summary"]["success"] == 5
     with pytest.raises(ValueError, match="sim.kinematics=holonomic"):
         sinav.evaluate(sinav.load_config("zara1"), "predictive", episodes=1)
+    # The shield: the straight robot with it on zara2 (73 collisions in 100 episodes without).
+    bare = sinav.evaluate("zara2", "straight", episodes=20, seed=1000)
+    safe = sinav.evaluate("zara2", "straight", episodes=20, seed=1000, shield=True)
+    assert safe["summary"]["policy"] == "straight+shield"
+    assert safe["summary"]["collisions"] * 3 <= bare["summary"]["collisions"]

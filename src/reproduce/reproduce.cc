@@ -3,8 +3,8 @@
 #include "sinav/reproduce/reproduce.h"
 
 #include <algorithm>
-#include <chrono>
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +19,7 @@
 #include "sinav/base/machine.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
+#include "sinav/eval/shield.h"
 #include "sinav/io/eth_ucy.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
@@ -278,15 +279,22 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "`oracle` knows the people's future and plans the earliest collision-free crossing "
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
       "`predictive` (holonomic) replans every step with people at their current velocity. "
-      "Newcomers: people in the scene for less than 1 s when hit. docs/recorded.md";
+      "Newcomers: people in the scene for less than 1 s when hit. `+ shield`: the SI model "
+      "with the safety shield (sinav eval --shield). docs/recorded.md";
   std::vector<std::pair<std::string, RobotPolicy>> robots;
+  std::vector<std::pair<std::string, RobotPolicy>> shielded;  // SI with the safety shield
   for (const ReproduceRun& run : runs) {
     if (run.seed != 0) continue;
     const ReproduceMethod& method = reproduce_methods()[run.method];
     robots.push_back({method.label, model_robot_policy(load_policy_runner(RunDir{run.dir}.model()),
                                                        method.label)});
+    if (std::string(method.key) == "si") {
+      shielded.push_back(
+          {std::string(method.label) + " + shield", shielded_policy(robots.back().second)});
+    }
   }
   const size_t learned = robots.size();
+  robots.insert(robots.end(), shielded.begin(), shielded.end());
   for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
                            BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
     robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b)});
