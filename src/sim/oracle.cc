@@ -96,11 +96,9 @@ void check_planning_robot(const Scene& scene) {
   }
 }
 
-// The earliest collision-free arrival from `from` at from_step, people where person_at says,
-// searched up to until_step at most.
+// The earliest collision-free arrival from `from` at from_step, people where person_at says.
 OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
-                         const PersonAt& person_at,
-                         int64_t until_step = std::numeric_limits<int64_t>::max()) {
+                         const PersonAt& person_at) {
   const AgentParams& robot = scene.agents[0];
   const double dt = scene.config.dt;
   const double length = norm(robot.goal - from);
@@ -137,8 +135,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
     }
   }
 
-  const int64_t last_step =
-      std::min(until_step, static_cast<int64_t>(std::floor(scene.time_limit / dt + 1e-9)));
+  const int64_t last_step = static_cast<int64_t>(std::floor(scene.time_limit / dt + 1e-9));
   std::vector<Layer> reached;  // reached[k]: the cells reachable at step from_step + k
   reached.emplace_back(static_cast<size_t>(g.height) * g.words, 0);
   reached[0][g.index(g.start_u, g.start_w)] |= uint64_t{1} << (g.start_u % 64);
@@ -279,23 +276,6 @@ OraclePlan plan_predictive(const Scene& scene, const World& world) {
   }
   plan.positions.push_back(best);
   return plan;
-}
-
-double safe_seconds_after(const Scene& scene, const World& world, Vec2 next) {
-  const double dt = scene.config.dt;
-  const PersonAt people = predicted_people(scene, world, kPredictClearanceGrowth);
-  const double robot_radius = scene.agents[0].radius;
-  for (int i = 1; i < scene.num_agents(); ++i) {
-    Vec2 at;
-    double clearance = 0.0;
-    if (!people(i, world.step + 1, &at, &clearance)) continue;
-    if (norm(next - at) <= robot_radius + scene.agents[i].radius + clearance) return 0.0;
-  }
-  const int64_t horizon = static_cast<int64_t>(std::lround(kPredictHorizon / dt));
-  const OraclePlan plan =
-      plan_crossing(scene, next, world.step + 1, people, world.step + 1 + horizon);
-  if (plan.arrives) return kPredictHorizon + dt;
-  return static_cast<double>(plan.positions.size()) * dt;  // the next step and those after it
 }
 
 Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world) {

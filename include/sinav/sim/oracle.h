@@ -47,12 +47,6 @@ OraclePlan plan_oracle(const Scene& scene);
 // the robot is not holonomic.
 OraclePlan plan_predictive(const Scene& scene, const World& world);
 
-// How long (s, at most kPredictHorizon + dt) the robot stays clear of the people, predicted as
-// the predictive robot does, if its next position is `next`: 0 when `next` itself is too close,
-// else the next step plus the steps a holonomic path from there stays clear (a relaxation of the
-// unicycle's, which turns at most pi/3 a step). The safety shield's test (eval/shield.h).
-double safe_seconds_after(const Scene& scene, const World& world, Vec2 next);
-
 // The velocity that takes the robot from where it is now to the plan's next position; zero once
 // the plan has ended.
 Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world);
