@@ -30,21 +30,20 @@ struct Prediction {
 };
 
 Prediction predict(const Scene& scene, const World& world) {
-  const double dt = scene.config.dt;
   Prediction p;
-  p.steps = static_cast<int>(std::lround(kPredictHorizon / dt));
+  p.steps = static_cast<int>(predict_horizon_steps(scene));
   p.at.resize(p.steps);
   p.keep.resize(p.steps);
   // Beyond this nobody can come near within the horizon (both at 2.5 m/s).
   const double relevant = 2.0 * 2.5 * kPredictHorizon + 2.0;
   for (int i = 1; i < scene.num_agents(); ++i) {
-    if (!agent_present(scene, world.step, i)) continue;
     if (norm(world.pos[i] - world.pos[0]) > relevant) continue;
+    Vec2 at;
+    double clearance = 0.0;
     for (int k = 1; k <= p.steps; ++k) {
-      const double ahead = k * dt;
-      p.at[k - 1].push_back(world.pos[i] + world.vel[i] * ahead);
-      p.keep[k - 1].push_back(scene.agents[0].radius + scene.agents[i].radius + kOracleClearance +
-                              kPredictClearanceGrowth * ahead);
+      if (!predict_person(scene, world, i, k, kPredictClearanceGrowth, &at, &clearance)) break;
+      p.at[k - 1].push_back(at);
+      p.keep[k - 1].push_back(scene.agents[0].radius + scene.agents[i].radius + clearance);
     }
   }
   return p;

@@ -125,10 +125,13 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
     }
   }
 
-  // The goal's cells: within the tolerance (a little inside it, for float drift).
+  // The goal's cells: within the tolerance (a little inside it, for float drift), searched in
+  // the box around the goal (at u = start_u + length / cell, w = start_w).
   std::vector<Cell> goal_cells;
-  for (int w = 0; w < g.height; ++w) {
-    for (int u = 0; u < g.width; ++u) {
+  const int box = static_cast<int>(std::ceil(scene.config.goal_tolerance / kOracleCell)) + 1;
+  const int goal_u = g.start_u + static_cast<int>(std::lround(length / kOracleCell));
+  for (int w = std::max(0, g.start_w - box); w <= std::min(g.height - 1, g.start_w + box); ++w) {
+    for (int u = std::max(0, goal_u - box); u <= std::min(g.width - 1, goal_u + box); ++u) {
       if (norm(g.position(u, w) - robot.goal) <= scene.config.goal_tolerance - 1e-3) {
         goal_cells.push_back({u, w});
       }
@@ -205,20 +208,11 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   return plan;
 }
 
-// The people present now, at their current velocity for kPredictHorizon, with a clearance of
-// kOracleClearance + growth per second ahead.
+// The people present now as predict_person foresees them.
 PersonAt predicted_people(const Scene& scene, const World& world, double growth) {
-  const int64_t now = world.step;
-  const double dt = scene.config.dt;
-  const int64_t horizon = static_cast<int64_t>(std::lround(kPredictHorizon / dt));
-  return
-      [&scene, &world, now, dt, horizon, growth](int i, int64_t step, Vec2* at, double* clearance) {
-        if (!agent_present(scene, now, i) || step - now > horizon) return false;
-        const double ahead = static_cast<double>(step - now) * dt;
-        *at = world.pos[i] + world.vel[i] * ahead;
-        *clearance = kOracleClearance + growth * ahead;
-        return true;
-      };
+  return [&scene, &world, growth](int i, int64_t step, Vec2* at, double* clearance) {
+    return predict_person(scene, world, i, step - world.step, growth, at, clearance);
+  };
 }
 
 }  // namespace
@@ -276,6 +270,19 @@ OraclePlan plan_predictive(const Scene& scene, const World& world) {
   }
   plan.positions.push_back(best);
   return plan;
+}
+
+int64_t predict_horizon_steps(const Scene& scene) {
+  return static_cast<int64_t>(std::lround(kPredictHorizon / scene.config.dt));
+}
+
+bool predict_person(const Scene& scene, const World& world, int i, int64_t ahead, double growth,
+                    Vec2* at, double* clearance) {
+  if (!agent_present(scene, world.step, i) || ahead > predict_horizon_steps(scene)) return false;
+  const double seconds = static_cast<double>(ahead) * scene.config.dt;
+  *at = world.pos[i] + world.vel[i] * seconds;
+  *clearance = kOracleClearance + growth * seconds;
+  return true;
 }
 
 Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world) {

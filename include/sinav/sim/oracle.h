@@ -47,6 +47,14 @@ OraclePlan plan_oracle(const Scene& scene);
 // the robot is not holonomic.
 OraclePlan plan_predictive(const Scene& scene, const World& world);
 
+// Person i as the predictive robot and the safety shield (eval/shield.h) foresee it `ahead`
+// steps (1..predict_horizon_steps) after the world's step: at its current velocity, with
+// kOracleClearance + growth * the time ahead to keep beyond touching. False when i is not in the
+// scene now or `ahead` lies beyond the horizon.
+int64_t predict_horizon_steps(const Scene& scene);
+bool predict_person(const Scene& scene, const World& world, int i, int64_t ahead, double growth,
+                    Vec2* at, double* clearance);
+
 // The velocity that takes the robot from where it is now to the plan's next position; zero once
 // the plan has ended.
 Vec2 plan_desired_velocity(const OraclePlan& plan, const Scene& scene, const World& world);
