@@ -100,8 +100,8 @@ void add_simulate(CLI::App& app) {
                   "a built-in or recorded scene, a mixture, or FILE.yaml (docs/scenarios.md)")
       ->capture_default_str();
   sub->add_option("--robot", args->robot,
-                  "orca, straight, still, or (holonomic, among replayed people) oracle, "
-                  "predictive")
+                  "orca, straight, still, predictive, or (holonomic, among replayed people) "
+                  "oracle")
       ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "number of episodes")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed (episode e uses a stream derived from it)");

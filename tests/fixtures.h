@@ -51,6 +51,26 @@ inline Scene scene_of(std::vector<AgentParams> agents, SimConfig cfg = {}) {
   return s;
 }
 
+// A robot going from (0, 0) to (8, 0) and one recorded person walking at it along its line at
+// 1.25 m/s from (10, 0) (the planning robots' and the shield's tests).
+inline Scene head_on_walker(Kinematics kinematics) {
+  Scene scene;
+  scene.config.kinematics = kinematics;
+  AgentParams robot;
+  robot.goal = {8.0, 0.0};
+  robot.v_pref = 1.0;
+  scene.agents.push_back(robot);
+  AgentParams walker;
+  walker.policy = HumanPolicy::kReplay;
+  Track t;
+  for (int k = 0; k <= 60; ++k) t.pos.push_back({10.0 - 0.25 * k, 0.0});
+  walker.start = walker.goal = t.pos.front();
+  scene.agents.push_back(walker);
+  scene.tracks = {Track{}, t};
+  scene.time_limit = 2.0 * 8.0 + 10.0;
+  return scene;
+}
+
 // A robot parked far away (so it influences nobody) followed by `humans`.
 inline Scene humans_only(std::vector<AgentParams> humans, SimConfig cfg = {}) {
   std::vector<AgentParams> agents;

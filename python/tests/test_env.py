@@ -205,7 +205,8 @@ def test_mixtures_are_scenarios():
 
 def test_planning_robots_by_name():
     # The oracle and predictive robots (docs/recorded.md) through the C++ evaluator: the oracle
-    # crosses zara1 without a collision; both refuse the unicycle with the key to set.
+    # crosses zara1 without a collision and refuses the unicycle with the key to set; the
+    # predictive robot drives the unicycle too.
     if not sinav.features().get("evaluate"):
         pytest.skip("this module has no evaluator")
     holonomic = sinav.load_config("zara1", overrides=["sim.kinematics=holonomic"])
@@ -213,7 +214,9 @@ def test_planning_robots_by_name():
     assert result["summary"]["collisions"] == 0
     assert result["summary"]["success"] == 5
     with pytest.raises(ValueError, match="sim.kinematics=holonomic"):
-        sinav.evaluate(sinav.load_config("zara1"), "predictive", episodes=1)
+        sinav.evaluate(sinav.load_config("zara1"), "oracle", episodes=1)
+    predictive = sinav.evaluate("zara1", "predictive", episodes=5, seed=1000)
+    assert predictive["summary"]["success"] >= 4
     # The shield: the straight robot with it on zara2 (73 collisions in 100 episodes without).
     bare = sinav.evaluate("zara2", "straight", episodes=20, seed=1000)
     safe = sinav.evaluate("zara2", "straight", episodes=20, seed=1000, shield=True)

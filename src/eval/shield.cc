@@ -1,18 +1,17 @@
 #include "sinav/eval/shield.h"
 
-#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
 
 #include "sinav/sim/oracle.h"
+#include "sinav/sim/robot.h"
 
 namespace sinav {
 namespace {
 
-// The actions the shield may take instead, and the ones a continuation may hold: every
-// combination of 5 speeds and 9 turns (the unicycle's; for the holonomic robot the same grid is a
-// set of velocities), the stop included.
+// The actions a continuation may hold: every combination of 5 speeds and 9 turns (the
+// unicycle's; for the holonomic robot the same grid is a set of velocities), the stop included.
 std::vector<Vec2> action_fan() {
   std::vector<Vec2> fan;
   for (double a0 : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
@@ -66,15 +65,13 @@ int clear_steps(const Scene& scene, const World& world, const Prediction& p, Vec
   return p.steps;
 }
 
-// The longest any continuation of `first` stays clear.
-int best_clear_steps(const Scene& scene, const World& world, const Prediction& p,
-                     const std::vector<Vec2>& fan, Vec2 first) {
-  int best = 0;
+// Whether some continuation of `first` stays clear for the whole horizon.
+bool can_stay_clear(const Scene& scene, const World& world, const Prediction& p,
+                    const std::vector<Vec2>& fan, Vec2 first) {
   for (const Vec2& then : fan) {
-    best = std::max(best, clear_steps(scene, world, p, first, then));
-    if (best == p.steps) break;
+    if (clear_steps(scene, world, p, first, then) == p.steps) return true;
   }
-  return best;
+  return false;
 }
 
 }  // namespace
@@ -88,26 +85,15 @@ RobotPolicy shielded_policy(RobotPolicy inner) {
     inner.act(env, obs, mask, action);
     const Scene& scene = env.scene();
     const World& world = env.world();
-    const Prediction prediction = predict(scene, world);
     const Vec2 wanted{action[0], action[1]};
-    if (best_clear_steps(scene, world, prediction, fan, wanted) == prediction.steps) return;
-    // The fan by closeness to the wanted action: the first that stays clear, else the longest.
-    std::vector<std::pair<double, Vec2>> order;
-    for (const Vec2& a : fan) order.push_back({norm(a - wanted), a});
-    std::stable_sort(order.begin(), order.end(),
-                     [](const auto& x, const auto& y) { return x.first < y.first; });
-    Vec2 best = wanted;
-    int longest = -1;
-    for (const auto& [distance, a] : order) {
-      const int s = best_clear_steps(scene, world, prediction, fan, a);
-      if (s > longest) {
-        longest = s;
-        best = a;
-      }
-      if (s == prediction.steps) break;
-    }
-    action[0] = static_cast<float>(best.x);
-    action[1] = static_cast<float>(best.y);
+    if (can_stay_clear(scene, world, predict(scene, world), fan, wanted)) return;
+    // Vetoed: the predictive robot's next move, a way to the goal through the predicted people
+    // (the fan's safe action closest to the policy's was tried first: more collisions and
+    // timeouts, docs/recorded.md).
+    const OraclePlan plan = plan_predictive(scene, world);
+    const Vec2 chosen = action_toward(scene, world, plan_desired_velocity(plan, scene, world));
+    action[0] = static_cast<float>(chosen.x);
+    action[1] = static_cast<float>(chosen.y);
   };
   return p;
 }

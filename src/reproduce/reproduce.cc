@@ -278,7 +278,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "its start (nobody passes within 1 m of it: the floor is 0 collisions). "
       "`oracle` knows the people's future and plans the earliest collision-free crossing "
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
-      "`predictive` (holonomic) replans every step with people at their current velocity. "
+      "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit. `+ shield`: the SI model "
       "with the safety shield (sinav eval --shield). docs/recorded.md";
   std::vector<std::pair<std::string, RobotPolicy>> robots;
@@ -299,8 +299,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
                            BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
     robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b)});
   }
-  const size_t planners = robots.size() - 2;  // the last two plan, holonomically
-  const size_t oracle = robots.size() - 1;    // and the oracle among replayed people only
+  const size_t oracle = robots.size() - 1;  // holonomic, among replayed people only
   const ExperimentConfig& world = runs.front().config;
   ExperimentConfig holonomic = world;
   holonomic.env.scenario.sim.kinematics = Kinematics::kHolonomic;
@@ -309,7 +308,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     const bool reactive = scene.find("_reactive") != std::string::npos;
     for (size_t k = 0; k < robots.size(); ++k) {
       if (k == oracle && reactive) continue;
-      const EvalResult r = evaluate_in_world(scene, k >= planners ? holonomic : world,
+      const EvalResult r = evaluate_in_world(scene, k == oracle ? holonomic : world,
                                              robots[k].second, options, k < learned ? 1 : 0);
       const ScenarioMetrics& m = r.summary;
       char closest[32];

@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sinav {
 namespace {
@@ -36,6 +37,18 @@ bool test(const Grid& g, const Layer& l, int u, int w) {
   return (l[g.index(u, w)] >> (u % 64)) & 1u;
 }
 
+// Calls f(u, w) for every cell set in the layer, skipping empty words.
+template <class F>
+void for_each_cell(const Grid& g, const Layer& l, F f) {
+  for (int w = 0; w < g.height; ++w) {
+    for (int k = 0; k < g.words; ++k) {
+      for (uint64_t bits = l[g.index(64 * k, w)]; bits != 0; bits &= bits - 1) {
+        f(64 * k + __builtin_ctzll(bits), w);
+      }
+    }
+  }
+}
+
 // dst |= src shifted by du cells along u (|du| < 64), row by row.
 void or_shifted_row(const uint64_t* src, uint64_t* dst, int words, int du) {
   for (int k = 0; k < words; ++k) {
@@ -50,6 +63,15 @@ void or_shifted_row(const uint64_t* src, uint64_t* dst, int words, int du) {
       v = src[k];
     }
     dst[k] |= v;
+  }
+}
+
+// Clears cells u0..u1 of a row, a word at a time.
+void clear_cells(uint64_t* row, int u0, int u1) {
+  for (int k = u0 / 64; k <= u1 / 64; ++k) {
+    const int lo = std::max(u0, 64 * k) - 64 * k, hi = std::min(u1, 64 * k + 63) - 64 * k;
+    const uint64_t ones = hi - lo == 63 ? ~uint64_t{0} : ((uint64_t{1} << (hi - lo + 1)) - 1);
+    row[k] &= ~(ones << lo);
   }
 }
 
@@ -72,7 +94,7 @@ Layer free_cells(const Scene& scene, const Grid& g, int64_t step, const PersonAt
       const double half = std::sqrt(std::max(0.0, reach * reach - dw * dw));
       const int u0 = std::max(0, static_cast<int>(std::ceil(pu - half)));
       const int u1 = std::min(g.width - 1, static_cast<int>(std::floor(pu + half)));
-      for (int u = u0; u <= u1; ++u) free[g.index(u, w)] &= ~(uint64_t{1} << (u % 64));
+      if (u0 <= u1) clear_cells(&free[g.index(0, w)], u0, u1);
     }
   }
   return free;
@@ -88,17 +110,22 @@ struct Cell {
   int u, w;
 };
 
-void check_planning_robot(const Scene& scene) {
+// The oracle plans once and follows its plan without replanning: only the holonomic robot can
+// follow its sharp turns exactly.
+void check_oracle_kinematics(const Scene& scene) {
   if (scene.config.kinematics != Kinematics::kHolonomic) {
     throw std::invalid_argument(
-        "the oracle and predictive robots move holonomically: evaluate them with "
+        "the oracle robot moves holonomically: evaluate it with "
         "sim.kinematics=holonomic (e.g. --set sim.kinematics=holonomic)");
   }
 }
 
 // The earliest collision-free arrival from `from` at from_step, people where person_at says.
+// After `known_until` nobody is where person_at could say (the predictive robot's horizon): the
+// search stops there and the plan goes on in a straight line from the reachable cell that reaches
+// the goal first.
 OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
-                         const PersonAt& person_at) {
+                         const PersonAt& person_at, int64_t known_until) {
   const AgentParams& robot = scene.agents[0];
   const double dt = scene.config.dt;
   const double length = norm(robot.goal - from);
@@ -145,6 +172,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   const uint64_t tail = g.width % 64 == 0 ? ~uint64_t{0} : (uint64_t{1} << (g.width % 64)) - 1;
   bool arrived = false;
   Cell end{g.start_u, g.start_w};
+  int64_t end_step = from_step;  // the step of the last layer searched
   for (int64_t step = from_step + 1; step <= last_step && !arrived; ++step) {
     const Layer& before = reached.back();
     Layer next(before.size(), 0);
@@ -162,6 +190,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
     }
     if (!any) break;  // hemmed in everywhere: nothing later is reachable either
     reached.push_back(std::move(next));
+    end_step = step;
     for (const Cell& c : goal_cells) {
       if (test(g, reached.back(), c.u, c.w)) {
         arrived = true;
@@ -169,19 +198,40 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
         break;
       }
     }
+    if (step == known_until) break;
+  }
+  // Stopped at the horizon: the reachable cell from which a straight line at v_pref reaches the
+  // goal first (the closer on a tie), if that is within the time limit.
+  const double step_len = robot.v_pref * dt;
+  const double within = scene.config.goal_tolerance - 1e-3;
+  int64_t straight_steps = 0;
+  if (!arrived && end_step == known_until && reached.size() > 1) {
+    double best_d = std::numeric_limits<double>::infinity();
+    int64_t best_n = std::numeric_limits<int64_t>::max();
+    for_each_cell(g, reached.back(), [&](int u, int w) {
+      const double d = norm(g.position(u, w) - robot.goal);
+      const auto n = static_cast<int64_t>(std::ceil(std::max(0.0, d - within) / step_len - 1e-9));
+      if (n < best_n || (n == best_n && d < best_d)) {
+        best_n = n;
+        best_d = d;
+        end = {u, w};
+      }
+    });
+    if (end_step + best_n <= last_step) {
+      arrived = true;
+      straight_steps = best_n;
+    }
   }
   // No arrival: the reachable cell of the last step reached that is closest to the goal.
   if (!arrived) {
     double best = std::numeric_limits<double>::infinity();
-    for (int w = 0; w < g.height; ++w) {
-      for (int u = 0; u < g.width; ++u) {
-        const double d = norm(g.position(u, w) - robot.goal);
-        if (test(g, reached.back(), u, w) && d < best) {
-          best = d;
-          end = {u, w};
-        }
+    for_each_cell(g, reached.back(), [&](int u, int w) {
+      const double d = norm(g.position(u, w) - robot.goal);
+      if (d < best) {
+        best = d;
+        end = {u, w};
       }
-    }
+    });
   }
 
   // Back to the start: any move whose origin was reached one step earlier (the stay first).
@@ -204,6 +254,13 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   for (size_t k = 1; k < cells.size(); ++k) {
     plan.positions.push_back(g.position(cells[k].u, cells[k].w));
   }
+  const Vec2 last = plan.positions.back();
+  const double to_goal = norm(robot.goal - last);
+  for (int64_t k = 1; k <= straight_steps; ++k) {
+    plan.positions.push_back(last +
+                             (robot.goal - last) *
+                                 (std::min(static_cast<double>(k) * step_len, to_goal) / to_goal));
+  }
   plan.arrives = arrived;
   return plan;
 }
@@ -218,7 +275,7 @@ PersonAt predicted_people(const Scene& scene, const World& world, double growth)
 }  // namespace
 
 OraclePlan plan_oracle(const Scene& scene) {
-  check_planning_robot(scene);
+  check_oracle_kinematics(scene);
   bool replay = !scene.tracks.empty();
   for (int i = 1; i < scene.num_agents() && replay; ++i) {
     replay = scene.agents[i].policy == HumanPolicy::kReplay;
@@ -229,25 +286,31 @@ OraclePlan plan_oracle(const Scene& scene) {
         "tracks (eth, hotel, univ, zara1, zara2); in scene '" +
         scene.name + "' the people react to the robot");
   }
-  return plan_crossing(scene, scene.agents[0].start, 0,
-                       [&](int i, int64_t step, Vec2* at, double* clearance) {
-                         if (!agent_present(scene, step, i)) return false;
-                         const Track& t = scene.tracks[i];
-                         *at = t.pos[step - t.first_step];
-                         *clearance = kOracleClearance;
-                         return true;
-                       });
+  return plan_crossing(
+      scene, scene.agents[0].start, 0,
+      [&](int i, int64_t step, Vec2* at, double* clearance) {
+        if (!agent_present(scene, step, i)) return false;
+        const Track& t = scene.tracks[i];
+        *at = t.pos[step - t.first_step];
+        *clearance = kOracleClearance;
+        return true;
+      },
+      std::numeric_limits<int64_t>::max());
 }
 
 OraclePlan plan_predictive(const Scene& scene, const World& world) {
-  check_planning_robot(scene);
   const double dt = scene.config.dt;
   auto plan_with = [&](double growth) {
-    return plan_crossing(scene, world.pos[0], world.step, predicted_people(scene, world, growth));
+    return plan_crossing(scene, world.pos[0], world.step, predicted_people(scene, world, growth),
+                         world.step + predict_horizon_steps(scene));
   };
-  // Hemmed in at the next step with the wide clearance: the narrow one rather than standing.
+  // With the wide clearance no way to the goal stays clear of the predicted people: the narrow
+  // one, if it finds a way or stays clear longer (a plan ends where it is hemmed in).
   OraclePlan plan = plan_with(kPredictClearanceGrowth);
-  if (plan.positions.size() == 1) plan = plan_with(0.0);
+  if (!plan.arrives) {
+    OraclePlan narrow = plan_with(0.0);
+    if (narrow.arrives || narrow.positions.size() > plan.positions.size()) plan = std::move(narrow);
+  }
   if (plan.positions.size() > 1) return plan;
   // Hemmed in even so: the move that keeps farthest from everyone predicted at the next step.
   const double step_len = scene.agents[0].v_pref * dt;

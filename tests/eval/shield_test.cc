@@ -7,7 +7,9 @@
 
 #include <string>
 #include <variant>
+#include <vector>
 
+#include "fixtures.h"
 #include "sinav/io/eth_ucy.h"
 
 namespace sinav {
@@ -56,6 +58,27 @@ TEST(Shield, KeepsTheActionWhileNobodyIsNear) {
     EXPECT_EQ(a.episodes[e].steps, b.episodes[e].steps);
     EXPECT_EQ(a.episodes[e].robot_path_length, b.episodes[e].robot_path_length);
   }
+}
+
+// One person walks head-on at the unicycle robot along its line at 1.25 m/s: `straight` is hit;
+// with the shield, which vetoes and takes the predictive robot's way around, it arrives.
+EpisodeEnd head_on_episode(const RobotPolicy& policy) {
+  const Scene scene = test::head_on_walker(Kinematics::kUnicycle);
+  Env env(EnvConfig{});
+  std::vector<float> obs(env.obs_size()), mask(env.max_humans());
+  env.reset_scene(scene, obs.data(), mask.data());
+  float action[2];
+  while (!env.done()) {
+    policy.act(env, obs.data(), mask.data(), action);
+    env.step(action, obs.data(), mask.data());
+  }
+  return env.info().end;
+}
+
+TEST(Shield, StepsAsideForSomeoneWalkingAtTheRobot) {
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  EXPECT_EQ(head_on_episode(straight), EpisodeEnd::kCollision);
+  EXPECT_EQ(head_on_episode(shielded_policy(straight)), EpisodeEnd::kSuccess);
 }
 
 }  // namespace

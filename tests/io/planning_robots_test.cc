@@ -1,11 +1,12 @@
 // The planning robots (include/sinav/sim/oracle.h, docs/recorded.md): the oracle, which knows
-// the recorded people's future, never collides and arrives; the predictive robot avoids what it
-// can foresee; both refuse scenes and kinematics they cannot plan for.
+// the recorded people's future, never collides and arrives, and refuses scenes and kinematics it
+// cannot plan for; the predictive robot avoids what it can foresee, holonomic or unicycle.
 #include <gtest/gtest.h>
 
 #include <stdexcept>
 #include <string>
 
+#include "fixtures.h"
 #include "sinav/env/episode.h"
 #include "sinav/io/eth_ucy.h"
 #include "sinav/sim/oracle.h"
@@ -18,6 +19,16 @@ Scene holonomic_scene(const std::string& name, uint64_t seed) {
   ScenarioSpec spec = recorded_scenario(name);
   spec.sim.kinematics = Kinematics::kHolonomic;
   return make_scene(spec, seed);
+}
+
+// zara1 (seed 3) with every person moved 700 m away: nobody in the robot's way.
+Scene zara1_without_people() {
+  Scene scene = holonomic_scene("zara1", 3);
+  for (Track& t : scene.tracks) {
+    for (Vec2& p : t.pos) p = p + Vec2{500.0, 500.0};
+  }
+  for (int i = 1; i < scene.num_agents(); ++i) scene.agents[i].start += Vec2{500.0, 500.0};
+  return scene;
 }
 
 EpisodeEnd run(const Scene& scene, BaselinePolicy policy, EpisodeLedger* out = nullptr) {
@@ -46,16 +57,30 @@ TEST(OracleRobot, ArrivesWithoutACollisionAmongReplayedPeople) {
 // With the people moved out of the way the plan is the straight line: it arrives within a step
 // of |goal - start| / v_pref, every step at most v_pref dt long.
 TEST(OracleRobot, TakesTheStraightLineWhenNobodyIsInTheWay) {
-  Scene scene = holonomic_scene("zara1", 3);
-  for (Track& t : scene.tracks) {
-    for (Vec2& p : t.pos) p = p + Vec2{500.0, 500.0};
-  }
-  for (int i = 1; i < scene.num_agents(); ++i) scene.agents[i].start += Vec2{500.0, 500.0};
+  const Scene scene = zara1_without_people();
   const OraclePlan plan = plan_oracle(scene);
   ASSERT_TRUE(plan.arrives);
   const AgentParams& robot = scene.agents[0];
   const double ideal_steps = norm(robot.goal - robot.start) / (robot.v_pref * scene.config.dt);
   EXPECT_LE(static_cast<double>(plan.positions.size() - 1), std::ceil(ideal_steps) + 1.0);
+  for (size_t k = 1; k < plan.positions.size(); ++k) {
+    EXPECT_LE(norm(plan.positions[k] - plan.positions[k - 1]),
+              robot.v_pref * scene.config.dt + 1e-9);
+  }
+  EXPECT_LE(norm(plan.positions.back() - robot.goal), scene.config.goal_tolerance);
+}
+
+// The predictive robot searches only its horizon (2 s) and goes on in a straight line: with
+// nobody near, the plan from the start reaches the goal as fast as the oracle's, in steps of at
+// most v_pref dt, and ends within the goal tolerance.
+TEST(PredictiveRobot, PlansBeyondItsHorizonInAStraightLine) {
+  const Scene scene = zara1_without_people();
+  const World world = initial_world(scene);
+  const OraclePlan plan = plan_predictive(scene, world);
+  ASSERT_TRUE(plan.arrives);
+  const AgentParams& robot = scene.agents[0];
+  EXPECT_GT(plan.positions.size(), static_cast<size_t>(predict_horizon_steps(scene)) + 1);
+  EXPECT_EQ(plan.positions.size(), plan_oracle(scene).positions.size());
   for (size_t k = 1; k < plan.positions.size(); ++k) {
     EXPECT_LE(norm(plan.positions[k] - plan.positions[k - 1]),
               robot.v_pref * scene.config.dt + 1e-9);
@@ -79,35 +104,22 @@ TEST(OracleRobot, RefusesWhatItCannotPlanFor) {
   ScenarioSpec circle = scenario_by_name("circle_crossing");
   circle.sim.kinematics = Kinematics::kHolonomic;
   EXPECT_NE(error_of(make_scene(circle, 0)).find("react"), std::string::npos);
-  SimWorkspace ws;
-  EXPECT_THROW(run_baseline_episode(make_scene(recorded_scenario("eth"), 0),
-                                    BaselinePolicy::kPredictive, ws),
-               std::invalid_argument);
 }
 
-// One person walking head-on along the robot's line: straight is hit, the predictive robot (and
-// the oracle) step aside and arrive.
+// Straight is hit; the predictive robot (and the oracle) step aside and arrive. The unicycle
+// follows the predictive robot's holonomic plan by turning toward it and replanning.
 TEST(PredictiveRobot, StepsAsideForSomeoneWalkingAtIt) {
-  Scene scene;
-  scene.config.kinematics = Kinematics::kHolonomic;
-  AgentParams robot;
-  robot.start = {0.0, 0.0};
-  robot.goal = {8.0, 0.0};
-  robot.v_pref = 1.0;
-  scene.agents.push_back(robot);
-  AgentParams walker;
-  walker.policy = HumanPolicy::kReplay;
-  Track t;
-  for (int k = 0; k <= 60; ++k) t.pos.push_back({10.0 - 0.25 * k, 0.0});  // 1.25 m/s at it
-  walker.start = walker.goal = t.pos.front();
-  scene.agents.push_back(walker);
-  scene.tracks = {Track{}, t};
-  scene.time_limit = 2.0 * 8.0 + 10.0;
-  EXPECT_EQ(run(scene, BaselinePolicy::kStraight), EpisodeEnd::kCollision);
-  EpisodeLedger predictive;
-  EXPECT_EQ(run(scene, BaselinePolicy::kPredictive, &predictive), EpisodeEnd::kSuccess);
-  EXPECT_EQ(run(scene, BaselinePolicy::kOracle), EpisodeEnd::kSuccess);
-  EXPECT_LT(predictive.robot_time, 8.0 * 1.25);  // a step aside, not a wait
+  for (Kinematics kinematics : {Kinematics::kHolonomic, Kinematics::kUnicycle}) {
+    const Scene scene = test::head_on_walker(kinematics);
+    const bool unicycle = kinematics == Kinematics::kUnicycle;
+    EXPECT_EQ(run(scene, BaselinePolicy::kStraight), EpisodeEnd::kCollision) << unicycle;
+    EpisodeLedger predictive;
+    EXPECT_EQ(run(scene, BaselinePolicy::kPredictive, &predictive), EpisodeEnd::kSuccess)
+        << unicycle;
+    EXPECT_LT(predictive.robot_time, 8.0 * 1.25) << unicycle;  // a step aside, not a wait
+  }
+  EXPECT_EQ(run(test::head_on_walker(Kinematics::kHolonomic), BaselinePolicy::kOracle),
+            EpisodeEnd::kSuccess);
 }
 
 }  // namespace

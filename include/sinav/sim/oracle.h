@@ -3,7 +3,8 @@
 // timeouts measure in how many episodes no robot of the same speed could cross without a
 // collision, the floor a learned robot is judged against. The predictive robot knows only the
 // present: it replans every step with people predicted at their current velocity for
-// kPredictHorizon seconds, what a robot with a constant-velocity prediction can do.
+// kPredictHorizon seconds, what a robot with a constant-velocity prediction can do; the safety
+// shield (eval/shield.h) takes its plan's next move when it vetoes a policy's action.
 //
 // The search is a reachability sweep over space-time: the robot's positions are the cells of a
 // grid (kOracleCell) aligned with the line from where it plans to its goal, in a band around it;
@@ -29,8 +30,9 @@ constexpr double kOracleBeyond = 2.0;      // m, beyond the goal,
 constexpr double kOracleHalfWidth = 4.0;   // m, and to either side of the line
 constexpr double kPredictHorizon = 2.0;    // s, the predictive robot's constant-velocity horizon
 // m/s: the clearance kept from a predicted person grows by this with how far ahead it is
-// predicted (hemmed in so, the robot plans with kOracleClearance; hemmed in even then, it steps
-// to where the nearest predicted person is farthest).
+// predicted (when no way to the goal keeps it, the robot plans with kOracleClearance if that finds
+// one or stays clear longer; hemmed in even then, it steps to where the nearest predicted person
+// is farthest).
 constexpr double kPredictClearanceGrowth = 0.25;
 
 struct OraclePlan {
@@ -43,8 +45,10 @@ struct OraclePlan {
 // future would depend on the robot) or the robot is not holonomic (the plan's sharp turns).
 OraclePlan plan_oracle(const Scene& scene);
 
-// The predictive robot's plan from the robot's position now. Throws std::invalid_argument when
-// the robot is not holonomic.
+// The predictive robot's plan from the robot's position now: searched to the prediction's horizon
+// (nobody is predicted beyond it), then a straight line to the goal. The plan is holonomic; a
+// unicycle follows it by turning toward its next position (action_toward), and replanning every
+// step corrects what it could not follow.
 OraclePlan plan_predictive(const Scene& scene, const World& world);
 
 // Person i as the predictive robot and the safety shield (eval/shield.h) foresee it `ahead`
