@@ -280,9 +280,11 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
       "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit. `+ shield`: the SI model "
-      "with the safety shield (sinav eval --shield). docs/recorded.md";
+      "and `straight` with the safety shield (sinav eval --shield). docs/recorded.md";
   std::vector<std::pair<std::string, RobotPolicy>> robots;
-  std::vector<std::pair<std::string, RobotPolicy>> shielded;  // SI with the safety shield
+  // SI and, to tell what the shield does from what the model learned, `straight` with the
+  // safety shield.
+  std::vector<std::pair<std::string, RobotPolicy>> shielded;
   for (const ReproduceRun& run : runs) {
     if (run.seed != 0) continue;
     const ReproduceMethod& method = reproduce_methods()[run.method];
@@ -294,6 +296,8 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     }
   }
   const size_t learned = robots.size();
+  shielded.push_back(
+      {"straight + shield", shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))});
   robots.insert(robots.end(), shielded.begin(), shielded.end());
   for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
                            BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {

@@ -45,6 +45,7 @@ check "recorded pedestrians table" grep -q "Recorded pedestrians (ETH/UCY)" "$ou
 check "recorded scene rows" grep -q "| zara2_reactive |" "$out/report.md"
 check "oracle row (the floor)" grep -q "| oracle | univ |" "$out/report.md"
 check "shielded SI row" grep -q "| Ours (SI) + shield | eth |" "$out/report.md"
+check "shielded straight row" grep -q "| straight + shield | zara2 |" "$out/report.md"
 check "recorded figure" test -s "$out/figures/recorded_zara1.png"
 check "baselines have no warm-up" grep -q "reward_warmup_steps: 0 " "$out/train/sa_k0_seed0/config.yaml"
 

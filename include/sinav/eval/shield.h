@@ -3,7 +3,7 @@
 // predicted at constant velocity for the next kPredictHorizon seconds (the predictive robot's
 // clearance, sim/oracle.h); otherwise the shield takes the predictive robot's next move (its
 // plan to the goal through the predicted people; a unicycle turns toward it).
-// The shield does not learn and does not know personal spaces; it only vetoes.
+// The shield does not learn and does not know personal spaces; it acts only when it vetoes.
 #pragma once
 
 #include "sinav/eval/evaluate.h"
