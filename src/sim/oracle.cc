@@ -323,8 +323,10 @@ OraclePlan plan_predictive(const Scene& scene, const World& world) {
                         : world.pos[0] + Vec2{std::cos(angle), std::sin(angle)} * step_len;
     double gap = std::numeric_limits<double>::infinity();
     for (int i = 1; i < scene.num_agents(); ++i) {
-      if (!agent_present(scene, world.step, i)) continue;
-      gap = std::min(gap, norm(world.pos[i] + world.vel[i] * dt - to) - scene.agents[i].radius);
+      Vec2 at;
+      double clearance = 0.0;
+      if (!predict_person(scene, world, i, 1, 0.0, &at, &clearance)) continue;
+      gap = std::min(gap, norm(at - to) - scene.agents[i].radius);
     }
     if (gap > best_gap) {
       best_gap = gap;
