@@ -22,6 +22,7 @@ namespace {
 struct EvalArgs {
   std::string policy = "orca";
   bool shield = false;
+  std::string inference = "fused";
   std::string scenarios = "circle_crossing_ho,circle_crossing_he";
   int episodes = 100;
   uint64_t seed = 0;
@@ -52,8 +53,8 @@ int run_eval(const EvalArgs& args) {
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
   for (const std::string& n : names) specs.push_back(scenario_arg(n, args.humans, args.sets));
-  const RobotPolicy policy = args.shield ? shielded_policy(load_robot_policy(args.policy))
-                                         : load_robot_policy(args.policy);
+  const RobotPolicy model = load_robot_policy(args.policy, args.inference);
+  const RobotPolicy policy = args.shield ? shielded_policy(model) : model;
   if (!args.out.empty()) std::filesystem::create_directories(args.out);
 
   // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
@@ -122,6 +123,11 @@ void add_eval(CLI::App& app) {
   sub->add_flag("--shield", args->shield,
                 "veto actions that a constant-velocity prediction says lead into someone within "
                 "2 s (docs/recorded.md)");
+  sub->add_option("--inference", args->inference,
+                  "how a MODEL.pt computes its actions: fused (src/nn, as in training) or "
+                  "torchscript (libtorch, the reference); docs/ppo.md")
+      ->check(CLI::IsMember({"fused", "torchscript"}))
+      ->capture_default_str();
   sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
   sub->add_flag("--quiet", args->quiet, "no progress line");
   add_path_option(sub, "--out", &args->out, "directory for per-episode CSV files");

@@ -19,17 +19,20 @@ bool is_baseline(const std::string& arg) {
 
 #ifdef SINAV_WITH_TORCH
 // Models are loaded once per process and shared by every scenario evaluated.
-std::shared_ptr<PolicyRunner> runner_for(const std::string& path) {
-  static std::map<std::string, std::shared_ptr<PolicyRunner>> cache;
-  auto it = cache.find(path);
-  if (it == cache.end()) it = cache.emplace(path, load_policy_runner(path)).first;
+std::shared_ptr<PolicyRunner> runner_for(const std::string& path, const std::string& inference) {
+  static std::map<std::pair<std::string, std::string>, std::shared_ptr<PolicyRunner>> cache;
+  const PolicyInference how = parse_policy_inference(inference);
+  auto it = cache.find({path, inference});
+  if (it == cache.end()) {
+    it = cache.emplace(std::pair{path, inference}, load_policy_runner(path, how)).first;
+  }
   return it->second;
 }
 #endif
 
 }  // namespace
 
-RobotPolicy load_robot_policy(const std::string& arg) {
+RobotPolicy load_robot_policy(const std::string& arg, const std::string& inference) {
   if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
     throw UsageError("unknown policy '" + arg +
@@ -40,8 +43,9 @@ RobotPolicy load_robot_policy(const std::string& arg) {
     throw std::runtime_error("policy model " + arg + " is a directory, not a model file");
   }
 #ifdef SINAV_WITH_TORCH
-  return model_robot_policy(runner_for(arg), arg);
+  return model_robot_policy(runner_for(arg, inference), arg);
 #else
+  (void)inference;
   throw std::runtime_error("cannot load " + arg + ": this sinav was built without libtorch");
 #endif
 }

@@ -7,7 +7,8 @@
 
 namespace sinav::cli {
 
-// Throws UsageError for an unknown name, std::runtime_error for a bad model file.
-RobotPolicy load_robot_policy(const std::string& arg);
+// Throws UsageError for an unknown name, std::runtime_error for a bad model file. inference:
+// how a model file acts, "fused" or "torchscript" (rl/policy_file.h); baselines ignore it.
+RobotPolicy load_robot_policy(const std::string& arg, const std::string& inference = "fused");
 
 }  // namespace sinav::cli

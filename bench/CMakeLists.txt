@@ -16,3 +16,11 @@ target_link_libraries(sinav_bench_nn PRIVATE sinav_nn benchmark::benchmark)
 # The oracle's and the predictive robot's plans on the recorded scenes (docs/recorded.md).
 add_executable(sinav_bench_planner planner_bench.cc)
 target_link_libraries(sinav_bench_planner PRIVATE sinav_core benchmark::benchmark)
+
+# A model's action for one observation: fused runner vs TorchScript, circle and recorded rows
+# (docs/ppo.md, "Inference"). Needs libtorch.
+if(TARGET sinav_rl)
+  add_executable(sinav_bench_inference inference_bench.cc)
+  target_include_directories(sinav_bench_inference PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(sinav_bench_inference PRIVATE sinav_rl ${TORCH_LIBRARIES} benchmark::benchmark)
+endif()

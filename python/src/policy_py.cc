@@ -1,5 +1,5 @@
-// sinav._sinav.PolicyRunner: the C++ TorchScript inference of `sinav eval` (include/sinav/
-// policy_runner.h), for comparing it with torch.jit.load in Python. Built only when sinav_rl
+// sinav._sinav.PolicyRunner: the C++ inference of `sinav eval` (include/sinav/policy_runner.h;
+// fused or TorchScript), for comparing it with torch.jit.load in Python. Built only when sinav_rl
 // (libtorch) exists; sinav.features()["policy_runner"] reports it.
 #include "bindings.h"
 
@@ -15,10 +15,15 @@ void bind_policy(py::module_& m) {
 #ifdef SINAV_PY_HAS_RL
   py::class_<PolicyRunner, std::shared_ptr<PolicyRunner>>(m, "PolicyRunner",
                                                           "A model.pt loaded by the C++ side.")
-      .def(py::init([](const std::string& path) {
-             return std::shared_ptr<PolicyRunner>(load_policy_runner(path));
+      .def(py::init([](const std::string& path, const std::string& inference) {
+             return std::shared_ptr<PolicyRunner>(
+                 load_policy_runner(path, parse_policy_inference(inference)));
            }),
-           py::arg("path"))
+           py::arg("path"), py::arg("inference") = "fused",
+           "inference: 'fused' (src/nn, as in training) or 'torchscript' (libtorch, the "
+           "reference); the actions agree to ~1e-6")
+      .def_property_readonly("inference", &PolicyRunner::inference,
+                             "'fused' or 'torchscript': which implementation acts")
       .def_property_readonly("info", [](const PolicyRunner& r) {
         const PolicyModelInfo& i = r.info();
         py::dict d;  // the model file's attributes, by their names in the file

@@ -158,10 +158,15 @@ def test_model_parity(model_path):
     act = torch_policy(module)
     episodes = python_episodes(env, act)
 
-    # 1. Actions: the C++ TorchScript runner on the same observations.
+    # 1. Actions: the C++ TorchScript runner on the same observations, bit for bit; the fused
+    #    runner (the default) to float rounding.
     if sinav.features().get("policy_runner"):
-        runner = sinav._sinav.PolicyRunner(path)
+        runner = sinav._sinav.PolicyRunner(path, inference="torchscript")
+        fused = sinav._sinav.PolicyRunner(path)
         assert runner.info["history"] == history
+        assert runner.inference == "torchscript"
+        if source == "sinav train":
+            assert fused.inference == "fused"
         for trace, _ in episodes:
             obs = np.stack([t[0] for t in trace])
             mask = np.stack([t[1] for t in trace])
@@ -169,6 +174,9 @@ def test_model_parity(model_path):
             cpp_actions = np.concatenate([runner.act(obs[i:i + 1], mask[i:i + 1])
                                           for i in range(len(obs))])
             np.testing.assert_array_equal(cpp_actions, py_actions)
+            fused_actions = np.concatenate([fused.act(obs[i:i + 1], mask[i:i + 1])
+                                            for i in range(len(obs))])
+            np.testing.assert_allclose(fused_actions, py_actions, rtol=0, atol=1e-4)
     else:
         print("model parity: this module has no PolicyRunner (built without libtorch); "
               "actions compared through the evaluator only")
@@ -189,8 +197,9 @@ def test_model_parity(model_path):
     if cli is None:
         print("model parity: no `sinav eval` binary found; skipped the CLI comparison")
         return
-    r = subprocess.run([cli, "eval", "--policy", path, "--scenario", SCENARIO, "--humans",
-                        str(HUMANS), "--episodes", str(EPISODES), "--seed", str(SEED), "--json"],
+    r = subprocess.run([cli, "eval", "--policy", path, "--inference", "torchscript",
+                        "--scenario", SCENARIO, "--humans", str(HUMANS),
+                        "--episodes", str(EPISODES), "--seed", str(SEED), "--json"],
                        capture_output=True, text=True, timeout=600)
     assert r.returncode == 0, r.stderr
     (cli_summary,) = json.loads(r.stdout)

@@ -282,7 +282,7 @@ void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
 }
 
 void ActorCritic::forward(const float* params, const float* obs, const float* mask, int batch,
-                          Workspace* ws) const {
+                          Workspace* ws, bool with_value) const {
   ws->resize(shape_, batch);
   const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H, B = batch;
   // The rows time-major, so that each step's inputs and states are contiguous.
@@ -320,6 +320,7 @@ void ActorCritic::forward(const float* params, const float* obs, const float* ma
   }
   mlp_forward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, B,
               ws->features.data(), &ws->pi_act, ws->mean.data());
+  if (!with_value) return;
   mlp_forward(params, layout_.v_w, layout_.v_b, shape_.value_layers, 1, B, ws->features.data(),
               &ws->v_act, ws->value.data());
 }

@@ -81,9 +81,9 @@ class ActorCritic {
   std::vector<float> initial_params(unsigned long long seed, double log_std_init) const;
 
   // obs (B, T, F), mask (B, T) (nullptr: every row real). Fills ws->mean (B, 2), ws->value (B)
-  // and everything backward needs.
-  void forward(const float* params, const float* obs, const float* mask, int batch,
-               Workspace* ws) const;
+  // (unless with_value is false: inference needs the mean only) and everything backward needs.
+  void forward(const float* params, const float* obs, const float* mask, int batch, Workspace* ws,
+               bool with_value = true) const;
 
   // Adds the gradient of L to `grad` (num_params floats) given dL/dmean (B, 2) and dL/dvalue (B)
   // of the last forward on `ws`. log_std's gradient is the caller's (it does not depend on the

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "rl/fused_runner.h"
 #include "rl/policy.h"
 #include "sinav/base/files.h"
 #include "sinav/io/model_seal.h"
@@ -36,6 +37,7 @@ class TorchScriptRunner final : public PolicyRunner {
       : module_(std::move(module)) {
     info_ = std::move(info);
     path_ = std::move(path);
+    inference_ = "torchscript";
   }
 
   void act(const float* obs, const float* mask, int batch, int rows, float* out) override {
@@ -113,7 +115,22 @@ constexpr size_t kMaxModelBytes = size_t{1} << 30;
 
 }  // namespace
 
-std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path) {
+const std::vector<std::string>& policy_inference_names() {
+  static const std::vector<std::string> names = {"fused", "torchscript"};
+  return names;
+}
+
+PolicyInference parse_policy_inference(const std::string& name) {
+  const auto& names = policy_inference_names();
+  const auto it = std::find(names.begin(), names.end(), name);
+  if (it == names.end()) {
+    throw std::runtime_error("unknown policy inference '" + name + "' (valid: fused, torchscript)");
+  }
+  return static_cast<PolicyInference>(it - names.begin());
+}
+
+std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path,
+                                                 PolicyInference inference) {
   if (!std::filesystem::exists(path)) {
     throw std::runtime_error("policy model " + path + " does not exist");
   }
@@ -159,7 +176,7 @@ std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path) {
                              "')");
   }
   m.eval();
-  auto runner = std::make_unique<TorchScriptRunner>(std::move(m), std::move(info), path);
+  auto runner = std::make_unique<TorchScriptRunner>(m, info, path);
   // One action of a zero observation now, so that a model that runs but returns the wrong shape
   // (or throws) fails at load with its name, not in the middle of an evaluation.
   const int rows = runner->max_humans();
@@ -171,6 +188,9 @@ std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path) {
   } catch (const std::exception& e) {
     throw std::runtime_error("policy model " + path + " fails on a zero observation: " +
                              trim_c10(e.what()));
+  }
+  if (inference == PolicyInference::kFused) {
+    if (std::unique_ptr<PolicyRunner> fused = rl::make_fused_runner(m, info, path)) return fused;
   }
   return runner;
 }

@@ -45,6 +45,8 @@ class PolicyRunner {
   int history() const { return info_.observation.history; }
   int max_humans() const { return info_.observation.max_humans; }
   int row_size() const { return info_.row_size; }
+  // Which implementation computes the actions: "fused" or "torchscript" (rl/policy_file.h).
+  const std::string& inference() const { return inference_; }
 
   // Throws std::runtime_error saying what differs (expected vs got) when observations of this
   // config / kinematics are not what the model was trained on (history, row size, frame,
@@ -62,6 +64,7 @@ class PolicyRunner {
  protected:
   PolicyModelInfo info_;
   std::string path_;
+  std::string inference_;
 };
 
 }  // namespace sinav

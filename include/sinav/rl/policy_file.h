@@ -4,13 +4,23 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sinav/env/policy_runner.h"
 
 namespace sinav {
 
+// How a loaded model computes its actions. kFused: the fused network of src/nn, the one that
+// acted during training (several times faster on scenes with many rows; a file whose script is
+// not the exporter's network falls back to TorchScript). kTorchScript: libtorch's interpreter of
+// the file's own script, the reference. Actions agree to ~1e-6 (docs/ppo.md, "Inference").
+enum class PolicyInference { kFused, kTorchScript };
+const std::vector<std::string>& policy_inference_names();         // "fused", "torchscript"
+PolicyInference parse_policy_inference(const std::string& name);  // throws naming the valid ones
+
 // Throws std::runtime_error naming the file if it is missing, a directory, damaged (its seal),
 // not a sinav policy, or its attributes are out of range or contradict each other.
-std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path);
+std::unique_ptr<PolicyRunner> load_policy_runner(
+    const std::string& path, PolicyInference inference = PolicyInference::kFused);
 
 }  // namespace sinav
