@@ -281,10 +281,17 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit. `+ shield`: the SI model "
       "and `straight` with the safety shield (sinav eval --shield). docs/recorded.md";
-  std::vector<std::pair<std::string, RobotPolicy>> robots;
+  // A row's robot. The oracle plans once and drives holonomic, among replayed people only (it
+  // cannot foresee people who react to it).
+  struct RecordedRobot {
+    std::string label;
+    RobotPolicy policy;
+    bool holonomic_replay_only = false;
+  };
+  std::vector<RecordedRobot> robots;
   // SI and, to tell what the shield does from what the model learned, `straight` with the
   // safety shield.
-  std::vector<std::pair<std::string, RobotPolicy>> shielded;
+  std::vector<RecordedRobot> shielded;
   for (const ReproduceRun& run : runs) {
     if (run.seed != 0) continue;
     const ReproduceMethod& method = reproduce_methods()[run.method];
@@ -292,7 +299,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
                                                        method.label)});
     if (std::string(method.key) == "si") {
       shielded.push_back(
-          {std::string(method.label) + " + shield", shielded_policy(robots.back().second)});
+          {std::string(method.label) + " + shield", shielded_policy(robots.back().policy)});
     }
   }
   const size_t learned = robots.size();
@@ -301,9 +308,9 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   robots.insert(robots.end(), shielded.begin(), shielded.end());
   for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
                            BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
-    robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b)});
+    robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b),
+                      b == BaselinePolicy::kOracle});
   }
-  const size_t oracle = robots.size() - 1;  // holonomic, among replayed people only
   const ExperimentConfig& world = runs.front().config;
   ExperimentConfig holonomic = world;
   holonomic.env.scenario.sim.kinematics = Kinematics::kHolonomic;
@@ -311,22 +318,23 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   for (const std::string& scene : recorded_scene_names()) {
     const bool reactive = scene.find("_reactive") != std::string::npos;
     for (size_t k = 0; k < robots.size(); ++k) {
-      if (k == oracle && reactive) continue;
-      const EvalResult r = evaluate_in_world(scene, k == oracle ? holonomic : world,
-                                             robots[k].second, options, k < learned ? 1 : 0);
+      const RecordedRobot& robot = robots[k];
+      if (robot.holonomic_replay_only && reactive) continue;
+      const EvalResult r = evaluate_in_world(scene, robot.holonomic_replay_only ? holonomic : world,
+                                             robot.policy, options, k < learned ? 1 : 0);
       const ScenarioMetrics& m = r.summary;
       char closest[32];
       std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
-      t.rows.push_back({robots[k].first, scene, std::to_string(m.success),
-                        std::to_string(m.collisions), std::to_string(m.collisions_with_newcomers),
-                        std::to_string(m.timeouts), std::to_string(m.proxemic_entries), closest,
+      t.rows.push_back({robot.label, scene, std::to_string(m.success), std::to_string(m.collisions),
+                        std::to_string(m.collisions_with_newcomers), std::to_string(m.timeouts),
+                        std::to_string(m.proxemic_entries), closest,
                         mean_pm_std(m.time_ratio_robot)});
       if (!r.records.empty()) figures[scene].push_back(r.records[0]);
     }
     log.line("evaluated the recorded scene " + scene);
   }
   std::vector<std::string> titles;
-  for (size_t k = 0; k < learned; ++k) titles.push_back(robots[k].first);
+  for (size_t k = 0; k < learned; ++k) titles.push_back(robots[k].label);
   for (const auto& [scene, records] : figures) {
     if (scene.find("_reactive") != std::string::npos) continue;  // one figure per scene: replay
     const std::string path = "figures/recorded_" + scene + ".png";
