@@ -1,5 +1,6 @@
 #include "sinav/eval/shield.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 #include <vector>
@@ -48,14 +49,15 @@ Prediction predict(const Scene& scene, const World& world) {
   return p;
 }
 
-// Steps the robot stays clear of the prediction taking `first` now and holding `then` after it.
-int clear_steps(const Scene& scene, const World& world, const Prediction& p, Vec2 first,
+// Steps the robot stays clear of the prediction holding `first` for `hold` steps and `then`
+// after them.
+int clear_steps(const Scene& scene, const World& world, const Prediction& p, int hold, Vec2 first,
                 Vec2 then) {
   World robot;  // robot_motion_from_action reads the heading only
   robot.robot_heading = world.robot_heading;
   Vec2 pos = world.pos[0];
   for (int k = 1; k <= p.steps; ++k) {
-    const RobotMotion m = robot_motion_from_action(scene, robot, k == 1 ? first : then);
+    const RobotMotion m = robot_motion_from_action(scene, robot, k <= hold ? first : then);
     robot.robot_heading = m.heading;
     pos += m.velocity * scene.config.dt;
     for (size_t j = 0; j < p.at[k - 1].size(); ++j) {
@@ -65,28 +67,32 @@ int clear_steps(const Scene& scene, const World& world, const Prediction& p, Vec
   return p.steps;
 }
 
-// Whether some continuation of `first` stays clear for the whole horizon.
+// Whether `first`, held for `hold_seconds`, has some continuation that stays clear for the whole
+// horizon.
 bool can_stay_clear(const Scene& scene, const World& world, const Prediction& p,
-                    const std::vector<Vec2>& fan, Vec2 first) {
+                    const std::vector<Vec2>& fan, Vec2 first, double hold_seconds) {
+  const int hold = std::max(1, static_cast<int>(std::lround(hold_seconds / scene.config.dt)));
   for (const Vec2& then : fan) {
-    if (clear_steps(scene, world, p, first, then) == p.steps) return true;
+    if (clear_steps(scene, world, p, hold, first, then) == p.steps) return true;
   }
   return false;
 }
 
 }  // namespace
 
-RobotPolicy shielded_policy(RobotPolicy inner) {
+RobotPolicy shielded_policy(RobotPolicy inner, double policy_hold_seconds) {
   RobotPolicy p = inner;
   p.name = inner.name + "+shield";
   const std::vector<Vec2> fan = action_fan();
-  p.act = [inner = std::move(inner), fan](const Env& env, const float* obs, const float* mask,
-                                          float* action) {
+  p.act = [inner = std::move(inner), fan, policy_hold_seconds](const Env& env, const float* obs,
+                                                               const float* mask, float* action) {
     inner.act(env, obs, mask, action);
     const Scene& scene = env.scene();
     const World& world = env.world();
     const Vec2 wanted{action[0], action[1]};
-    if (can_stay_clear(scene, world, predict(scene, world), fan, wanted)) return;
+    if (can_stay_clear(scene, world, predict(scene, world), fan, wanted, policy_hold_seconds)) {
+      return;
+    }
     // Vetoed: the predictive robot's next move, a way to the goal through the predicted people
     // (the fan's safe action closest to the policy's was tried first: more collisions and
     // timeouts, docs/recorded.md).

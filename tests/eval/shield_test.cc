@@ -15,10 +15,11 @@
 namespace sinav {
 namespace {
 
-EvalResult run(const std::string& scene, const RobotPolicy& policy, int episodes) {
+EvalResult run(const std::string& scene, const RobotPolicy& policy, int episodes,
+               uint64_t seed = 1000) {
   EvalOptions opt;
   opt.episodes = episodes;
-  opt.seed = 1000;
+  opt.seed = seed;
   return evaluate(eval_env_config(recorded_scenario(scene), policy), policy, opt);
 }
 
@@ -79,6 +80,20 @@ TEST(Shield, StepsAsideForSomeoneWalkingAtTheRobot) {
   const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
   EXPECT_EQ(head_on_episode(straight), EpisodeEnd::kCollision);
   EXPECT_EQ(head_on_episode(shielded_policy(straight)), EpisodeEnd::kSuccess);
+}
+
+// A policy whose action lasts: `orca`, which slows and waits for people to give way (they do
+// not, in `replay`). Tested for one step, its action passes while an escape exists after it, and
+// a few steps later none is left; the 0.6 s test vetoes in time more often.
+TEST(Shield, TestsThePolicysActionHeldForAWhile) {
+  const RobotPolicy orca = baseline_robot_policy(BaselinePolicy::kOrca);
+  int one_step = 0, held = 0;
+  for (const char* scene : {"eth", "univ"}) {
+    one_step += run(scene, shielded_policy(orca, 0.2), 40, 7).summary.collisions;
+    held += run(scene, shielded_policy(orca), 40, 7).summary.collisions;
+  }
+  EXPECT_LT(held, one_step) << "collisions with the 0.6 s test " << held << ", one step "
+                            << one_step;
 }
 
 }  // namespace
