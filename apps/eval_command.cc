@@ -11,7 +11,6 @@
 #include "scenario_arg.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
-#include "sinav/eval/shield.h"
 #include "sinav/io/eth_ucy.h"
 #include "sinav/io/run_watch.h"
 #include "status_line.h"
@@ -20,9 +19,7 @@ namespace sinav::cli {
 namespace {
 
 struct EvalArgs {
-  std::string policy = "orca";
-  bool shield = false;
-  std::string inference = "fused";
+  PolicyArgs policy;
   std::string scenarios = "circle_crossing_ho,circle_crossing_he";
   int episodes = 100;
   uint64_t seed = 0;
@@ -53,8 +50,7 @@ int run_eval(const EvalArgs& args) {
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
   for (const std::string& n : names) specs.push_back(scenario_arg(n, args.humans, args.sets));
-  const RobotPolicy model = load_robot_policy(args.policy, args.inference);
-  const RobotPolicy policy = args.shield ? shielded_policy(model) : model;
+  const RobotPolicy policy = load_robot_policy(args.policy);
   if (!args.out.empty()) std::filesystem::create_directories(args.out);
 
   // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
@@ -109,9 +105,7 @@ int run_eval(const EvalArgs& args) {
 void add_eval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* sub = app.add_subcommand("eval", "Table II metrics of a policy on scenarios");
-  sub->add_option("--policy", args->policy,
-                  "orca, straight, still, oracle, predictive, or a trained MODEL.pt")
-      ->capture_default_str();
+  add_policy_options(sub, &args->policy);
   sub->add_option("--scenario", args->scenarios, "scenario names, comma separated; `recorded`: the ten ETH/UCY scenes")
       ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "episodes per scenario")->capture_default_str();
@@ -120,14 +114,6 @@ void add_eval(CLI::App& app) {
   sub->add_option("--set", args->sets,
                   "KEY=VALUE config override for every scenario, e.g. sim.human_robot_space=0 "
                   "(repeatable; docs/configs.md)");
-  sub->add_flag("--shield", args->shield,
-                "veto actions that a constant-velocity prediction says lead into someone within "
-                "2 s (docs/recorded.md)");
-  sub->add_option("--inference", args->inference,
-                  "how a MODEL.pt computes its actions: fused (src/nn, as in training) or "
-                  "torchscript (libtorch, the reference); docs/ppo.md")
-      ->check(CLI::IsMember({"fused", "torchscript"}))
-      ->capture_default_str();
   sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
   sub->add_flag("--quiet", args->quiet, "no progress line");
   add_path_option(sub, "--out", &args->out, "directory for per-episode CSV files");

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "sinav/eval/shield.h"
 #include "sinav/rl/policy_file.h"
 
 namespace sinav::cli {
@@ -30,9 +31,8 @@ std::shared_ptr<PolicyRunner> runner_for(const std::string& path, const std::str
 }
 #endif
 
-}  // namespace
-
-RobotPolicy load_robot_policy(const std::string& arg, const std::string& inference) {
+// `arg` as a policy: a baseline's name or a model file.
+RobotPolicy robot_policy(const std::string& arg, const std::string& inference) {
   if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
     throw UsageError("unknown policy '" + arg +
@@ -48,6 +48,27 @@ RobotPolicy load_robot_policy(const std::string& arg, const std::string& inferen
   (void)inference;
   throw std::runtime_error("cannot load " + arg + ": this sinav was built without libtorch");
 #endif
+}
+
+}  // namespace
+
+void add_policy_options(CLI::App* sub, PolicyArgs* args) {
+  sub->add_option("--policy", args->policy,
+                  "orca, straight, still, oracle, predictive, or a trained MODEL.pt")
+      ->capture_default_str();
+  sub->add_flag("--shield", args->shield,
+                "veto actions that a constant-velocity prediction says lead into someone within "
+                "2 s (docs/recorded.md)");
+  sub->add_option("--inference", args->inference,
+                  "how a MODEL.pt computes its actions: fused (src/nn, as in training) or "
+                  "torchscript (libtorch, the reference); docs/ppo.md")
+      ->check(CLI::IsMember({"fused", "torchscript"}))
+      ->capture_default_str();
+}
+
+RobotPolicy load_robot_policy(const PolicyArgs& args) {
+  const RobotPolicy policy = robot_policy(args.policy, args.inference);
+  return args.shield ? shielded_policy(policy) : policy;
 }
 
 }  // namespace sinav::cli

@@ -1,14 +1,25 @@
-// Turns a --policy argument (orca | straight | MODEL.pt) into a RobotPolicy.
+// The --policy argument (orca | straight | ... | MODEL.pt) with --shield and --inference, as
+// `sinav eval` and `sinav render` take them, turned into a RobotPolicy.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 
 #include "sinav/eval/evaluate.h"
 
 namespace sinav::cli {
 
-// Throws UsageError for an unknown name, std::runtime_error for a bad model file. inference:
-// how a model file acts, "fused" or "torchscript" (rl/policy_file.h); baselines ignore it.
-RobotPolicy load_robot_policy(const std::string& arg, const std::string& inference = "fused");
+struct PolicyArgs {
+  std::string policy = "orca";
+  bool shield = false;              // the safety shield around the policy (eval/shield.h)
+  std::string inference = "fused";  // how a model file acts: fused | torchscript (rl/policy_file.h)
+};
+
+// Adds --policy, --shield and --inference to `sub`.
+void add_policy_options(CLI::App* sub, PolicyArgs* args);
+
+// Throws UsageError for an unknown name, std::runtime_error for a bad model file. Baselines
+// ignore `inference`.
+RobotPolicy load_robot_policy(const PolicyArgs& args);
 
 }  // namespace sinav::cli

@@ -16,7 +16,7 @@ namespace sinav::cli {
 namespace {
 
 struct RenderArgs {
-  std::string policy = "orca";
+  PolicyArgs policy;
   std::string scenario = "passing_prox";
   uint64_t seed = 0;
   int episode = 0;
@@ -64,9 +64,7 @@ int run_render(const RenderArgs& args) {
 void add_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Draw one episode as a figure or an HTML replay");
-  sub->add_option("--policy", args->policy,
-                  "orca, straight, still, oracle, predictive, or a trained MODEL.pt")
-      ->capture_default_str();
+  add_policy_options(sub, &args->policy);
   sub->add_option("--scenario", args->scenario, "scenario name or FILE.yaml")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed (as for sinav eval)");
   sub->add_option("--episode", args->episode, "which episode of that seed's sequence")

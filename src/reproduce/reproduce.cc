@@ -302,7 +302,8 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
           {std::string(method.label) + " + shield", shielded_policy(robots.back().policy)});
     }
   }
-  const size_t learned = robots.size();
+  // The figures show the learned robots and the SI model with the shield.
+  const size_t drawn = robots.size() + shielded.size();
   shielded.push_back(
       {"straight + shield", shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))});
   robots.insert(robots.end(), shielded.begin(), shielded.end());
@@ -321,7 +322,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       const RecordedRobot& robot = robots[k];
       if (robot.holonomic_replay_only && reactive) continue;
       const EvalResult r = evaluate_in_world(scene, robot.holonomic_replay_only ? holonomic : world,
-                                             robot.policy, options, k < learned ? 1 : 0);
+                                             robot.policy, options, k < drawn ? 1 : 0);
       const ScenarioMetrics& m = r.summary;
       char closest[32];
       std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
@@ -334,13 +335,14 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     log.line("evaluated the recorded scene " + scene);
   }
   std::vector<std::string> titles;
-  for (size_t k = 0; k < learned; ++k) titles.push_back(robots[k].label);
+  for (size_t k = 0; k < drawn; ++k) titles.push_back(robots[k].label);
   for (const auto& [scene, records] : figures) {
     if (scene.find("_reactive") != std::string::npos) continue;  // one figure per scene: replay
     const std::string path = "figures/recorded_" + scene + ".png";
     render_side_by_side(records, titles, options.out_dir + "/" + path);
     report->figures.push_back({path, scene + " (replay), first evaluation episode of the seed-0 "
-                                             "models among the recorded people."});
+                                             "models (and of SI with the shield) among the "
+                                             "recorded people."});
   }
   return t;
 }

@@ -160,6 +160,11 @@ run "oracle" 0 eval --policy oracle --scenario zara1 --episodes 2 --json \
   --set sim.kinematics=holonomic && expect_in "oracle" "$TMP/out" '"collisions": 0'
 run "eval --shield" 0 eval --policy straight --shield --scenario zara1 --episodes 2 --json &&
   expect_in "eval --shield" "$TMP/out" '"policy": "straight+shield"' collisions_with_newcomers
+run "render --shield" 0 render --policy straight --shield --scenario zara1 --out "$TMP/shield.png" &&
+  expect_in "render --shield" "$TMP/out" "straight+shield" && [ -s "$TMP/shield.png" ] &&
+  ok "render --shield draws"
+run "eval --inference unknown" 2 eval --policy straight --inference onnx --episodes 1 &&
+  expect_in "eval --inference unknown" "$TMP/err" "onnx not in {fused,torchscript}"
 
 # sinav calibrate on the shipped plan, a few episodes: every world and every table.
 if run "calibrate" 0 calibrate "$SRC/configs/calibration.yaml" --episodes 3 --out "$TMP/cal.md"; then
