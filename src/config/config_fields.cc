@@ -117,9 +117,7 @@ void for_each_field(ExperimentConfig& c, FieldVisitor& v) {
   for_each_reward_field(c.env.reward_model, c.env.reward, v);
   v.end_section();
   v.begin_section("env");
-  enum_field(v, {"invalid_action", "",
-                 "a non-finite action component: throw, or replace it by 0 and count it"},
-             c.env.invalid_action, invalid_action_names());
+  for_each_env_field(c.env, v);
   v.end_section();
   v.begin_section("policy");
   for_each_field(c.policy, v);

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "sinav/sim/robot.h"
+#include "sinav/sim/shield.h"
 
 namespace sinav {
 
@@ -71,6 +72,14 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
     (k == 0 ? a.x : a.y) = 0.0;
   }
 
+  // The shield in the loop (env.shield): its action instead of a vetoed one.
+  bool vetoed = false;
+  if (config_.shield) {
+    Vec2 replacement;
+    vetoed = shield_veto(scene_, world_, a, kShieldPolicyHoldSeconds, &replacement);
+    if (vetoed) a = replacement;
+  }
+
   // Pipeline: robot motion -> humans (two-phase) -> events -> end -> reward -> observation.
   const RobotMotion motion = robot_motion_from_action(scene_, world_, a);
   step_world(scene_, world_, motion, ws_);
@@ -81,6 +90,7 @@ StepResult Env::step(const float* action, float* obs, float* mask) {
   goal_dist_ = norm(scene_.agents[0].goal - world_.pos[0]);
   info_.reward = compute_reward(config_.reward_model, training_reward_, scene_, world_,
                                 info_.events, info_.end, prev_goal_dist, goal_dist_);
+  if (vetoed) info_.reward.total -= config_.shield_penalty;
 
   const double human_reward = config_.reward_model == RewardModel::kSociallyIntegrated &&
                                       !training_reward_overridden_

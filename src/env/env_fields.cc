@@ -38,6 +38,21 @@ void for_each_field(HumanDistribution& h, FieldVisitor& v) {
          h.unaware_share, {0.0, 1.0, "[0, 1]"});
 }
 
+void for_each_env_field(EnvConfig& c, FieldVisitor& v) {
+  enum_field(v,
+             {"invalid_action", "",
+              "a non-finite action component: throw, or replace it by 0 and count it"},
+             c.invalid_action, invalid_action_names());
+  v.boolean({"shield", "",
+             "the safety shield acts inside the env, in every step: an action it vetoes is "
+             "replaced by its own (for training with the shield in the loop; `sinav eval "
+             "--shield` puts it around a policy). docs/recorded.md"},
+            c.shield);
+  v.real({"shield_penalty", "",
+          "subtracted from the reward of a step whose action the shield vetoed (env.shield)"},
+         c.shield_penalty, {0.0, 100.0, "[0, 100]"});
+}
+
 void for_each_field(RobotSpec& r, FieldVisitor& v) {
   v.real({"radius", "m", "disc radius r_0"}, r.radius, {kPositive, 10.0, "(0, 10] m"});
   v.real({"v_pref", "m/s", "preferred and maximum speed"}, r.v_pref,

@@ -60,9 +60,9 @@ void EnvConfig::validate() const {
   RewardWeights w = reward;
   RangeCheck check("reward");
   for_each_reward_field(model, w, check);
-  int action = static_cast<int>(invalid_action);
+  EnvConfig env = *this;
   RangeCheck env_check("env");
-  env_check.choice({"invalid_action", "", ""}, action, invalid_action_names());
+  for_each_env_field(env, env_check);
 }
 
 }  // namespace sinav

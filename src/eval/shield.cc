@@ -1,105 +1,21 @@
 #include "sinav/eval/shield.h"
 
-#include <algorithm>
-#include <cmath>
 #include <utility>
-#include <vector>
-
-#include "sinav/sim/oracle.h"
-#include "sinav/sim/robot.h"
 
 namespace sinav {
-namespace {
-
-// The actions a continuation may hold: every combination of 5 speeds and 9 turns (the
-// unicycle's; for the holonomic robot the same grid is a set of velocities), the stop included.
-std::vector<Vec2> action_fan() {
-  std::vector<Vec2> fan;
-  for (double a0 : {-1.0, -0.5, 0.0, 0.5, 1.0}) {
-    for (double a1 : {-1.0, -0.75, -0.5, -0.25, 0.0, 0.25, 0.5, 0.75, 1.0}) fan.push_back({a0, a1});
-  }
-  return fan;
-}
-
-// The people present now, predicted at their current velocity: position and the distance the
-// robot's centre must keep, per step ahead (1..steps).
-struct Prediction {
-  int steps = 0;
-  std::vector<std::vector<Vec2>> at;      // [step - 1][person]
-  std::vector<std::vector<double>> keep;  // m
-};
-
-Prediction predict(const Scene& scene, const World& world) {
-  Prediction p;
-  p.steps = static_cast<int>(predict_horizon_steps(scene));
-  p.at.resize(p.steps);
-  p.keep.resize(p.steps);
-  // Beyond this nobody can come near within the horizon (both at 2.5 m/s).
-  const double relevant = 2.0 * 2.5 * kPredictHorizon + 2.0;
-  for (int i = 1; i < scene.num_agents(); ++i) {
-    if (norm(world.pos[i] - world.pos[0]) > relevant) continue;
-    Vec2 at;
-    double clearance = 0.0;
-    for (int k = 1; k <= p.steps; ++k) {
-      if (!predict_person(scene, world, i, k, kPredictClearanceGrowth, &at, &clearance)) break;
-      p.at[k - 1].push_back(at);
-      p.keep[k - 1].push_back(scene.agents[0].radius + scene.agents[i].radius + clearance);
-    }
-  }
-  return p;
-}
-
-// Steps the robot stays clear of the prediction holding `first` for `hold` steps and `then`
-// after them.
-int clear_steps(const Scene& scene, const World& world, const Prediction& p, int hold, Vec2 first,
-                Vec2 then) {
-  World robot;  // robot_motion_from_action reads the heading only
-  robot.robot_heading = world.robot_heading;
-  Vec2 pos = world.pos[0];
-  for (int k = 1; k <= p.steps; ++k) {
-    const RobotMotion m = robot_motion_from_action(scene, robot, k <= hold ? first : then);
-    robot.robot_heading = m.heading;
-    pos += m.velocity * scene.config.dt;
-    for (size_t j = 0; j < p.at[k - 1].size(); ++j) {
-      if (norm(pos - p.at[k - 1][j]) <= p.keep[k - 1][j]) return k - 1;
-    }
-  }
-  return p.steps;
-}
-
-// Whether `first`, held for `hold_seconds`, has some continuation that stays clear for the whole
-// horizon.
-bool can_stay_clear(const Scene& scene, const World& world, const Prediction& p,
-                    const std::vector<Vec2>& fan, Vec2 first, double hold_seconds) {
-  const int hold = std::max(1, static_cast<int>(std::lround(hold_seconds / scene.config.dt)));
-  for (const Vec2& then : fan) {
-    if (clear_steps(scene, world, p, hold, first, then) == p.steps) return true;
-  }
-  return false;
-}
-
-}  // namespace
 
 RobotPolicy shielded_policy(RobotPolicy inner, double policy_hold_seconds) {
   RobotPolicy p = inner;
   p.name = inner.name + "+shield";
-  const std::vector<Vec2> fan = action_fan();
-  p.act = [inner = std::move(inner), fan, policy_hold_seconds](const Env& env, const float* obs,
-                                                               const float* mask, float* action) {
+  p.act = [inner = std::move(inner), policy_hold_seconds](const Env& env, const float* obs,
+                                                          const float* mask, float* action) {
     inner.act(env, obs, mask, action);
-    const Scene& scene = env.scene();
-    const World& world = env.world();
-    const Vec2 wanted{action[0], action[1]};
-    if (can_stay_clear(scene, world, predict(scene, world), fan, wanted, policy_hold_seconds)) {
-      return;
+    Vec2 replacement;
+    if (shield_veto(env.scene(), env.world(), {action[0], action[1]}, policy_hold_seconds,
+                    &replacement)) {
+      action[0] = static_cast<float>(replacement.x);
+      action[1] = static_cast<float>(replacement.y);
     }
-    // Vetoed: the predictive robot's next move, a way to the goal through the predicted people
-    // (the fan's safe action closest to the policy's was tried first: more collisions and
-    // timeouts, docs/recorded.md).
-    const OraclePlan plan = plan_predictive(scene, world);
-    const Vec2 chosen = action_toward(scene, world, plan_desired_velocity(plan, scene, world));
-    action[0] = static_cast<float>(chosen.x);
-    action[1] = static_cast<float>(chosen.y);
   };
   return p;
 }

@@ -201,7 +201,12 @@ double probe_difference(torch::jit::Module module, FusedRunner& fused, int rows,
 std::unique_ptr<PolicyRunner> make_fused_runner(const torch::jit::Module& module,
                                                 const PolicyModelInfo& info,
                                                 const std::string& path) {
-  std::optional<FusedNetwork> net = read_network(module, info.row_size);
+  std::optional<FusedNetwork> net;
+  try {
+    net = read_network(module, info.row_size);
+  } catch (const std::exception&) {
+    return nullptr;  // shapes the fused network cannot take (nn::param_layout refuses them)
+  }
   if (!net || net->shape.hidden != info.lstm_hidden) return nullptr;
   auto runner = std::make_unique<FusedRunner>(std::move(*net), info, path);
   // The fused kernels' exp is within ~1 ulp of libm's and the sums run in another order: the

@@ -32,6 +32,8 @@ void for_each_field(ScenarioSpec& s, FieldVisitor& v);
 void for_each_field(ObservationConfig& o, FieldVisitor& v);
 // The reward section: model, weighting and the weights.
 void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v);
+// The `env` section: invalid_action, shield, shield_penalty.
+void for_each_env_field(EnvConfig& c, FieldVisitor& v);
 
 // The keys every scenario kind can have, and the kinds each belongs to ("circle_crossing*",
 // "square_crossing"), so that a key of another kind is an error saying which kinds it applies to.

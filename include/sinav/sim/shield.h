@@ -1,0 +1,28 @@
+// A safety shield for any robot policy (docs/recorded.md): the policy's action is kept when the
+// robot, keeping it for 0.6 s (kShieldPolicyHoldSeconds) and then holding some action of a fixed
+// fan, stays clear of the people predicted at constant velocity for the next kPredictHorizon
+// seconds (the predictive robot's clearance, sim/oracle.h); otherwise the shield takes the
+// predictive robot's next move (its plan to the goal through the predicted people; a unicycle turns
+// toward it). The shield does not learn and does not know personal spaces; it acts only when it
+// vetoes. Used around a policy in evaluation (eval/shield.h) and inside the env in training
+// (env.shield).
+#pragma once
+
+#include "sinav/sim/world.h"
+
+namespace sinav {
+
+// How long the veto test lets the policy keep its action before the escape. A policy's actions
+// change slowly, and a test of one step passed actions whose escape was gone a few steps later
+// (the robot dawdling while someone closed in). 0.6 s, chosen on evaluation seeds 7 and 8 with
+// the five circle-trained SI models: collisions on the five recorded scenes 27.6 / 34.0 with one
+// step, 19.8 / 25.4 with 0.4 s, 18.8 / 22.2 with 0.6 s, 17.8 / 21.6 with 1 s, which cost more
+// proxemic entries in the circle crossing (docs/recorded.md).
+constexpr double kShieldPolicyHoldSeconds = 0.6;
+
+// Whether the shield vetoes the action `wanted` (the env's action box) in this world; if it does,
+// *replacement is the action it takes instead.
+bool shield_veto(const Scene& scene, const World& world, Vec2 wanted, double policy_hold_seconds,
+                 Vec2* replacement);
+
+}  // namespace sinav
