@@ -27,7 +27,8 @@ const std::string& model_path() {
 
 // range(0): 0 fused, 1 TorchScript; range(1): rows; range(2): real rows (the last ones).
 void BM_ModelAction(benchmark::State& state) {
-  const auto inference = state.range(0) == 0 ? PolicyInference::kFused : PolicyInference::kTorchScript;
+  const auto inference =
+      state.range(0) == 0 ? PolicyInference::kFused : PolicyInference::kTorchScript;
   const int rows = static_cast<int>(state.range(1)), real = static_cast<int>(state.range(2));
   std::unique_ptr<PolicyRunner> runner = load_policy_runner(model_path(), inference);
   const int F = runner->row_size();

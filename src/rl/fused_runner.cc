@@ -166,8 +166,7 @@ class FusedRunner final : public PolicyRunner {
 
 // The largest difference between the fused means and the TorchScript forward's on a probe batch
 // of random observations, with none, some and all but the last row padding.
-double probe_difference(torch::jit::Module module, FusedRunner& fused, int rows,
-                        int row_size) {
+double probe_difference(torch::jit::Module module, FusedRunner& fused, int rows, int row_size) {
   constexpr int kBatch = 3;
   Rng rng(0x5eed);
   std::vector<float> obs(static_cast<size_t>(kBatch) * rows * row_size);
