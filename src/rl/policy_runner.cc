@@ -123,10 +123,10 @@ const std::vector<std::string>& policy_inference_names() {
 PolicyInference parse_policy_inference(const std::string& name) {
   const auto& names = policy_inference_names();
   const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) {
-    throw std::runtime_error("unknown policy inference '" + name + "' (valid: fused, torchscript)");
-  }
-  return static_cast<PolicyInference>(it - names.begin());
+  if (it != names.end()) return static_cast<PolicyInference>(it - names.begin());
+  std::string valid;
+  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
+  throw std::runtime_error("unknown policy inference '" + name + "' (valid: " + valid + ")");
 }
 
 std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path,
