@@ -132,9 +132,10 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
     m.closest_approach = std::min(m.closest_approach, env.info().events.min_robot_surface);
     if (!scene.tracks.empty()) {
       for (const int i : env.info().events.robot_collisions) {
-        const double in_scene =
-            static_cast<double>(env.world().step - scene.tracks[i].first_step) * scene.config.dt;
+        const int64_t in_scene_steps = env.world().step - scene.tracks[i].first_step;
+        const double in_scene = static_cast<double>(in_scene_steps) * scene.config.dt;
         m.hit_by_newcomer = m.hit_by_newcomer || in_scene < kNewcomerSeconds - 1e-9;
+        m.hit_on_appearance = m.hit_on_appearance || in_scene_steps == 0;
       }
     }
   }

@@ -51,6 +51,7 @@ ScenarioMetrics aggregate(const std::string& scenario, const std::string& policy
     s.collisions += e.end == EpisodeEnd::kCollision;
     s.timeouts += e.end == EpisodeEnd::kTimeout;
     s.collisions_with_newcomers += e.end == EpisodeEnd::kCollision && e.hit_by_newcomer;
+    s.collisions_on_appearance += e.end == EpisodeEnd::kCollision && e.hit_on_appearance;
     s.proxemic_violations += e.proxemic_violations;
     s.proxemic_entries += e.proxemic_entries;
     s.human_human_collisions += e.human_human_collisions;

@@ -268,6 +268,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
               "success",
               "collisions",
               "of them newcomers",
+              "of them appeared on it",
               "timeouts",
               "violations (entries)",
               "closest approach (m)",
@@ -279,7 +280,9 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "`oracle` knows the people's future and plans the earliest collision-free crossing "
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
       "`predictive` replans every step with people at their current velocity. "
-      "Newcomers: people in the scene for less than 1 s when hit. `+ shield`: the SI model "
+      "Newcomers: people in the scene for less than 1 s when hit; appeared on it: hit at the "
+      "step they came into view, which no robot that sees only the present can avoid. `+ shield`: "
+      "the SI model "
       "and `straight` with the safety shield (sinav eval --shield). docs/recorded.md";
   // A row's robot. The oracle plans once and drives holonomic, among replayed people only (it
   // cannot foresee people who react to it).
@@ -327,7 +330,8 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       char closest[32];
       std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
       t.rows.push_back({robot.label, scene, std::to_string(m.success), std::to_string(m.collisions),
-                        std::to_string(m.collisions_with_newcomers), std::to_string(m.timeouts),
+                        std::to_string(m.collisions_with_newcomers),
+                        std::to_string(m.collisions_on_appearance), std::to_string(m.timeouts),
                         std::to_string(m.proxemic_entries), closest,
                         mean_pm_std(m.time_ratio_robot)});
       if (!r.records.empty()) figures[scene].push_back(r.records[0]);

@@ -347,6 +347,9 @@ bool predict_person(const Scene& scene, const World& world, int i, int64_t ahead
   const double seconds = static_cast<double>(ahead) * scene.config.dt;
   *at = world.pos[i] + world.vel[i] * seconds;
   *clearance = kOracleClearance + growth * seconds;
+  if (is_recorded(scene, i) && world.step == scene.tracks[i].first_step) {
+    *clearance += kUnseenWalkerSpeed * seconds;
+  }
   return true;
 }
 

@@ -71,7 +71,7 @@ TEST(EvalReport, EpisodeCsvHasARowPerEpisodeWithItsCounts) {
     std::vector<std::string> cells;
     std::stringstream s(line);
     for (std::string c; std::getline(s, c, ',');) cells.push_back(c);
-    ASSERT_EQ(cells.size(), 18u) << line;  // episode + SINAV_EPISODE_OUTPUTS
+    ASSERT_EQ(cells.size(), 19u) << line;  // episode + SINAV_EPISODE_OUTPUTS
     EXPECT_EQ(cells[0], std::to_string(rows));
     EXPECT_EQ(cells[3], std::to_string(r.episodes[rows].steps));
     violations += std::stoll(cells[11]);

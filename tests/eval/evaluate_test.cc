@@ -6,6 +6,8 @@
 #include <memory>
 
 #include "fixtures.h"
+#include "sinav/base/rng.h"
+#include "sinav/io/eth_ucy.h"
 
 namespace sinav {
 namespace {
@@ -103,6 +105,46 @@ TEST(Evaluate, RejectsAScenarioWithMoreHumansThanThePolicyObserves) {
   p.observation.max_humans = 3;
   EXPECT_THROW(eval_env_config(scenario_by_name("circle_crossing_ho", 7), p),
                std::invalid_argument);
+}
+
+// Among recorded people, a collision with someone in the scene for less than kNewcomerSeconds is
+// a newcomer's, and one at the very step the person appeared is "on appearance". Checked against
+// the episode's record: the person the robot touches at its last step and that person's first step.
+TEST(Evaluate, TellsCollisionsWithPeopleWhoJustAppeared) {
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  const EnvConfig cfg = eval_env_config(recorded_scenario("univ"), straight);
+  int collisions = 0, newcomers = 0, on_appearance = 0;
+  for (int e = 0; e < 40; ++e) {
+    EpisodeRecord rec;
+    const EpisodeMetrics m = run_eval_episode(cfg, straight, mix_seed(1000, e), &rec);
+    if (m.end != EpisodeEnd::kCollision) {
+      EXPECT_FALSE(m.hit_by_newcomer || m.hit_on_appearance);
+      continue;
+    }
+    ++collisions;
+    const Scene& scene = rec.scene;
+    const World& last = rec.steps.back().world;
+    bool newcomer = false, appeared = false;
+    for (int i = 1; i < scene.num_agents(); ++i) {
+      if (!agent_present(scene, last.step, i)) continue;
+      const double gap =
+          norm(last.pos[i] - last.pos[0]) - scene.agents[0].radius - scene.agents[i].radius;
+      if (gap > 0.0) continue;
+      const int64_t in_scene = last.step - scene.tracks[i].first_step;
+      newcomer = newcomer || in_scene * scene.config.dt < kNewcomerSeconds - 1e-9;
+      appeared = appeared || in_scene == 0;
+    }
+    EXPECT_EQ(m.hit_by_newcomer, newcomer) << "episode " << e;
+    EXPECT_EQ(m.hit_on_appearance, appeared) << "episode " << e;
+    newcomers += newcomer;
+    on_appearance += appeared;
+  }
+  // `straight` crosses univ's crowd blind: most of its episodes end in a collision, a few with
+  // someone who appeared on it.
+  EXPECT_GT(collisions, 20);
+  EXPECT_GT(on_appearance, 0);
+  EXPECT_GE(newcomers, on_appearance);
+  EXPECT_LT(newcomers, collisions);
 }
 
 }  // namespace

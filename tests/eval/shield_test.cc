@@ -11,6 +11,9 @@
 
 #include "fixtures.h"
 #include "sinav/io/eth_ucy.h"
+#include "sinav/sim/oracle.h"
+#include "sinav/sim/robot.h"
+#include "sinav/sim/shield.h"
 
 namespace sinav {
 namespace {
@@ -94,6 +97,39 @@ TEST(Shield, TestsThePolicysActionHeldForAWhile) {
   }
   EXPECT_LT(held, one_step) << "collisions with the 0.6 s test " << held << ", one step "
                             << one_step;
+}
+
+// The predictive robot's plan is holonomic; a unicycle cannot always follow its next move (a step
+// sideways or back) clear of the people. When it cannot, the shield takes a fan action that stays
+// clear longer: on eth with `straight`, every veto's replacement stays clear at least as long as
+// the plan's move (by the shield's own measure), and some stay clear strictly longer.
+TEST(Shield, TakesAMoveTheUnicycleCanFollowClear) {
+  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
+  int vetoes = 0, worse = 0, better = 0;
+  RobotPolicy checked = straight;
+  checked.act = [&](const Env& env, const float* obs, const float* mask, float* action) {
+    straight.act(env, obs, mask, action);
+    Vec2 replacement;
+    if (!shield_veto(env.scene(), env.world(), {action[0], action[1]}, kShieldPolicyHoldSeconds,
+                     &replacement)) {
+      return;
+    }
+    ++vetoes;
+    const Scene& scene = env.scene();
+    const World& world = env.world();
+    const OraclePlan plan = plan_predictive(scene, world);
+    const Vec2 planned = action_toward(scene, world, plan_desired_velocity(plan, scene, world));
+    const int taken = shield_clear_steps(scene, world, replacement, scene.config.dt);
+    const int of_plan = shield_clear_steps(scene, world, planned, scene.config.dt);
+    worse += taken < of_plan;
+    better += taken > of_plan;
+    action[0] = static_cast<float>(replacement.x);
+    action[1] = static_cast<float>(replacement.y);
+  };
+  run("eth", checked, 20, 7);
+  EXPECT_GT(vetoes, 100);
+  EXPECT_EQ(worse, 0);
+  EXPECT_GT(better, 0) << vetoes << " vetoes";
 }
 
 }  // namespace

@@ -3,7 +3,8 @@
 // fan, stays clear of the people predicted at constant velocity for the next kPredictHorizon
 // seconds (the predictive robot's clearance, sim/oracle.h); otherwise the shield takes the
 // predictive robot's next move (its plan to the goal through the predicted people; a unicycle turns
-// toward it). The shield does not learn and does not know personal spaces; it acts only when it
+// toward it; when the unicycle cannot follow that move clear, the fan's action that stays clear
+// longest). The shield does not learn and does not know personal spaces; it acts only when it
 // vetoes. Used around a policy in evaluation (eval/shield.h) and inside the env in training
 // (env.shield).
 #pragma once
@@ -24,5 +25,11 @@ constexpr double kShieldPolicyHoldSeconds = 0.6;
 // *replacement is the action it takes instead.
 bool shield_veto(const Scene& scene, const World& world, Vec2 wanted, double policy_hold_seconds,
                  Vec2* replacement);
+
+// The shield's measure of an action: for how many steps of the prediction's horizon
+// (predict_horizon_steps) the robot stays clear of the people predicted at constant velocity,
+// holding `first` for `hold_seconds` (at least one step) and then the fan's best action. The
+// horizon itself: the shield keeps the action (when `first` is the policy's).
+int shield_clear_steps(const Scene& scene, const World& world, Vec2 first, double hold_seconds);
 
 }  // namespace sinav
