@@ -31,11 +31,11 @@ struct Prediction {
 
 Prediction predict(const Scene& scene, const World& world) {
   Prediction p;
-  p.steps = static_cast<int>(predict_horizon_steps(scene));
+  p.steps = static_cast<int>(std::lround(kShieldTestHorizon / scene.config.dt));
   p.at.resize(p.steps);
   p.keep.resize(p.steps);
   // Beyond this nobody can come near within the horizon (both at 2.5 m/s).
-  const double relevant = 2.0 * 2.5 * kPredictHorizon + 2.0;
+  const double relevant = 2.0 * 2.5 * kShieldTestHorizon + 2.0;
   for (int i = 1; i < scene.num_agents(); ++i) {
     if (norm(world.pos[i] - world.pos[0]) > relevant) continue;
     Vec2 at;

@@ -28,7 +28,14 @@ constexpr double kOracleClearance = 0.02;  // m, kept beyond touching (float dri
 constexpr double kOracleBehind = 2.0;      // m, the band reaches this far behind the start,
 constexpr double kOracleBeyond = 2.0;      // m, beyond the goal,
 constexpr double kOracleHalfWidth = 4.0;   // m, and to either side of the line
-constexpr double kPredictHorizon = 2.0;    // s, the predictive robot's constant-velocity horizon
+// s, the predictive robot's constant-velocity horizon: its plan searches this far ahead among the
+// predicted people. 3 s, not 2 s (until 2026-12-18): the robot alone was hit 80 -> 50 times
+// (unicycle; holonomic 58 -> 27) in 400 episodes per recorded scene (evaluation seeds 7-10), and
+// as the safety shield's replacement 51.0 -> 38.4 times (five SI models, seeds 9-12, 4 s no better
+// on seeds 7-8) with the shielded SI's circle-crossing entries unchanged. The robot alone steps
+// aside more there, where people give way: HO entries 59 -> 104 (docs/recorded.md). The shield's
+// veto test keeps its own 2 s (sim/shield.h).
+constexpr double kPredictHorizon = 3.0;
 // m/s: the clearance kept from a predicted person grows by this with how far ahead it is
 // predicted (when no way to the goal keeps it, the robot plans with kOracleClearance if that finds
 // one or stays clear longer; hemmed in even then, it steps to where the nearest predicted person

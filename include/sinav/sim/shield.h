@@ -1,6 +1,6 @@
 // A safety shield for any robot policy (docs/recorded.md): the policy's action is kept when the
 // robot, keeping it for 0.6 s (kShieldPolicyHoldSeconds) and then holding some action of a fixed
-// fan, stays clear of the people predicted at constant velocity for the next kPredictHorizon
+// fan, stays clear of the people predicted at constant velocity for the next kShieldTestHorizon
 // seconds (the predictive robot's clearance, sim/oracle.h); otherwise the shield takes the
 // predictive robot's next move (its plan to the goal through the predicted people; a unicycle turns
 // toward it; when the unicycle cannot follow that move clear, the fan's action that stays clear
@@ -21,13 +21,18 @@ namespace sinav {
 // proxemic entries in the circle crossing (docs/recorded.md).
 constexpr double kShieldPolicyHoldSeconds = 0.6;
 
+// How far ahead the veto test looks. Shorter than the predictive robot's plan (kPredictHorizon,
+// 3 s): a 3 s test vetoes far more in the circle crossing, where people give way (proxemic entries
+// 45 against 33 on seed 7); a 1.6 s one lets twice the collisions through among recorded people.
+constexpr double kShieldTestHorizon = 2.0;
+
 // Whether the shield vetoes the action `wanted` (the env's action box) in this world; if it does,
 // *replacement is the action it takes instead.
 bool shield_veto(const Scene& scene, const World& world, Vec2 wanted, double policy_hold_seconds,
                  Vec2* replacement);
 
-// The shield's measure of an action: for how many steps of the prediction's horizon
-// (predict_horizon_steps) the robot stays clear of the people predicted at constant velocity,
+// The shield's measure of an action: for how many steps of the test's horizon
+// (kShieldTestHorizon) the robot stays clear of the people predicted at constant velocity,
 // holding `first` for `hold_seconds` (at least one step) and then the fan's best action. The
 // horizon itself: the shield keeps the action (when `first` is the policy's).
 int shield_clear_steps(const Scene& scene, const World& world, Vec2 first, double hold_seconds);
