@@ -50,38 +50,56 @@ bool segments_cross(Vec2 a, Vec2 b, Vec2 c, Vec2 d) {
   return ((d1 > 0) != (d2 > 0)) && ((d3 > 0) != (d4 > 0));
 }
 
-struct Window {
-  std::vector<std::vector<Vec2>> tracks;  // per person in the window: its positions per step
-  std::vector<int64_t> first_steps;
+// The people of the episode's window [t0, t0 + steps dt], each as the polyline its positions at
+// the window's steps lie on (linear between annotations, recorded_position): its positions at its
+// first and last step in the window and its annotations between them. Cheap enough to build for
+// every draw (univ rejects most); the per-step tracks are made only for the accepted one.
+struct WindowCrowd {
   std::vector<size_t> people;  // index into Recording::people
+  std::vector<int64_t> first_steps, last_steps;
+  std::vector<std::vector<Vec2>> paths;  // per person; the storage is reused between draws
 };
 
-Window window_of(const Recording& rec, double t0, double dt, int64_t steps) {
-  Window w;
+void crowd_in_window(const Recording& rec, double t0, double dt, int64_t steps, WindowCrowd* w) {
+  w->people.clear();
+  w->first_steps.clear();
+  w->last_steps.clear();
+  const double frame_seconds = static_cast<double>(rec.frame_step) * rec.seconds_per_frame;
+  size_t n = 0;
   for (size_t i = 0; i < rec.people.size(); ++i) {
     const RecordedPerson& p = rec.people[i];
     int64_t first = 0, last = 0;
     if (!steps_in_window(rec, p, t0, dt, steps, &first, &last)) continue;
-    std::vector<Vec2> track;
-    for (int64_t k = first; k <= last; ++k) {
-      track.push_back(recorded_position(rec, p, t0 + static_cast<double>(k) * dt));
+    if (w->paths.size() <= n) w->paths.emplace_back();
+    std::vector<Vec2>& path = w->paths[n++];
+    path.clear();
+    const double ta = t0 + static_cast<double>(first) * dt,
+                 tb = t0 + static_cast<double>(last) * dt;
+    path.push_back(recorded_position(rec, p, ta));
+    const double k_lo = std::floor((ta - rec.first_time(p)) / frame_seconds) + 1;
+    for (int64_t k = std::max<int64_t>(0, static_cast<int64_t>(k_lo));
+         k < static_cast<int64_t>(p.points.size()) &&
+         rec.first_time(p) + static_cast<double>(k) * frame_seconds < tb;
+         ++k) {
+      path.push_back(p.points[k]);
     }
-    w.tracks.push_back(std::move(track));
-    w.first_steps.push_back(first);
-    w.people.push_back(i);
+    path.push_back(recorded_position(rec, p, tb));
+    w->people.push_back(i);
+    w->first_steps.push_back(first);
+    w->last_steps.push_back(last);
   }
-  return w;
 }
 
-// The crowd's main walking axis in the window (the principal axis of its unit displacements) and
-// its centre (the mean of every position).
-bool main_axis(const Window& w, Vec2* axis, Vec2* centre) {
+// The crowd's main walking axis in the window (the principal axis of its people's unit
+// displacements) and its centre (the mean of the paths' points).
+bool main_axis(const WindowCrowd& w, Vec2* axis, Vec2* centre) {
   double sxx = 0, sxy = 0, syy = 0, n = 0;
   Vec2 sum{};
-  for (const std::vector<Vec2>& t : w.tracks) {
-    for (const Vec2& q : t) sum += q;
-    n += static_cast<double>(t.size());
-    const Vec2 d = t.back() - t.front();
+  for (size_t j = 0; j < w.people.size(); ++j) {
+    const std::vector<Vec2>& path = w.paths[j];
+    for (const Vec2& q : path) sum += q;
+    n += static_cast<double>(path.size());
+    const Vec2 d = path.back() - path.front();
     const double len = norm(d);
     if (len < 0.5) continue;  // standing people have no direction
     const Vec2 u = d * (1.0 / len);
@@ -94,6 +112,13 @@ bool main_axis(const Window& w, Vec2* axis, Vec2* centre) {
   *axis = {std::cos(angle), std::sin(angle)};
   *centre = sum * (1.0 / n);
   return true;
+}
+
+double distance_to_segment(Vec2 q, Vec2 a, Vec2 b) {
+  const Vec2 ab = b - a;
+  const double len_sq = abs_sq(ab);
+  const double u = len_sq > 0.0 ? std::clamp(dot(q - a, ab) / len_sq, 0.0, 1.0) : 0.0;
+  return norm(q - (a + ab * u));
 }
 
 }  // namespace
@@ -111,6 +136,7 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     }
     spans.push_back({begin, end});
   }
+  WindowCrowd crowd;
   for (int draw = 0; draw < kMaxDraws; ++draw) {
     const size_t which = rng.below(rs.recordings.size());
     const Recording& rec = *rs.recordings[which];
@@ -128,9 +154,9 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     const double t0 = t_begin + (span > 0.0 ? rng.uniform(0.0, span) : 0.0);
     const double shift = rng.uniform(-1.0, 1.0);
     const double sign = rng.bernoulli(0.5) ? 1.0 : -1.0;
-    const Window w = window_of(rec, t0, dt, steps);
+    crowd_in_window(rec, t0, dt, steps, &crowd);
     Vec2 axis, centre;
-    if (!main_axis(w, &axis, &centre)) continue;
+    if (!main_axis(crowd, &axis, &centre)) continue;
     const Vec2 across = Vec2{-axis.y, axis.x} * sign;
     const Vec2 mid = centre + axis * shift;
     robot.start = mid - across * (0.5 * length);
@@ -141,17 +167,14 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     // that stands there is never walked into), and some people cross the path.
     bool clear = true;
     int crossings = 0;
-    for (const std::vector<Vec2>& t : w.tracks) {
+    for (size_t j = 0; j < crowd.people.size() && clear; ++j) {
+      const std::vector<Vec2>& path = crowd.paths[j];
       bool crossed = false;
-      for (size_t k = 0; k < t.size() && clear; ++k) {
-        if (norm(t[k] - robot.start) < rs.clearance || norm(t[k] - robot.goal) < rs.clearance) {
-          clear = false;
-        }
-        if (k > 0 && !crossed && segments_cross(t[k - 1], t[k], robot.start, robot.goal)) {
-          crossed = true;
-        }
+      for (size_t k = 0; k + 1 < path.size() && clear; ++k) {
+        clear = distance_to_segment(robot.start, path[k], path[k + 1]) >= rs.clearance &&
+                distance_to_segment(robot.goal, path[k], path[k + 1]) >= rs.clearance;
+        crossed = crossed || segments_cross(path[k], path[k + 1], robot.start, robot.goal);
       }
-      if (!clear) break;
       crossings += crossed ? 1 : 0;
     }
     if (!clear || crossings < kMinCrossings) continue;
@@ -159,8 +182,12 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     Scene scene;
     scene.agents.push_back(robot);
     scene.tracks.emplace_back();  // the robot has none
-    for (size_t j = 0; j < w.tracks.size(); ++j) {
-      Track track{w.first_steps[j], w.tracks[j]};
+    for (size_t j = 0; j < crowd.people.size(); ++j) {
+      const RecordedPerson& p = rec.people[crowd.people[j]];
+      Track track{crowd.first_steps[j], {}};
+      for (int64_t k = crowd.first_steps[j]; k <= crowd.last_steps[j]; ++k) {
+        track.pos.push_back(recorded_position(rec, p, t0 + static_cast<double>(k) * dt));
+      }
       double top_speed = 0.0;
       for (size_t k = 1; k < track.pos.size(); ++k) {
         top_speed = std::max(top_speed, norm(track.pos[k] - track.pos[k - 1]) / dt);

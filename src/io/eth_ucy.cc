@@ -10,6 +10,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sinav/base/convex_hull.h"
 #include "sinav/base/files.h"
 
 namespace sinav {
@@ -116,6 +117,11 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
       rec.people.begin(), rec.people.end(), [](const RecordedPerson& a, const RecordedPerson& b) {
         return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.id < b.id;
       });
+  std::vector<Vec2> all;
+  for (const RecordedPerson& p : rec.people) {
+    all.insert(all.end(), p.points.begin(), p.points.end());
+  }
+  rec.area = convex_hull(std::move(all));
   return rec;
 }
 
@@ -150,6 +156,13 @@ std::string base_name(const std::string& name, bool* reactive) {
   return *reactive ? name.substr(0, name.size() - suffix.size()) : name;
 }
 
+// Nobody is annotated beyond the camera's view, where a robot crossing a scene may start or end
+// its path: someone who enters at the view's edge walked in from beyond it, and someone who
+// leaves there walks on, for this long at their velocity at the edge (docs/recorded.md).
+constexpr double kWalkBeyondViewSeconds = 2.0;
+constexpr double kViewEdgeBand = 1.0;  // m inside the area's edge: a person appearing there entered
+
+// A scene's recording, read once, with the walks beyond the camera's view.
 std::shared_ptr<const Recording> cached_recording(const std::string& file) {
   static std::mutex mutex;
   static std::map<std::string, std::shared_ptr<const Recording>> cache;
@@ -157,7 +170,10 @@ std::shared_ptr<const Recording> cached_recording(const std::string& file) {
   std::lock_guard<std::mutex> lock(mutex);
   auto it = cache.find(path);
   if (it == cache.end()) {
-    it = cache.emplace(path, std::make_shared<const Recording>(read_eth_ucy(path))).first;
+    it = cache
+             .emplace(path, std::make_shared<const Recording>(with_walks_beyond_view(
+                                read_eth_ucy(path), kWalkBeyondViewSeconds, kViewEdgeBand)))
+             .first;
   }
   return it->second;
 }
