@@ -158,8 +158,9 @@ std::string base_name(const std::string& name, bool* reactive) {
 
 // Nobody is annotated beyond the camera's view, where a robot crossing a scene may start or end
 // its path: someone who enters at the view's edge walked in from beyond it, and someone who
-// leaves there walks on, for this long at their velocity at the edge (docs/recorded.md).
-constexpr double kWalkBeyondViewSeconds = 2.0;
+// leaves there walks on, for this long at their velocity at the edge (docs/recorded.md). 3 s at
+// walking speed reach about as far as the robot's paths leave the view (hotel: up to 4 m).
+constexpr double kWalkBeyondViewSeconds = 3.0;
 constexpr double kViewEdgeBand = 1.0;  // m inside the area's edge: a person appearing there entered
 
 // A scene's recording, read once, with the walks beyond the camera's view.

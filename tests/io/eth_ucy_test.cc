@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "fixtures.h"
+#include "sinav/base/convex_hull.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/env.h"
 #include "sinav/sim/events.h"
@@ -161,6 +162,20 @@ TEST(RecordedScenes, PeopleWalkInFromBeyondTheViewAndOnBeyondIt) {
   EXPECT_EQ(rec.max_people_in_frame, 5);
   EXPECT_EQ(rec.people[4].id, 9);  // still by first frame (now 0, the walker's 50), then id
   EXPECT_EQ(rec.people[5].id, 5);
+
+  // hotel: every annotation kept at its frame, and many people walk in from beyond the view.
+  const Recording hotel_raw = read_eth_ucy(kData + "biwi_hotel.txt");
+  const Recording hotel = with_walks_beyond_view(hotel_raw, 2.0, 1.0);
+  int walk_ins = 0;
+  for (const RecordedPerson& p : hotel.people) {
+    const RecordedPerson q = person(hotel_raw, p.id);
+    ASSERT_EQ(p.points.size(), q.points.size() + p.walk_in + p.walk_out) << p.id;
+    EXPECT_EQ(p.first_frame + 10 * p.walk_in, q.first_frame) << p.id;
+    for (size_t k = 0; k < q.points.size(); ++k) EXPECT_EQ(p.points[p.walk_in + k], q.points[k]);
+    if (p.walk_in > 0) EXPECT_LT(depth_in_hull(hotel.area, p.points.front()), 0.0) << p.id;
+    walk_ins += p.walk_in > 0;
+  }
+  EXPECT_GT(walk_ins, 50);
 }
 
 TEST(RecordedScenes, NamesResolveAndAreListed) {
