@@ -40,11 +40,12 @@ struct Recording {
 };
 
 // The recording with everyone who enters the view at its edge walking in from beyond it, and
-// everyone who leaves there walking on, for `seconds` at their velocity at the edge
-// (docs/recorded.md): nobody is annotated beyond the camera's view, where the robot may drive.
-// A person is extended at its start when its first point lies less than `edge_band` inside the
-// area, it walks (0.2 m/s at least over its first three annotations) and the walk ends outside
-// the area; likewise at its end. max_people_in_frame counts the walks.
+// everyone who leaves there walking on, for `seconds` (rounded to whole annotation intervals,
+// halves up) at their velocity at the edge (docs/recorded.md): nobody is annotated beyond the
+// camera's view, where the robot may drive. A person is extended at its start when its first
+// point lies less than `edge_band` inside the area, it walks (0.2 m/s at least over its first
+// three annotation intervals) and the walk ends outside the area; likewise at its end.
+// max_people_in_frame counts the walks.
 Recording with_walks_beyond_view(const Recording& rec, double seconds, double edge_band);
 
 // Where person p is at time t (s), linear between its annotated frames (docs/scenarios.md);
