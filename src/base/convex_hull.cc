@@ -1,3 +1,4 @@
+// Andrew's monotone chain and the depth of a point in a convex polygon.
 #include "sinav/base/convex_hull.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// The walks beyond the camera's view of recorded people (docs/recorded.md, "The scenes").
 #include "sinav/env/recording.h"
 
 #include <algorithm>
@@ -10,7 +11,7 @@ namespace sinav {
 namespace {
 
 constexpr double kMinWalkingSpeed = 0.2;  // m/s; slower people are not extended
-constexpr int kVelocityIntervals = 3;     // annotations the edge velocity is averaged over
+constexpr int kVelocityIntervals = 3;     // annotation intervals the edge velocity is averaged over
 
 // The walk that continues `path`'s end beyond the area: n points, one annotation interval
 // apart, at the mean velocity of its last kVelocityIntervals intervals; empty if the person
