@@ -54,12 +54,15 @@ Recording with_walks_beyond_view(const Recording& rec, double seconds, double ed
   for (const auto& [frame, count] : people_in_frame) {
     out.max_people_in_frame = std::max(out.max_people_in_frame, count);
   }
-  // Still by first frame, then id.
+  sort_people(&out.people);  // the walks in moved first frames
+  return out;
+}
+
+void sort_people(std::vector<RecordedPerson>* people) {
   std::stable_sort(
-      out.people.begin(), out.people.end(), [](const RecordedPerson& a, const RecordedPerson& b) {
+      people->begin(), people->end(), [](const RecordedPerson& a, const RecordedPerson& b) {
         return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.id < b.id;
       });
-  return out;
 }
 
 }  // namespace sinav

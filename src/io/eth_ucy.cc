@@ -113,10 +113,7 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
     rec.people[t.person].points.push_back({x, y});
   }
   if (rec.people.empty()) fail(source, line, "no pedestrians");
-  std::stable_sort(
-      rec.people.begin(), rec.people.end(), [](const RecordedPerson& a, const RecordedPerson& b) {
-        return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.id < b.id;
-      });
+  sort_people(&rec.people);
   std::vector<Vec2> all;
   for (const RecordedPerson& p : rec.people) {
     all.insert(all.end(), p.points.begin(), p.points.end());

@@ -172,8 +172,12 @@ TEST(RecordedScenes, PeopleWalkInFromBeyondTheViewAndOnBeyondIt) {
     ASSERT_EQ(p.points.size(), q.points.size() + p.walk_in + p.walk_out) << p.id;
     EXPECT_EQ(p.first_frame + 10 * p.walk_in, q.first_frame) << p.id;
     for (size_t k = 0; k < q.points.size(); ++k) EXPECT_EQ(p.points[p.walk_in + k], q.points[k]);
-    if (p.walk_in > 0) EXPECT_LT(depth_in_hull(hotel.area, p.points.front()), 0.0) << p.id;
-    if (p.walk_out > 0) EXPECT_LT(depth_in_hull(hotel.area, p.points.back()), 0.0) << p.id;
+    if (p.walk_in > 0) {
+      EXPECT_LT(depth_in_hull(hotel.area, p.points.front()), 0.0) << p.id;
+    }
+    if (p.walk_out > 0) {
+      EXPECT_LT(depth_in_hull(hotel.area, p.points.back()), 0.0) << p.id;
+    }
     walk_ins += p.walk_in > 0;
   }
   EXPECT_GT(walk_ins, 50);

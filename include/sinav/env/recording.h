@@ -39,6 +39,9 @@ struct Recording {
   }
 };
 
+// Puts people in Recording::people's order: by first frame, then id.
+void sort_people(std::vector<RecordedPerson>* people);
+
 // The recording with everyone who enters the view at its edge walking in from beyond it, and
 // everyone who leaves there walking on, for `seconds` (rounded to whole annotation intervals,
 // halves up) at their velocity at the edge (docs/recorded.md): nobody is annotated beyond the
