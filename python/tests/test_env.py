@@ -190,6 +190,11 @@ def test_recorded_scenes_are_scenarios():
     assert np.array_equal(again["obs"], first)
     with pytest.raises(ValueError, match="zara3"):
         sinav.make("zara3")
+    # The walks beyond the camera's view are a key of the recorded scenes only.
+    bare = sinav.make("zara1", max_humans=10, overrides=["scenario.walks_beyond_view=0"])
+    assert bare.reset(seed=4)[0]["obs"].shape[0] == 10
+    with pytest.raises(ValueError, match="applies only to the recorded scenes"):
+        sinav.make("circle_crossing", overrides=["scenario.walks_beyond_view=0"])
 
 
 def test_mixtures_are_scenarios():

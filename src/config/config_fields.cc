@@ -234,16 +234,20 @@ std::string config_keys_markdown(const std::string& section) {
               "drawn uniformly from `[min, max]` per human |\n"
               "| `robot` | | | map, below | the robot |\n";
     // The scenario's own keys: every kind's, from default specs of each kind.
-    DocsTable circle(section), square(section);
+    DocsTable circle(section), square(section), recorded(section);
     circle.doc_prefix = "circle_crossing*: ";
     square.doc_prefix = "square_crossing: ";
+    recorded.doc_prefix = "the recorded scenes: ";
     CircleCrossing cc;
     circle.begin_section("scenario");
     for_each_field(cc, circle);
     SquareCrossing sq;
     square.begin_section("scenario");
     for_each_field(sq, square);
-    t.rows += circle.rows + square.rows;
+    RecordedScene rs;
+    recorded.begin_section("scenario");
+    for_each_field(rs, recorded);
+    t.rows += circle.rows + square.rows + recorded.rows;
   } else if (section.rfind("scenario.", 0) == 0) {
     ScenarioSpec spec = scenario_by_name("circle_crossing");
     t.begin_section("scenario");

@@ -85,6 +85,15 @@ void for_each_field(SquareCrossing& s, FieldVisitor& v) {
          s.min_separation, {0.0, 100.0, "[0, 100] m"});
 }
 
+void for_each_field(RecordedScene& r, FieldVisitor& v) {
+  v.real({"walks_beyond_view", "s",
+          "people who come into the camera's view at its edge walk in from "
+          "beyond it, and people who leave there walk on, this long at their velocity at the "
+          "edge (rounded to whole annotation intervals); 0 replays the recording as it is. Of a "
+          "mixture, every recorded part. docs/recorded.md"},
+         r.walks_beyond_view, {0.0, 30.0, "[0, 30] s"});
+}
+
 void for_each_field(ScenarioSpec& s, FieldVisitor& v) {
   if (std::holds_alternative<FileScenario>(s.kind)) return;  // the file fixes every agent
   v.begin_section("humans_distribution");
@@ -95,6 +104,7 @@ void for_each_field(ScenarioSpec& s, FieldVisitor& v) {
   v.end_section();
   if (auto* c = find_kind<CircleCrossing>(s)) for_each_field(*c, v);
   if (auto* q = find_kind<SquareCrossing>(s)) for_each_field(*q, v);
+  if (auto* r = find_kind<RecordedScene>(s)) for_each_field(*r, v);
 }
 
 void for_each_field(ObservationConfig& o, FieldVisitor& v) {
@@ -164,7 +174,7 @@ const std::vector<ScenarioKey>& scenario_kind_keys() {
         }
       }
     };
-    TopLevelKeys random, circle, square;
+    TopLevelKeys random, circle, square, recorded;
     ScenarioSpec spec;
     spec.kind = Passing{};
     for_each_field(spec, random);  // humans_distribution, robot
@@ -172,9 +182,12 @@ const std::vector<ScenarioKey>& scenario_kind_keys() {
     for_each_field(cc, circle);
     SquareCrossing sq;
     for_each_field(sq, square);
+    RecordedScene rs;
+    for_each_field(rs, recorded);
     add(random.keys, "the random scenarios");
     add(circle.keys, "circle_crossing*");
     add(square.keys, "square_crossing");
+    add(recorded.keys, "the recorded scenes");
     return out;
   }();
   return keys;

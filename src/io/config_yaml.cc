@@ -131,6 +131,10 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
   io::YamlFieldReader reader(m);
   for_each_field(*spec, reader);
   m.finish();
+  // The walks beyond the view are part of the recordings the scene holds: built for the key read.
+  if (const auto* rs = find_kind<RecordedScene>(*spec)) {
+    set_walks_beyond_view(*spec, rs->walks_beyond_view);
+  }
 }
 
 // ---------------------------------------------------------------------------------------------

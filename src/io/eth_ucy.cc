@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 #include <unordered_map>
+#include <utility>
+#include <variant>
 #include <vector>
 
 #include "sinav/base/convex_hull.h"
@@ -155,25 +157,36 @@ std::string base_name(const std::string& name, bool* reactive) {
 
 // Nobody is annotated beyond the camera's view, where a robot crossing a scene may start or end
 // its path: someone who enters at the view's edge walked in from beyond it, and someone who
-// leaves there walks on, for this long at their velocity at the edge (docs/recorded.md). 3 s at
-// walking speed reach about as far as the robot's paths leave the view (hotel: up to 4 m).
-constexpr double kWalkBeyondViewSeconds = 3.0;
+// leaves there walks on, for `scenario.walks_beyond_view` seconds at their velocity at the edge
+// (docs/recorded.md; 3 s at walking speed reach about as far as the robot's paths leave the
+// view, hotel: up to 4 m).
 constexpr double kViewEdgeBand = 1.0;  // m inside the area's edge: a person appearing there entered
 
-// A scene's recording, read once, with the walks beyond the camera's view.
-std::shared_ptr<const Recording> cached_recording(const std::string& file) {
+// A scene's recording, read once, with walks beyond the camera's view of `walk_seconds`.
+std::shared_ptr<const Recording> cached_recording(const std::string& file, double walk_seconds) {
   static std::mutex mutex;
-  static std::map<std::string, std::shared_ptr<const Recording>> cache;
+  static std::map<std::pair<std::string, double>, std::shared_ptr<const Recording>> cache;
   const std::string path = eth_ucy_dir() + "/" + file + ".txt";
   std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find(path);
+  auto it = cache.find({path, walk_seconds});
   if (it == cache.end()) {
     it = cache
-             .emplace(path, std::make_shared<const Recording>(with_walks_beyond_view(
-                                read_eth_ucy(path), kWalkBeyondViewSeconds, kViewEdgeBand)))
+             .emplace(std::pair{path, walk_seconds},
+                      std::make_shared<const Recording>(
+                          with_walks_beyond_view(read_eth_ucy(path), walk_seconds, kViewEdgeBand)))
              .first;
   }
   return it->second;
+}
+
+// The scene's recordings with walks of rs->walks_beyond_view, and their most people at once.
+void load_recordings(const std::string& name, RecordedScene* rs) {
+  rs->recordings.clear();
+  rs->max_people = 0;
+  for (const std::string& file : recorded_scene_files(name)) {
+    rs->recordings.push_back(cached_recording(file, rs->walks_beyond_view));
+    rs->max_people = std::max(rs->max_people, rs->recordings.back()->max_people_in_frame);
+  }
 }
 
 }  // namespace
@@ -210,14 +223,24 @@ ScenarioSpec recorded_scenario(const std::string& name) {
   base_name(name, &reactive);
   RecordedScene rs;
   rs.people = reactive ? HumanPolicy::kReplayReactive : HumanPolicy::kReplay;
-  for (const std::string& file : recorded_scene_files(name)) {
-    rs.recordings.push_back(cached_recording(file));
-    rs.max_people = std::max(rs.max_people, rs.recordings.back()->max_people_in_frame);
-  }
+  load_recordings(name, &rs);
   ScenarioSpec spec;
   spec.name = name;
   spec.kind = rs;
   return spec;
+}
+
+void set_walks_beyond_view(ScenarioSpec& spec, double seconds) {
+  auto set = [seconds](ScenarioSpec& part) {
+    auto* rs = std::get_if<RecordedScene>(&part.kind);
+    if (rs == nullptr) return;
+    rs->walks_beyond_view = seconds;
+    load_recordings(part.name, rs);
+  };
+  set(spec);
+  if (auto* mixture = std::get_if<ScenarioMixture>(&spec.kind)) {
+    for (ScenarioSpec& part : mixture->parts) set(part);
+  }
 }
 
 std::vector<std::string> all_scenario_names() {

@@ -11,10 +11,12 @@
 #include <string>
 #include <vector>
 
+#include "error_of.h"
 #include "fixtures.h"
 #include "sinav/base/convex_hull.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/env.h"
+#include "sinav/io/config_yaml.h"
 #include "sinav/sim/events.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
@@ -181,6 +183,55 @@ TEST(RecordedScenes, PeopleWalkInFromBeyondTheViewAndOnBeyondIt) {
     walk_ins += p.walk_in > 0;
   }
   EXPECT_GT(walk_ins, 50);
+}
+
+// scenario.walks_beyond_view sets the walks' length of a scene and of every recorded part of a
+// mixture; 0 replays the file as it is; the key belongs to the recorded scenes only.
+TEST(RecordedScenes, WalksBeyondTheViewAreAKey) {
+  auto config = [](const std::string& scene, const std::string& seconds) {
+    return parse_experiment_config(
+               "", "test", {"scenario.name=" + scene, "scenario.walks_beyond_view=" + seconds})
+        .env.scenario;
+  };
+  const Recording raw = read_eth_ucy(kData + "biwi_hotel.txt");
+  const ScenarioSpec bare = config("hotel", "0");
+  const auto& bare_scene = std::get<RecordedScene>(bare.kind);
+  ASSERT_EQ(bare_scene.recordings.size(), 1u);
+  const Recording& replayed = *bare_scene.recordings[0];
+  ASSERT_EQ(replayed.people.size(), raw.people.size());
+  for (size_t i = 0; i < raw.people.size(); ++i) {
+    EXPECT_EQ(replayed.people[i].walk_in + replayed.people[i].walk_out, 0) << i;
+    EXPECT_EQ(replayed.people[i].points, raw.people[i].points) << i;
+  }
+  EXPECT_EQ(scenario_num_humans(bare), raw.max_people_in_frame);
+  // The default is the struct's (3 s), and 2 s is the same as with_walks_beyond_view's.
+  const ScenarioSpec plain = recorded_scenario("hotel");
+  EXPECT_EQ(std::get<RecordedScene>(plain.kind).walks_beyond_view, 3.0);
+  EXPECT_GT(scenario_num_humans(plain), raw.max_people_in_frame);
+  const Recording two = with_walks_beyond_view(raw, 2.0, 1.0);
+  const Recording& two_read = *std::get<RecordedScene>(config("hotel", "2").kind).recordings[0];
+  ASSERT_EQ(two_read.people.size(), two.people.size());
+  for (size_t i = 0; i < two.people.size(); ++i) {
+    EXPECT_EQ(two_read.people[i].walk_in, two.people[i].walk_in) << i;
+    EXPECT_EQ(two_read.people[i].points, two.people[i].points) << i;
+  }
+  // A mixture: every recorded part.
+  const ScenarioSpec mixed = config("circle_crossing+hotel+univ_reactive", "0");
+  int recorded_parts = 0;
+  for (const ScenarioSpec& part : std::get<ScenarioMixture>(mixed.kind).parts) {
+    const auto* rs = std::get_if<RecordedScene>(&part.kind);
+    if (rs == nullptr) continue;
+    ++recorded_parts;
+    EXPECT_EQ(rs->walks_beyond_view, 0.0) << part.name;
+    for (const auto& rec : rs->recordings) {
+      for (const RecordedPerson& p : rec->people) EXPECT_EQ(p.walk_in + p.walk_out, 0) << part.name;
+    }
+  }
+  EXPECT_EQ(recorded_parts, 2);
+  const std::string circle = test::error_of([&] { config("circle_crossing", "0"); });
+  EXPECT_NE(circle.find("applies only to the recorded scenes"), std::string::npos) << circle;
+  const std::string negative = test::error_of([&] { config("hotel", "-1"); });
+  EXPECT_NE(negative.find("walks_beyond_view"), std::string::npos) << negative;
 }
 
 TEST(RecordedScenes, NamesResolveAndAreListed) {

@@ -26,6 +26,7 @@ void for_each_field(HumanDistribution& h, FieldVisitor& v);
 void for_each_field(RobotSpec& r, FieldVisitor& v);
 void for_each_field(CircleCrossing& c, FieldVisitor& v);  // the keys of circle_crossing*
 void for_each_field(SquareCrossing& s, FieldVisitor& v);  // the keys of square_crossing
+void for_each_field(RecordedScene& r, FieldVisitor& v);   // the keys of the recorded scenes
 // The scenario's fields after name and humans: the human distribution and the robot (random
 // scenarios) and the kind's own keys.
 void for_each_field(ScenarioSpec& s, FieldVisitor& v);
@@ -36,7 +37,8 @@ void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v
 void for_each_env_field(EnvConfig& c, FieldVisitor& v);
 
 // The keys every scenario kind can have, and the kinds each belongs to ("circle_crossing*",
-// "square_crossing"), so that a key of another kind is an error saying which kinds it applies to.
+// "square_crossing", "the recorded scenes"), so that a key of another kind is an error saying
+// which kinds it applies to.
 struct ScenarioKey {
   std::string key;
   std::string kinds;

@@ -86,6 +86,9 @@ struct RecordedScene {
   double max_path = 12.0;   // m, at most
   double clearance = 1.0;   // m, nobody's centre this close to the start or goal in the window
   int max_people = 0;       // the most people in one frame of any recording (scenario_num_humans)
+  // s: people who enter or leave at the camera view's edge walk this long beyond it, 0 = the
+  // recording as it is; the recordings hold these walks (io/eth_ucy.h builds them).
+  double walks_beyond_view = 3.0;
 };
 
 struct ScenarioSpec;
