@@ -62,15 +62,22 @@ int64_t parse_task(const std::string& text, const SweepPlan& plan) {
 }
 
 int list_cells(const SweepPlan& plan) {
-  std::printf("%-5s %-28s %-14s %-8s %-8s %s\n", "cell", "config", "variant", "seed", "state",
-              "run directory");
+  // Columns as wide as their longest entry, so that long variant names stay aligned.
+  int config_width = 6, variant_width = 7;
+  for (int64_t i = 0; i < plan.num_cells(); ++i) {
+    const SweepCell c = plan.cell(i);
+    config_width = std::max(config_width, static_cast<int>(c.config_name.size()));
+    variant_width = std::max(variant_width, static_cast<int>(c.variant.size()));
+  }
+  std::printf("%-5s %-*s %-*s %-8s %-8s %s\n", "cell", config_width, "config", variant_width,
+              "variant", "seed", "state", "run directory");
   for (int64_t i = 0; i < plan.num_cells(); ++i) {
     const SweepCell c = plan.cell(i);
     const SweepCellStatus s = sweep_cell_status(plan, c);
-    std::printf("%-5lld %-28s %-14s %-8llu %-8s %s%s\n", static_cast<long long>(c.index),
-                c.config_name.c_str(), c.variant.c_str(), static_cast<unsigned long long>(c.seed),
-                sweep_cell_state_name(s.state), c.run_dir.c_str(),
-                s.why.empty() ? "" : ("  (" + s.why + ")").c_str());
+    std::printf("%-5lld %-*s %-*s %-8llu %-8s %s%s\n", static_cast<long long>(c.index),
+                config_width, c.config_name.c_str(), variant_width, c.variant.c_str(),
+                static_cast<unsigned long long>(c.seed), sweep_cell_state_name(s.state),
+                c.run_dir.c_str(), s.why.empty() ? "" : ("  (" + s.why + ")").c_str());
   }
   return 0;
 }
