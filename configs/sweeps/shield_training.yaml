@@ -16,3 +16,4 @@ eval:
   seed: 1000
 variants:
   - {name: shield_penalty_0.2, set: [env.shield=true, env.shield_penalty=0.2]}
+  - {name: shield_penalty_1, set: [env.shield=true, env.shield_penalty=1]}
