@@ -255,14 +255,18 @@ void write_figures(const std::vector<Curve>& curves, const FigureEpisodes& episo
   write_replay_html(episodes.replay, episodes.replay_titles, out + "/replay.html");
 }
 
-// The recorded pedestrians (docs/recorded.md): the seed-0 model of every method and the robots
-// without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
-// world's settings; one figure per scene (the first episode, every method side by side).
+// The recorded pedestrians (docs/recorded.md): every method with the model of each seed and the
+// robots without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
+// world's settings; one figure per scene (the first episode, the seed-0 models side by side).
 ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const ReproduceOptions& options,
                               ReproduceReport* report, Log& log) {
   ReportTable t;
-  t.title = "Recorded pedestrians (ETH/UCY): seed-0 models, " + std::to_string(options.episodes) +
-            " episodes per scene";
+  int seeds = 0;
+  for (const ReproduceRun& run : runs) seeds = std::max(seeds, static_cast<int>(run.seed) + 1);
+  t.title = "Recorded pedestrians (ETH/UCY): " +
+            (seeds == 1 ? std::string("seed-0 models")
+                        : "the models of " + std::to_string(seeds) + " seeds") +
+            ", " + std::to_string(options.episodes) + " episodes per scene";
   t.header = {"robot",
               "scene",
               "success",
@@ -282,13 +286,14 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit; appeared on it: hit at the "
       "step they came into view, which no robot that sees only the present can avoid. `+ shield`: "
-      "the SI model "
-      "and `straight` with the safety shield (sinav eval --shield). docs/recorded.md";
-  // A row's robot. The oracle plans once and drives holonomic, among replayed people only (it
-  // cannot foresee people who react to it).
+      "the SI models and `straight` with the safety shield (sinav eval --shield). With several "
+      "seeds, a learned method's cells are the mean ± the 95 % confidence half-width across its "
+      "seeds' models. docs/recorded.md";
+  // A row's robot: one policy per seed (one for a robot without learning). The oracle plans once
+  // and drives holonomic, among replayed people only (it cannot foresee people who react to it).
   struct RecordedRobot {
     std::string label;
-    RobotPolicy policy;
+    std::vector<RobotPolicy> seeds;
     bool holonomic_replay_only = false;
   };
   std::vector<RecordedRobot> robots;
@@ -296,23 +301,27 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   // safety shield.
   std::vector<RecordedRobot> shielded;
   for (const ReproduceRun& run : runs) {
-    if (run.seed != 0) continue;
     const ReproduceMethod& method = reproduce_methods()[run.method];
-    robots.push_back({method.label, model_robot_policy(load_policy_runner(RunDir{run.dir}.model()),
-                                                       method.label)});
+    auto it = std::find_if(robots.begin(), robots.end(),
+                           [&](const RecordedRobot& r) { return r.label == method.label; });
+    if (it == robots.end()) it = robots.insert(robots.end(), RecordedRobot{method.label, {}});
+    it->seeds.push_back(
+        model_robot_policy(load_policy_runner(RunDir{run.dir}.model()), method.label));
     if (std::string(method.key) == "si") {
-      shielded.push_back(
-          {std::string(method.label) + " + shield", shielded_policy(robots.back().policy)});
+      const std::string label = std::string(method.label) + " + shield";
+      if (shielded.empty()) shielded.push_back(RecordedRobot{label, {}});
+      shielded.front().seeds.push_back(shielded_policy(it->seeds.back()));
     }
   }
-  // The figures show the learned robots and the SI model with the shield.
+  // The figures show the learned robots and the SI models with the shield.
   const size_t drawn = robots.size() + shielded.size();
   shielded.push_back(
-      {"straight + shield", shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))});
+      {"straight + shield", {shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))}});
   robots.insert(robots.end(), shielded.begin(), shielded.end());
   for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
                            BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
-    robots.push_back({baseline_policy_names()[static_cast<int>(b)], baseline_robot_policy(b),
+    robots.push_back({baseline_policy_names()[static_cast<int>(b)],
+                      {baseline_robot_policy(b)},
                       b == BaselinePolicy::kOracle});
   }
   const ExperimentConfig& world = runs.front().config;
@@ -324,17 +333,16 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     for (size_t k = 0; k < robots.size(); ++k) {
       const RecordedRobot& robot = robots[k];
       if (robot.holonomic_replay_only && reactive) continue;
-      const EvalResult r = evaluate_in_world(scene, robot.holonomic_replay_only ? holonomic : world,
-                                             robot.policy, options, k < drawn ? 1 : 0);
-      const ScenarioMetrics& m = r.summary;
-      char closest[32];
-      std::snprintf(closest, sizeof closest, "%.2f", m.closest_approach.mean);
-      t.rows.push_back({robot.label, scene, std::to_string(m.success), std::to_string(m.collisions),
-                        std::to_string(m.collisions_with_newcomers),
-                        std::to_string(m.collisions_on_appearance), std::to_string(m.timeouts),
-                        std::to_string(m.proxemic_entries), closest,
-                        mean_pm_std(m.time_ratio_robot)});
-      if (!r.records.empty()) figures[scene].push_back(r.records[0]);
+      std::vector<ScenarioMetrics> per_seed;
+      for (size_t s = 0; s < robot.seeds.size(); ++s) {
+        const bool draw = k < drawn && s == 0;  // the figure: the seed-0 model's first episode
+        const EvalResult r =
+            evaluate_in_world(scene, robot.holonomic_replay_only ? holonomic : world,
+                              robot.seeds[s], options, draw ? 1 : 0);
+        per_seed.push_back(r.summary);
+        if (!r.records.empty()) figures[scene].push_back(r.records[0]);
+      }
+      t.rows.push_back(recorded_table_row(robot.label, scene, per_seed));
     }
     log.line("evaluated the recorded scene " + scene);
   }

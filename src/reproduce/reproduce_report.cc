@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 #include "sinav/reproduce/reproduce.h"
 
@@ -206,6 +208,31 @@ ReportPage reproduce_page(const ReproduceReport& r) {
 }
 
 }  // namespace
+
+std::vector<std::string> recorded_table_row(const std::string& robot, const std::string& scene,
+                                            const std::vector<ScenarioMetrics>& seeds) {
+  std::vector<std::string> row{robot, scene};
+  auto counts = [&](auto member) {
+    std::vector<double> v;
+    for (const ScenarioMetrics& m : seeds) v.push_back(static_cast<double>(m.*member));
+    row.push_back(seed_cell(v, "%.3g"));
+  };
+  counts(&ScenarioMetrics::success);
+  counts(&ScenarioMetrics::collisions);
+  counts(&ScenarioMetrics::collisions_with_newcomers);
+  counts(&ScenarioMetrics::collisions_on_appearance);
+  counts(&ScenarioMetrics::timeouts);
+  counts(&ScenarioMetrics::proxemic_entries);
+  std::vector<double> closest;
+  std::vector<MeanStd> time_ratio;
+  for (const ScenarioMetrics& m : seeds) {
+    closest.push_back(m.closest_approach.mean);
+    time_ratio.push_back(m.time_ratio_robot);
+  }
+  row.push_back(seed_cell(closest, "%.2f"));
+  row.push_back(ratio_cell(time_ratio));
+  return row;
+}
 
 std::string report_markdown(const ReproduceReport& r) { return page_markdown(reproduce_page(r)); }
 

@@ -45,6 +45,14 @@ struct PaperRow {
 };
 const PaperRow* paper_table2(const std::string& scenario_short, const std::string& method_key);
 
+// A row of the recorded-pedestrians table: `robot` on `scene` with the model of each seed (one
+// for a robot without learning): success, collisions, of them with newcomers and on appearance,
+// timeouts, proxemic entries, closest approach and the robot's time ratio. One model: its counts
+// and the time ratio's mean ± std over the episodes; several: each cell's mean ± the 95 %
+// confidence half-width across the seeds (seed_cell, ratio_cell).
+std::vector<std::string> recorded_table_row(const std::string& robot, const std::string& scene,
+                                            const std::vector<ScenarioMetrics>& seeds);
+
 std::string report_markdown(const ReproduceReport& report);
 // The same content; images are embedded (base64) so the page stands alone.
 std::string report_html(const ReproduceReport& report, const std::string& report_dir);
