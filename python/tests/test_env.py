@@ -191,8 +191,10 @@ def test_recorded_scenes_are_scenarios():
     with pytest.raises(ValueError, match="zara3"):
         sinav.make("zara3")
     # The walks beyond the camera's view are a key of the recorded scenes only.
-    bare = sinav.make("zara1", max_humans=10, overrides=["scenario.walks_beyond_view=0"])
-    assert bare.reset(seed=4)[0]["obs"].shape[0] == 10
+    bare = sinav.load_config("zara1", overrides=["scenario.walks_beyond_view=0"])
+    assert "walks_beyond_view: 0 " in bare.to_yaml()
+    assert "walks_beyond_view: 3 " in sinav.load_config("zara1").to_yaml()
+    sinav.make("zara1", overrides=["scenario.walks_beyond_view=0"]).reset(seed=4)
     with pytest.raises(ValueError, match="applies only to the recorded scenes"):
         sinav.make("circle_crossing", overrides=["scenario.walks_beyond_view=0"])
 

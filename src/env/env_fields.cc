@@ -89,8 +89,8 @@ void for_each_field(RecordedScene& r, FieldVisitor& v) {
   v.real({"walks_beyond_view", "s",
           "people who come into the camera's view at its edge walk in from beyond it, and "
           "people who leave there walk on, this long at their velocity at the edge (rounded to "
-          "whole annotation intervals); 0 replays the recording as it is. Of a mixture, every "
-          "recorded part. docs/recorded.md"},
+          "whole annotation intervals: 0, or less than half an interval, replays the recording as "
+          "it is). Of a mixture, every recorded part. docs/recorded.md"},
          r.walks_beyond_view, {0.0, 30.0, "[0, 30] s"});
 }
 

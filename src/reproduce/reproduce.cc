@@ -295,6 +295,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     std::string label;
     std::vector<RobotPolicy> seeds;
     bool holonomic_replay_only = false;
+    size_t seed0 = 0;  // which of `seeds` is the seed-0 model (the figures draw it)
   };
   std::vector<RecordedRobot> robots;
   // SI and, to tell what the shield does from what the model learned, `straight` with the
@@ -305,11 +306,13 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     auto it = std::find_if(robots.begin(), robots.end(),
                            [&](const RecordedRobot& r) { return r.label == method.label; });
     if (it == robots.end()) it = robots.insert(robots.end(), RecordedRobot{method.label, {}});
+    if (run.seed == 0) it->seed0 = it->seeds.size();
     it->seeds.push_back(
         model_robot_policy(load_policy_runner(RunDir{run.dir}.model()), method.label));
     if (std::string(method.key) == "si") {
       const std::string label = std::string(method.label) + " + shield";
       if (shielded.empty()) shielded.push_back(RecordedRobot{label, {}});
+      if (run.seed == 0) shielded.front().seed0 = shielded.front().seeds.size();
       shielded.front().seeds.push_back(shielded_policy(it->seeds.back()));
     }
   }
@@ -335,7 +338,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       if (robot.holonomic_replay_only && reactive) continue;
       std::vector<ScenarioMetrics> per_seed;
       for (size_t s = 0; s < robot.seeds.size(); ++s) {
-        const bool draw = k < drawn && s == 0;  // the figure: the seed-0 model's first episode
+        const bool draw = k < drawn && s == robot.seed0;  // the seed-0 model's first episode
         const EvalResult r =
             evaluate_in_world(scene, robot.holonomic_replay_only ? holonomic : world,
                               robot.seeds[s], options, draw ? 1 : 0);

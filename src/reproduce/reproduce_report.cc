@@ -215,7 +215,7 @@ std::vector<std::string> recorded_table_row(const std::string& robot, const std:
   auto counts = [&](auto member) {
     std::vector<double> v;
     for (const ScenarioMetrics& m : seeds) v.push_back(static_cast<double>(m.*member));
-    row.push_back(seed_cell(v, "%.3g"));
+    row.push_back(seed_cell(v, "%.1f"));
   };
   counts(&ScenarioMetrics::success);
   counts(&ScenarioMetrics::collisions);

@@ -32,8 +32,8 @@ bool is_recorded_scene_name(const std::string& name);
 // students001, students003; zara1 crowds_zara01; zara2 crowds_zara02.
 std::vector<std::string> recorded_scene_files(const std::string& name);
 
-// The scenario of a recorded scene name, its recordings read once per process (with the
-// default walks beyond the view, RecordedScene::walks_beyond_view).
+// The scenario of a recorded scene name, with the default walks beyond the view
+// (RecordedScene::walks_beyond_view); each file is read once per process and walk length.
 ScenarioSpec recorded_scenario(const std::string& name);
 
 // Gives the spec's recorded scene, or every recorded part of its mixture, walks beyond the view
