@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 #include <thread>
+#include <utility>
 
 #include "sinav/base/files.h"
 #include "sinav/base/machine.h"
@@ -301,20 +302,23 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   // SI and, to tell what the shield does from what the model learned, `straight` with the
   // safety shield.
   std::vector<RecordedRobot> shielded;
-  for (const ReproduceRun& run : runs) {
-    const ReproduceMethod& method = reproduce_methods()[run.method];
-    auto it = std::find_if(robots.begin(), robots.end(),
-                           [&](const RecordedRobot& r) { return r.label == method.label; });
-    if (it == robots.end()) it = robots.insert(robots.end(), RecordedRobot{method.label, {}});
-    if (run.seed == 0) it->seed0 = it->seeds.size();
-    it->seeds.push_back(
-        model_robot_policy(load_policy_runner(RunDir{run.dir}.model()), method.label));
-    if (std::string(method.key) == "si") {
-      const std::string label = std::string(method.label) + " + shield";
-      if (shielded.empty()) shielded.push_back(RecordedRobot{label, {}});
-      if (run.seed == 0) shielded.front().seed0 = shielded.front().seeds.size();
-      shielded.front().seeds.push_back(shielded_policy(it->seeds.back()));
+  for (size_t m = 0; m < reproduce_methods().size(); ++m) {  // as evaluate_method: by method
+    const ReproduceMethod& method = reproduce_methods()[m];
+    RecordedRobot learned{method.label, {}};
+    for (const ReproduceRun& run : runs) {
+      if (run.method != m) continue;
+      if (run.seed == 0) learned.seed0 = learned.seeds.size();
+      learned.seeds.push_back(
+          model_robot_policy(load_policy_runner(RunDir{run.dir}.model()), method.label));
     }
+    if (learned.seeds.empty()) continue;
+    if (std::string(method.key) == "si") {
+      RecordedRobot with_shield{std::string(method.label) + " + shield", {}};
+      with_shield.seed0 = learned.seed0;
+      for (const RobotPolicy& p : learned.seeds) with_shield.seeds.push_back(shielded_policy(p));
+      shielded.push_back(std::move(with_shield));
+    }
+    robots.push_back(std::move(learned));
   }
   // The figures show the learned robots and the SI models with the shield.
   const size_t drawn = robots.size() + shielded.size();
