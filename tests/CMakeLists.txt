@@ -12,7 +12,8 @@ include(GoogleTest)
 # The property tests (rapidcheck) draw their cases from a fixed seed under ctest, so that a run of
 # the suite gives the same result every time; run the binary with RC_PARAMS unset to search
 # afresh (a random search found ORCA's translation equivariance off by 1.3e-6 m/s at rapidcheck
-# seed 2225359887397733277: the step switches branches near parallel constraints).
+# seed 2225359887397733277, cancellation in linear_program3, fixed 2026-12-18; the world is a
+# regression test in tests/sim/properties_test.cc).
 gtest_discover_tests(sinav_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=1")
 
 # The fused actor-critic and its PPO update (no libtorch; also under the sanitizers).

@@ -11,6 +11,10 @@ namespace {
 
 constexpr double kEpsilon = 1e-9;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// linear_program3 moves a bisector's point nearer the origin when it lies beyond 1e4 speed-disc
+// radii: the cancellation error, ~abs_sq(point) * 1e-16, is ~1e-8 m/s there and grows beyond.
+// Rarely reached: no output changed in 7e5 ORCA steps of simulate runs of the built-in scenes.
+constexpr double kFarPointSq = 1e8;
 
 // mask ? a : b for an all-ones or all-zeros mask, without a branch.
 inline double select(uint64_t mask, double a, double b) {
@@ -161,6 +165,15 @@ void linear_program3(const std::vector<OrcaLine>& lines, size_t begin_line, doub
                          lines[i].direction;
       }
       line.direction = normalized(lines[j].direction - lines[i].direction);
+      // Nearly antiparallel lines meet far outside the speed disc (|t| ~ 1 / determinant; 8.6e4
+      // m/s in a found case). linear_program1 would then intersect the bisector with the disc as
+      // dot^2 + radius^2 - abs_sq(point), differences of numbers ~|point|^2 that lose ~1e-6 m/s to
+      // cancellation although the answer is well conditioned. Slide the point along the bisector
+      // to its foot nearest the origin: the same line, and the cancellation happens once, at
+      // ulp(|point|). Only far points are moved, so ordinary steps keep their bits.
+      if (abs_sq(line.point) > kFarPointSq * radius * radius) {
+        line.point = line.point - dot(line.point, line.direction) * line.direction;
+      }
       projected.push_back(line);
     }
     const Vec2 previous = *result;

@@ -62,12 +62,15 @@ std::vector<Vec2> all_velocities(const Scene& s, const World& w) {
 
 // Equivariance holds up to rounding: the step is a composition of continuous pieces except at
 // measure-zero switches (overlap vs. no overlap, parallel-line epsilon), so a shifted or rotated
-// world gives the same velocities to ~1e-12 — but near-parallel constraints amplify the rounding
-// of a 50 m shift: a CI run found 1.42e-7 m/s (rapidcheck seed 31844455, whole-space world). 1e-6
-// m/s leaves room and still catches any real asymmetry.
+// world gives the same velocities to ~1e-12. 1e-6 m/s leaves room and still catches any real
+// asymmetry. (Until 2026-12-18 a 50 m shift could move a velocity by up to 0.47 m/s: the 3-D
+// fallback intersected nearly antiparallel constraints far outside the speed disc and lost the
+// answer to cancellation; src/sim/orca.cc, linear_program3, and the regression test below.)
 constexpr double kEquivarianceTol = 1e-6;
 
-RC_GTEST_PROP(OrcaProperties, TranslationEquivariance, (uint64_t seed)) {
+// The largest change of an agent's ORCA velocity when the random world of `seed` is shifted by
+// up to 50 m.
+double translation_error(uint64_t seed) {
   Rng rng(seed);
   Scene s;
   World w;
@@ -81,7 +84,23 @@ RC_GTEST_PROP(OrcaProperties, TranslationEquivariance, (uint64_t seed)) {
     w2.pos[i] += shift;
   }
   const std::vector<Vec2> a = all_velocities(s, w), b = all_velocities(s2, w2);
-  for (size_t i = 0; i < a.size(); ++i) RC_ASSERT(norm(a[i] - b[i]) < kEquivarianceTol);
+  double worst = 0.0;
+  for (size_t i = 0; i < a.size(); ++i) worst = std::max(worst, norm(a[i] - b[i]));
+  return worst;
+}
+
+RC_GTEST_PROP(OrcaProperties, TranslationEquivariance, (uint64_t seed)) {
+  RC_ASSERT(translation_error(seed) < kEquivarianceTol);
+}
+
+// Worlds a search found (CI's rapidcheck seed 2225359887397733277 shrank to the first; the second
+// from a sweep of 10^6 worlds): two constraints nearly antiparallel (determinant 8.9e-6 and
+// 1.6e-9) whose bisector passes 8.6e4 and 6.6e7 m/s from the origin. Before the fix in
+// linear_program3 the shift moved a velocity by 1.33e-6 and 0.47 m/s.
+TEST(OrcaProperties, TranslationEquivarianceNearAntiparallelConstraints) {
+  for (uint64_t seed : {23220366645051226ull, 637852ull}) {
+    EXPECT_LT(translation_error(seed), kEquivarianceTol) << "world seed " << seed;
+  }
 }
 
 RC_GTEST_PROP(OrcaProperties, RotationEquivariance, (uint64_t seed)) {
