@@ -35,8 +35,9 @@ std::shared_ptr<PolicyRunner> runner_for(const std::string& path, const std::str
 RobotPolicy robot_policy(const std::string& arg, const std::string& inference) {
   if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
-    throw UsageError("unknown policy '" + arg +
-                     "' (valid: orca, straight, still, oracle, predictive, or a MODEL.pt file)");
+    throw UsageError(
+        "unknown policy '" + arg +
+        "' (valid: orca, straight, still, oracle, predictive, oracle_seen, or a MODEL.pt file)");
   }
   std::error_code ec;
   if (std::filesystem::is_directory(arg, ec)) {
@@ -54,7 +55,7 @@ RobotPolicy robot_policy(const std::string& arg, const std::string& inference) {
 
 void add_policy_options(CLI::App* sub, PolicyArgs* args) {
   sub->add_option("--policy", args->policy,
-                  "orca, straight, still, oracle, predictive, or a trained MODEL.pt")
+                  "orca, straight, still, oracle, predictive, oracle_seen, or a trained MODEL.pt")
       ->capture_default_str();
   sub->add_flag("--shield", args->shield,
                 "veto actions that a constant-velocity prediction says lead into someone within "

@@ -101,7 +101,7 @@ void add_simulate(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--robot", args->robot,
                   "orca, straight, still, predictive, or (holonomic, among replayed people) "
-                  "oracle")
+                  "oracle, oracle_seen")
       ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "number of episodes")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed (episode e uses a stream derived from it)");

@@ -40,7 +40,7 @@ def evaluate(config, policy, episodes=100, seed=0, name="", shield=False):
     """Table II metrics of a policy, with the C++ evaluator (as `sinav eval`).
 
     config: a name, path or Config (as sinav.make); policy: "orca", "straight", "still",
-    "oracle" (holonomic only), "predictive", a PolicyRunner or a callable
+    "oracle", "oracle_seen" (holonomic only), "predictive", a PolicyRunner or a callable
     (obs (max_humans, row_size), mask (max_humans,)) -> action (2,). shield: wrap the policy in
     the safety shield (`sinav eval --shield`, docs/recorded.md). Episode e uses the scene of
     mix_seed(seed, e). Returns {"summary": {...}, "episodes": [...]}.

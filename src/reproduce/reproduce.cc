@@ -284,14 +284,16 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "its start (nobody passes within 1 m of it: the floor is 0 collisions). "
       "`oracle` knows the people's future and plans the earliest collision-free crossing "
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
+      "`oracle_seen` knows the future of the people it has seen but not who will appear: its "
+      "collisions are what perfect prediction leaves. "
       "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit; appeared on it: hit at the "
       "step they came into view, which no robot that sees only the present can avoid. `+ shield`: "
       "the SI models and `straight` with the safety shield (sinav eval --shield). With several "
       "seeds, a learned method's cells are the mean ± the 95 % confidence half-width across its "
       "seeds' models. docs/recorded.md";
-  // A row's robot: one policy per seed (one for a robot without learning). The oracle plans once
-  // and drives holonomic, among replayed people only (it cannot foresee people who react to it).
+  // A row's robot: one policy per seed (one for a robot without learning). The oracles plan
+  // holonomic, among replayed people only (they cannot foresee people who react to it).
   struct RecordedRobot {
     std::string label;
     std::vector<RobotPolicy> seeds;
@@ -325,11 +327,12 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   shielded.push_back(
       {"straight + shield", {shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))}});
   robots.insert(robots.end(), shielded.begin(), shielded.end());
-  for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
-                           BaselinePolicy::kPredictive, BaselinePolicy::kOracle}) {
-    robots.push_back({baseline_policy_names()[static_cast<int>(b)],
-                      {baseline_robot_policy(b)},
-                      b == BaselinePolicy::kOracle});
+  for (BaselinePolicy b :
+       {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
+        BaselinePolicy::kPredictive, BaselinePolicy::kOracleSeen, BaselinePolicy::kOracle}) {
+    const bool oracle = b == BaselinePolicy::kOracle || b == BaselinePolicy::kOracleSeen;
+    robots.push_back(
+        {baseline_policy_names()[static_cast<int>(b)], {baseline_robot_policy(b)}, oracle});
   }
   const ExperimentConfig& world = runs.front().config;
   ExperimentConfig holonomic = world;

@@ -272,9 +272,8 @@ PersonAt predicted_people(const Scene& scene, const World& world, double growth)
   };
 }
 
-}  // namespace
-
-OraclePlan plan_oracle(const Scene& scene) {
+// The oracles plan among replayed people with the holonomic robot.
+void check_oracle_scene(const Scene& scene) {
   check_oracle_kinematics(scene);
   bool replay = !scene.tracks.empty();
   for (int i = 1; i < scene.num_agents() && replay; ++i) {
@@ -286,14 +285,43 @@ OraclePlan plan_oracle(const Scene& scene) {
         "tracks (eth, hotel, univ, zara1, zara2); in scene '" +
         scene.name + "' the people react to the robot");
   }
+}
+
+// Where recorded person i is at `step`, if it is present then, with the oracles' clearance.
+bool recorded_person_at(const Scene& scene, int i, int64_t step, Vec2* at, double* clearance) {
+  if (!agent_present(scene, step, i)) return false;
+  const Track& t = scene.tracks[i];
+  *at = t.pos[step - t.first_step];
+  *clearance = kOracleClearance;
+  return true;
+}
+
+}  // namespace
+
+OraclePlan plan_oracle(const Scene& scene) {
+  check_oracle_scene(scene);
   return plan_crossing(
       scene, scene.agents[0].start, 0,
       [&](int i, int64_t step, Vec2* at, double* clearance) {
-        if (!agent_present(scene, step, i)) return false;
-        const Track& t = scene.tracks[i];
-        *at = t.pos[step - t.first_step];
-        *clearance = kOracleClearance;
-        return true;
+        return recorded_person_at(scene, i, step, at, clearance);
+      },
+      std::numeric_limits<int64_t>::max());
+}
+
+int people_seen(const Scene& scene, int64_t step) {
+  int seen = 0;
+  for (const Track& t : scene.tracks) seen += t.first_step <= step;
+  return seen;
+}
+
+OraclePlan plan_oracle_seen(const Scene& scene, const World& world) {
+  check_oracle_scene(scene);
+  const int64_t now = world.step;
+  return plan_crossing(
+      scene, world.pos[0], now,
+      [&](int i, int64_t step, Vec2* at, double* clearance) {
+        return scene.tracks[i].first_step <= now &&
+               recorded_person_at(scene, i, step, at, clearance);
       },
       std::numeric_limits<int64_t>::max());
 }

@@ -36,8 +36,8 @@ Vec2 action_toward(const Scene& scene, const World& world, Vec2 desired) {
 
 // By enum value.
 const std::vector<std::string>& baseline_policy_names() {
-  static const std::vector<std::string> names = {"orca", "straight", "still", "oracle",
-                                                 "predictive"};
+  static const std::vector<std::string> names = {"orca",   "straight",   "still",
+                                                 "oracle", "predictive", "oracle_seen"};
   return names;
 }
 
@@ -62,6 +62,7 @@ Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const 
       return orca_agent_velocity(scene, world, 0, nullptr, scratch);
     case BaselinePolicy::kOracle:
     case BaselinePolicy::kPredictive:
+    case BaselinePolicy::kOracleSeen:
       break;
   }
   throw std::logic_error("a planning robot follows a plan: drive it with a BaselineDriver");
@@ -72,6 +73,13 @@ Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
     if (world.step == 0) plan_ = plan_oracle(scene);
   } else if (policy_ == BaselinePolicy::kPredictive) {
     plan_ = plan_predictive(scene, world);
+  } else if (policy_ == BaselinePolicy::kOracleSeen) {
+    // Its knowledge changes only when someone appears: the plan made then stays the best.
+    const int seen = people_seen(scene, world.step);
+    if (world.step == 0 || seen != seen_) {
+      plan_ = plan_oracle_seen(scene, world);
+      seen_ = seen;
+    }
   } else {
     return baseline_desired_velocity(policy_, scene, world, scratch_);
   }

@@ -158,6 +158,11 @@ run "oracle on the unicycle" 1 eval --policy oracle --scenario zara1 --episodes 
   expect_in "oracle on the unicycle" "$TMP/err" "sim.kinematics=holonomic"
 run "oracle" 0 eval --policy oracle --scenario zara1 --episodes 2 --json \
   --set sim.kinematics=holonomic && expect_in "oracle" "$TMP/out" '"collisions": 0'
+run "oracle_seen" 0 eval --policy oracle_seen --scenario zara1 --episodes 2 --json \
+  --set sim.kinematics=holonomic && expect_in "oracle_seen" "$TMP/out" '"policy": "oracle_seen"'
+run "oracle_seen among reactive people" 1 eval --policy oracle_seen --scenario zara1_reactive \
+  --episodes 1 --set sim.kinematics=holonomic &&
+  expect_in "oracle_seen among reactive people" "$TMP/err" "react to the robot"
 run "eval --shield" 0 eval --policy straight --shield --scenario zara1 --episodes 2 --json &&
   expect_in "eval --shield" "$TMP/out" '"policy": "straight+shield"' collisions_with_newcomers
 run "render --shield" 0 render --policy straight --shield --scenario zara1 --out "$TMP/shield.png" &&

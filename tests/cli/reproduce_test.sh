@@ -44,6 +44,7 @@ check "the CPU is named" grep -qF "Machine: $(grep -m1 'model name' /proc/cpuinf
 check "recorded pedestrians table" grep -q "Recorded pedestrians (ETH/UCY)" "$out/report.md"
 check "recorded scene rows" grep -q "| zara2_reactive |" "$out/report.md"
 check "oracle row (the floor)" grep -q "| oracle | univ |" "$out/report.md"
+check "seen-oracle row" grep -q "| oracle_seen | hotel |" "$out/report.md"
 check "shielded SI row" grep -q "| Ours (SI) + shield | eth |" "$out/report.md"
 check "shielded straight row" grep -q "| straight + shield | zara2 |" "$out/report.md"
 check "recorded figure" test -s "$out/figures/recorded_zara1.png"

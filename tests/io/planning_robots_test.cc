@@ -151,5 +151,47 @@ TEST(PredictiveRobot, GivesSomeoneWhoJustAppearedRoomToWalkAnyWay) {
   EXPECT_NEAR(clearance, kOracleClearance + kPredictClearanceGrowth * seconds, 1e-12);
 }
 
+// The seen-oracle knows a recorded person's future only from the step the person appears. With
+// everyone there from the start it is the oracle; someone who appears later is unknown until
+// then (its first plan is the one without that person), avoided after it if there is time, and
+// walks into it if it appears on the robot, where the oracle had kept away.
+TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
+  const Scene present = test::head_on_walker(Kinematics::kHolonomic);
+  EXPECT_EQ(plan_oracle_seen(present, initial_world(present)).positions,
+            plan_oracle(present).positions);
+  EpisodeLedger oracle, seen;
+  ASSERT_EQ(run(present, BaselinePolicy::kOracle, &oracle), EpisodeEnd::kSuccess);
+  ASSERT_EQ(run(present, BaselinePolicy::kOracleSeen, &seen), EpisodeEnd::kSuccess);
+  EXPECT_EQ(seen.robot_time, oracle.robot_time);
+
+  Scene later = present;
+  later.tracks[1].first_step = 12;  // appears 10 m ahead, 4.6 s before it would meet the robot
+  Scene nobody = present;
+  nobody.tracks[1].first_step = 1000;  // never in the scene
+  const OraclePlan first = plan_oracle_seen(later, initial_world(later));
+  EXPECT_EQ(first.positions, plan_oracle(nobody).positions);
+  EXPECT_NE(first.positions, plan_oracle(later).positions);
+  EXPECT_EQ(run(later, BaselinePolicy::kOracleSeen), EpisodeEnd::kSuccess);
+
+  // Someone who appears at step 10 where the robot's straight way has taken it (x = 2 m).
+  Scene on_robot = present;
+  on_robot.tracks[1].first_step = 10;
+  for (size_t k = 0; k < on_robot.tracks[1].pos.size(); ++k) {
+    on_robot.tracks[1].pos[k] = {2.0 - 0.25 * static_cast<double>(k), 0.0};
+  }
+  on_robot.agents[1].start = on_robot.agents[1].goal = on_robot.tracks[1].pos[0];  // stands there
+  EpisodeLedger hit;
+  EXPECT_EQ(run(on_robot, BaselinePolicy::kOracleSeen, &hit), EpisodeEnd::kCollision);
+  EXPECT_NEAR(hit.robot_time, 10 * on_robot.config.dt, 1e-9);
+  EXPECT_EQ(run(on_robot, BaselinePolicy::kOracle), EpisodeEnd::kSuccess);
+}
+
+TEST(SeenOracle, RefusesWhatTheOracleRefuses) {
+  const Scene unicycle = make_scene(recorded_scenario("eth"), 0);
+  EXPECT_THROW(plan_oracle_seen(unicycle, initial_world(unicycle)), std::invalid_argument);
+  const Scene reactive = holonomic_scene("eth_reactive", 0);
+  EXPECT_THROW(plan_oracle_seen(reactive, initial_world(reactive)), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sinav

@@ -58,6 +58,16 @@ struct OraclePlan {
 // future would depend on the robot) or the robot is not holonomic (the plan's sharp turns).
 OraclePlan plan_oracle(const Scene& scene);
 
+// The oracle that knows only the people it has seen (`oracle_seen`): from the robot's position
+// now, the earliest collision-free arrival among the recorded people who have appeared by this
+// step, each at its recorded future; nobody who appears later is known. Replanned whenever
+// someone appears, it separates the collisions no robot that sees only the present can avoid
+// from those a better prediction would: a person who appears on or next to the robot hits it
+// too. Throws as plan_oracle.
+OraclePlan plan_oracle_seen(const Scene& scene, const World& world);
+// The recorded people who have appeared by `step` (first_step <= step).
+int people_seen(const Scene& scene, int64_t step);
+
 // The predictive robot's plan from the robot's position now: searched to the prediction's horizon
 // (nobody is predicted beyond it), then a straight line to the goal. The plan is holonomic; a
 // unicycle follows it by turning toward its next position (action_toward), and replanning every

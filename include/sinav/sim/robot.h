@@ -29,6 +29,7 @@ enum class BaselinePolicy {
   kStill,     // stands at its start: how often the others walk into a robot that does nothing
   kOracle,    // knows the recorded people's future: the earliest collision-free arrival (oracle.h)
   kPredictive,  // replans every step, people predicted at their current velocity (oracle.h)
+  kOracleSeen,  // knows the future of the recorded people it has seen, not who will appear
 };
 
 const std::vector<std::string>& baseline_policy_names();
@@ -36,12 +37,13 @@ const std::vector<std::string>& baseline_policy_names();
 BaselinePolicy parse_baseline_policy(const std::string& name);
 
 // The velocity the baseline wants for the robot in this state; the planning robots (oracle,
-// predictive) need a BaselineDriver (std::logic_error here).
+// predictive, oracle_seen) need a BaselineDriver (std::logic_error here).
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
                                AgentScratch& scratch);
 
 // A baseline through an episode: the stateless ones above, the oracle's plan made at step 0 of
-// every episode, the predictive robot's every step (the planners' errors are thrown from here).
+// every episode, the predictive robot's every step, the seen-oracle's whenever someone appears
+// (the planners' errors are thrown from here).
 class BaselineDriver {
  public:
   explicit BaselineDriver(BaselinePolicy policy) : policy_(policy) {}
@@ -51,6 +53,7 @@ class BaselineDriver {
   BaselinePolicy policy_;
   AgentScratch scratch_;
   OraclePlan plan_;
+  int seen_ = 0;  // the people the seen-oracle's plan knows
 };
 
 }  // namespace sinav
