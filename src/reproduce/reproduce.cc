@@ -285,7 +285,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "`oracle` knows the people's future and plans the earliest collision-free crossing "
       "(holonomic; replay only): its timeouts are the floor of collisions plus timeouts. "
       "`oracle_seen` knows the future of the people it has seen but not who will appear: its "
-      "collisions are what perfect prediction leaves. "
+      "collisions are what this planner leaves with perfect prediction of the people in view. "
       "`predictive` replans every step with people at their current velocity. "
       "Newcomers: people in the scene for less than 1 s when hit; appeared on it: hit at the "
       "step they came into view, which no robot that sees only the present can avoid. `+ shield`: "

@@ -115,7 +115,7 @@ struct Cell {
 void check_oracle_kinematics(const Scene& scene) {
   if (scene.config.kinematics != Kinematics::kHolonomic) {
     throw std::invalid_argument(
-        "the oracle robot moves holonomically: evaluate it with "
+        "the oracle robots (oracle, oracle_seen) move holonomically: evaluate them with "
         "sim.kinematics=holonomic (e.g. --set sim.kinematics=holonomic)");
   }
 }
@@ -281,7 +281,7 @@ void check_oracle_scene(const Scene& scene) {
   }
   if (!replay) {
     throw std::invalid_argument(
-        "the oracle robot plans among recorded people who replay their "
+        "the oracle robots (oracle, oracle_seen) plan among recorded people who replay their "
         "tracks (eth, hotel, univ, zara1, zara2); in scene '" +
         scene.name + "' the people react to the robot");
   }
@@ -310,7 +310,9 @@ OraclePlan plan_oracle(const Scene& scene) {
 
 int people_seen(const Scene& scene, int64_t step) {
   int seen = 0;
-  for (const Track& t : scene.tracks) seen += t.first_step <= step;
+  for (int i = 1; i < static_cast<int>(scene.tracks.size()); ++i) {
+    seen += scene.tracks[i].first_step <= step;
+  }
   return seen;
 }
 

@@ -159,7 +159,8 @@ run "oracle on the unicycle" 1 eval --policy oracle --scenario zara1 --episodes 
 run "oracle" 0 eval --policy oracle --scenario zara1 --episodes 2 --json \
   --set sim.kinematics=holonomic && expect_in "oracle" "$TMP/out" '"collisions": 0'
 run "oracle_seen" 0 eval --policy oracle_seen --scenario zara1 --episodes 2 --json \
-  --set sim.kinematics=holonomic && expect_in "oracle_seen" "$TMP/out" '"policy": "oracle_seen"'
+  --set sim.kinematics=holonomic &&
+  expect_in "oracle_seen" "$TMP/out" '"policy": "oracle_seen"' '"timeouts": 0'
 run "oracle_seen among reactive people" 1 eval --policy oracle_seen --scenario zara1_reactive \
   --episodes 1 --set sim.kinematics=holonomic &&
   expect_in "oracle_seen among reactive people" "$TMP/err" "react to the robot"

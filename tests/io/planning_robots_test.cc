@@ -165,7 +165,7 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
   EXPECT_EQ(seen.robot_time, oracle.robot_time);
 
   Scene later = present;
-  later.tracks[1].first_step = 12;  // appears 10 m ahead, 4.6 s before it would meet the robot
+  later.tracks[1].first_step = 12;  // appears 7.6 m ahead, about 3 s before they would meet
   Scene nobody = present;
   nobody.tracks[1].first_step = 1000;  // never in the scene
   const OraclePlan first = plan_oracle_seen(later, initial_world(later));
@@ -179,7 +179,8 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
   for (size_t k = 0; k < on_robot.tracks[1].pos.size(); ++k) {
     on_robot.tracks[1].pos[k] = {2.0 - 0.25 * static_cast<double>(k), 0.0};
   }
-  on_robot.agents[1].start = on_robot.agents[1].goal = on_robot.tracks[1].pos[0];  // stands there
+  // Before it appears a person waits where it will appear.
+  on_robot.agents[1].start = on_robot.agents[1].goal = on_robot.tracks[1].pos[0];
   EpisodeLedger hit;
   EXPECT_EQ(run(on_robot, BaselinePolicy::kOracleSeen, &hit), EpisodeEnd::kCollision);
   EXPECT_NEAR(hit.robot_time, 10 * on_robot.config.dt, 1e-9);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 
 #include "fixtures.h"
@@ -95,12 +96,56 @@ RC_GTEST_PROP(OrcaProperties, TranslationEquivariance, (uint64_t seed)) {
 
 // Worlds a search found (CI's rapidcheck seed 2225359887397733277 shrank to the first; the second
 // from a sweep of 10^6 worlds): two constraints nearly antiparallel (determinant 8.9e-6 and
-// 1.6e-9) whose bisector passes 8.6e4 and 6.6e7 m/s from the origin. Before the fix in
-// linear_program3 the shift moved a velocity by 1.33e-6 and 0.47 m/s.
+// 1.6e-9) that meet 8.6e4 and 6.6e7 m/s from the origin, where linear_program3 placed their
+// bisector's point. Before the fix the shift moved a velocity by 1.33e-6 and 0.47 m/s.
 TEST(OrcaProperties, TranslationEquivarianceNearAntiparallelConstraints) {
   for (uint64_t seed : {23220366645051226ull, 637852ull}) {
     EXPECT_LT(translation_error(seed), kEquivarianceTol) << "world seed " << seed;
   }
+  // The first world written out (hex floats: exact), so that the case outlives a change of the
+  // random-world fixture: agent 1's constraints from agents 0 (overlapping it) and 2.
+  struct Agent {
+    Vec2 pos, goal;
+    double v_pref, cooperation, r_prox;
+    Vec2 vel;
+  };
+  const Agent agents[] = {
+      {{0x1.0af08fda9dcaep+2, 0x1.6eba2b78a53c4p+2},
+       {0x1.a264d5fd4d934p+1, 0x1.31470cd7561cap+2},
+       0x1.b6a66ca35c214p-1,
+       0x1.68cee913d524cp-1,
+       0.0,
+       {0x1.18ce80ba7ba55p-5, 0x1.62821ea04313ep-2}},
+      {{0x1.e46ac1d9145cp+1, 0x1.5bb15217205f6p+2},
+       {0x1.9c7b27ac33ebap+1, 0x1.61e136e54e49ep-1},
+       0x1.ba84c850aa816p-1,
+       0x1.f9e77565be2c4p-3,
+       0x1.47fdbdbd11f03p-1,
+       {0x1.07d3cedd26551p-4, -0x1.2b32d5027315fp-6}},
+      {{0x1.6aaadb64642eep+0, 0x1.0acba07c1613ap+1},
+       {0x1.3ec806a4ec195p+1, 0x1.6725377238b7ep+1},
+       0x1.2b2f8c48a1e36p-1,
+       0x1.37aca0d5f094dp-1,
+       0x1.5796a9a169474p-2,
+       {-0x1.32f79792f08a3p-5, 0x1.75b2b46c1f8eep-4}},
+  };
+  const Vec2 shift{0x1.716c26335465p+1, -0x1.f561f88ef9949p+4};
+  auto world_at = [&](Vec2 offset, Scene* s, World* w) {
+    std::vector<AgentParams> params;
+    for (const Agent& a : agents) {
+      params.push_back(
+          test::agent(a.pos + offset, a.goal + offset, a.v_pref, a.cooperation, a.r_prox));
+    }
+    *s = test::scene_of(std::move(params));
+    *w = initial_world(*s);
+    for (size_t i = 0; i < std::size(agents); ++i) w->vel[i] = agents[i].vel;
+  };
+  Scene s, s2;
+  World w, w2;
+  world_at({0.0, 0.0}, &s, &w);
+  world_at(shift, &s2, &w2);
+  const std::vector<Vec2> a = all_velocities(s, w), b = all_velocities(s2, w2);
+  for (size_t i = 0; i < a.size(); ++i) EXPECT_LT(norm(a[i] - b[i]), kEquivarianceTol) << i;
 }
 
 RC_GTEST_PROP(OrcaProperties, RotationEquivariance, (uint64_t seed)) {

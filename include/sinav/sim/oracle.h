@@ -1,7 +1,9 @@
-// Two planning robots (docs/recorded.md). Among recorded people who replay their tracks the
+// Three planning robots (docs/recorded.md). Among recorded people who replay their tracks the
 // future is known: the oracle searches for the earliest collision-free arrival once, and its
 // timeouts measure in how many episodes no robot of the same speed could cross without a
-// collision, the floor a learned robot is judged against. The predictive robot knows only the
+// collision, the floor a learned robot is judged against; the seen-oracle knows the future only of
+// the people who have appeared, so its collisions are those left by perfect prediction of the
+// people in view (for this planner: not a floor of all robots). The predictive robot knows only the
 // present: it replans every step with people predicted at their current velocity for
 // kPredictHorizon seconds, what a robot with a constant-velocity prediction can do; the safety
 // shield (eval/shield.h) takes its plan's next move when it vetoes a policy's action.
@@ -65,7 +67,7 @@ OraclePlan plan_oracle(const Scene& scene);
 // from those a better prediction would: a person who appears on or next to the robot hits it
 // too. Throws as plan_oracle.
 OraclePlan plan_oracle_seen(const Scene& scene, const World& world);
-// The recorded people who have appeared by `step` (first_step <= step).
+// How many recorded people have appeared by `step` (first_step <= step; the robot not counted).
 int people_seen(const Scene& scene, int64_t step);
 
 // The predictive robot's plan from the robot's position now: searched to the prediction's horizon
