@@ -293,7 +293,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "seeds, a learned method's cells are the mean ± the 95 % confidence half-width across its "
       "seeds' models. docs/recorded.md";
   // A row's robot: one policy per seed (one for a robot without learning). The oracles plan
-  // holonomic, among replayed people only (they cannot foresee people who react to it).
+  // holonomic, among replayed people only (they cannot foresee people who react to them).
   struct RecordedRobot {
     std::string label;
     std::vector<RobotPolicy> seeds;

@@ -63,9 +63,9 @@ OraclePlan plan_oracle(const Scene& scene);
 // The oracle that knows only the people it has seen (`oracle_seen`): from the robot's position
 // now, the earliest collision-free arrival among the recorded people who have appeared by this
 // step, each at its recorded future; nobody who appears later is known. Replanned whenever
-// someone appears, it separates the collisions no robot that sees only the present can avoid
-// from those a better prediction would: a person who appears on or next to the robot hits it
-// too. Throws as plan_oracle.
+// someone appears (and when a plan ended hemmed in short of the goal), it separates the collisions
+// no robot that sees only the present can avoid from those a better prediction would: a person who
+// appears on or next to the robot hits it too. Throws as plan_oracle.
 OraclePlan plan_oracle_seen(const Scene& scene, const World& world);
 // How many recorded people have appeared by `step` (first_step <= step; the robot not counted).
 int people_seen(const Scene& scene, int64_t step);
