@@ -1,12 +1,14 @@
 // The planning robots (include/sinav/sim/oracle.h, docs/recorded.md): one oracle plan (a whole
-// episode's space-time search) and one predictive plan (from the start, people at constant
-// velocity) per recorded scene, episode seeds 0..7 in turn, holonomic robot. The reference in the
-// same run: one step of the world the plan is made in, the `orca` robot's velocity included.
+// episode's space-time search), one predictive plan (from the start, people at constant
+// velocity) and one seen-oracle episode (all its plans) per recorded scene, episode seeds 0..7 in
+// turn, holonomic robot. The reference in the same run: one step of the world the plan is made
+// in, the `orca` robot's velocity included.
 #include <benchmark/benchmark.h>
 
 #include <string>
 #include <vector>
 
+#include "sinav/env/episode.h"
 #include "sinav/io/eth_ucy.h"
 #include "sinav/sim/oracle.h"
 #include "sinav/sim/robot.h"
@@ -48,6 +50,19 @@ void BM_PredictivePlan(benchmark::State& state) {
   state.SetLabel(kScenes[state.range(0)]);
 }
 BENCHMARK(BM_PredictivePlan)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+// A whole episode of the seen-oracle: a plan at the start and again whenever someone appears.
+void BM_SeenOracleEpisode(benchmark::State& state) {
+  const std::vector<Scene> scenes = scenes_of(static_cast<int>(state.range(0)));
+  SimWorkspace ws;
+  size_t k = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(
+        run_baseline_episode(scenes[k++ % scenes.size()], BaselinePolicy::kOracleSeen, ws));
+  }
+  state.SetLabel(kScenes[state.range(0)]);
+}
+BENCHMARK(BM_SeenOracleEpisode)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 // The reference: a world step of the same scenes with the `orca` robot's velocity computed.
 void BM_WorldStepWithOrcaRobot(benchmark::State& state) {

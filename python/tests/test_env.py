@@ -211,8 +211,8 @@ def test_mixtures_are_scenarios():
 
 
 def test_planning_robots_by_name():
-    # The oracle and predictive robots (docs/recorded.md) through the C++ evaluator: the oracle
-    # crosses zara1 without a collision and refuses the unicycle with the key to set; the
+    # The planning robots (docs/recorded.md) through the C++ evaluator: the oracle crosses zara1
+    # without a collision, it and the seen-oracle refuse the unicycle with the key to set; the
     # predictive robot drives the unicycle too.
     if not sinav.features().get("evaluate"):
         pytest.skip("this module has no evaluator")
@@ -222,6 +222,11 @@ def test_planning_robots_by_name():
     assert result["summary"]["success"] == 5
     with pytest.raises(ValueError, match="sim.kinematics=holonomic"):
         sinav.evaluate(sinav.load_config("zara1"), "oracle", episodes=1)
+    seen = sinav.evaluate(holonomic, "oracle_seen", episodes=5, seed=1000)
+    assert seen["summary"]["policy"] == "oracle_seen"
+    assert seen["summary"]["timeouts"] == 0
+    with pytest.raises(ValueError, match="sim.kinematics=holonomic"):
+        sinav.evaluate(sinav.load_config("zara1"), "oracle_seen", episodes=1)
     predictive = sinav.evaluate("zara1", "predictive", episodes=5, seed=1000)
     assert predictive["summary"]["success"] >= 4
     # The shield: the straight robot with it on zara2 (73 collisions in 100 episodes without).
