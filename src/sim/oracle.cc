@@ -308,12 +308,12 @@ OraclePlan plan_oracle(const Scene& scene) {
       std::numeric_limits<int64_t>::max());
 }
 
-int people_seen(const Scene& scene, int64_t step) {
-  int seen = 0;
-  for (int i = 1; i < static_cast<int>(scene.tracks.size()); ++i) {
-    seen += scene.tracks[i].first_step <= step;
+bool someone_appeared(const Scene& scene, int64_t after, int64_t until) {
+  for (size_t i = 1; i < scene.tracks.size(); ++i) {
+    const int64_t first = scene.tracks[i].first_step;
+    if (first > after && first <= until) return true;
   }
-  return seen;
+  return false;
 }
 
 OraclePlan plan_oracle_seen(const Scene& scene, const World& world) {

@@ -76,12 +76,10 @@ Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
   } else if (policy_ == BaselinePolicy::kOracleSeen) {
     // Its knowledge changes only when someone appears: the plan made then stays the best, unless
     // it ended hemmed in short of the goal (from a later step a way may open).
-    const int seen = people_seen(scene, world.step);
     const bool stuck = !plan_.arrives && world.step + 1 - plan_.first_step >=
                                              static_cast<int64_t>(plan_.positions.size());
-    if (world.step == 0 || seen != seen_ || stuck) {
+    if (world.step == 0 || someone_appeared(scene, plan_.first_step, world.step) || stuck) {
       plan_ = plan_oracle_seen(scene, world);
-      seen_ = seen;
     }
   } else {
     return baseline_desired_velocity(policy_, scene, world, scratch_);

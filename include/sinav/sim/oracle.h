@@ -67,8 +67,9 @@ OraclePlan plan_oracle(const Scene& scene);
 // no robot that sees only the present can avoid from those a better prediction would: a person who
 // appears on or next to the robot hits it too. Throws as plan_oracle.
 OraclePlan plan_oracle_seen(const Scene& scene, const World& world);
-// How many recorded people have appeared by `step` (first_step <= step; the robot not counted).
-int people_seen(const Scene& scene, int64_t step);
+// Whether a recorded person appeared after step `after` and by step `until` (after < first_step
+// <= until): someone a plan made at `after` does not know.
+bool someone_appeared(const Scene& scene, int64_t after, int64_t until);
 
 // The predictive robot's plan from the robot's position now: searched to the prediction's horizon
 // (nobody is predicted beyond it), then a straight line to the goal. The plan is holonomic; a

@@ -53,7 +53,6 @@ class BaselineDriver {
   BaselinePolicy policy_;
   AgentScratch scratch_;
   OraclePlan plan_;
-  int seen_ = 0;  // the people the seen-oracle's plan knows
 };
 
 }  // namespace sinav
