@@ -3,6 +3,8 @@
 // cannot plan for; the predictive robot avoids what it can foresee, holonomic or unicycle.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 
@@ -185,6 +187,38 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
   EXPECT_EQ(run(on_robot, BaselinePolicy::kOracleSeen, &hit), EpisodeEnd::kCollision);
   EXPECT_NEAR(hit.robot_time, 10 * on_robot.config.dt, 1e-9);
   EXPECT_EQ(run(on_robot, BaselinePolicy::kOracle), EpisodeEnd::kSuccess);
+}
+
+// The plans a driver makes through one episode of the scene.
+int64_t plans_in_episode(const Scene& scene, BaselinePolicy policy) {
+  SimWorkspace ws;
+  ws.per_thread.resize(1);
+  World world = initial_world(scene);
+  StepEvents events;
+  BaselineDriver driver(policy);
+  for (EpisodeEnd end = EpisodeEnd::kRunning; end == EpisodeEnd::kRunning;) {
+    const Vec2 desired = driver.desired_velocity(scene, world);
+    step_world(scene, world,
+               robot_motion_from_action(scene, world, action_toward(scene, world, desired)), ws);
+    compute_events(scene, world, &events);
+    end = robot_episode_end(scene, world, events);
+  }
+  return driver.plans_made();
+}
+
+// The seen-oracle plans again only when its knowledge changes (or its plan ended hemmed in): once
+// when nobody appears, twice when one person appears on the way; the predictive robot every step.
+TEST(SeenOracle, PlansAgainOnlyWhenSomeoneAppears) {
+  const Scene present = test::head_on_walker(Kinematics::kHolonomic);
+  EXPECT_EQ(plans_in_episode(present, BaselinePolicy::kOracleSeen), 1);
+  Scene later = present;
+  later.tracks[1].first_step = 12;
+  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kOracleSeen), 2);
+  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kOracle), 1);
+  EpisodeLedger predictive;
+  ASSERT_EQ(run(later, BaselinePolicy::kPredictive, &predictive), EpisodeEnd::kSuccess);
+  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kPredictive),
+            std::llround(predictive.robot_time / later.config.dt));
 }
 
 TEST(SeenOracle, RefusesWhatTheOracleRefuses) {

@@ -48,11 +48,14 @@ class BaselineDriver {
  public:
   explicit BaselineDriver(BaselinePolicy policy) : policy_(policy) {}
   Vec2 desired_velocity(const Scene& scene, const World& world);
+  // Plans made since construction (the planning robots; 0 for the others).
+  int64_t plans_made() const { return plans_made_; }
 
  private:
   BaselinePolicy policy_;
   AgentScratch scratch_;
   OraclePlan plan_;
+  int64_t plans_made_ = 0;
 };
 
 }  // namespace sinav
