@@ -22,13 +22,12 @@ Tracks are cut where an annotation is missing. Needs numpy.
     python3 scripts/prediction_error.py [--data data/eth_ucy]
 """
 import argparse
-import collections
 import os
 
 import numpy as np
 
-SCENES = {"eth": ["biwi_eth"], "hotel": ["biwi_hotel"], "univ": ["students001", "students003"],
-          "zara1": ["crowds_zara01"], "zara2": ["crowds_zara02"]}
+from recorded_contacts import SCENES, read  # the scenes' files and the reader of the format
+
 DT = 0.2  # s, the simulation step
 PAST, AHEAD = 12, (5, 10)  # steps: 2.4 s of past, predictions 1 s and 2 s ahead
 GROWTH, FIXED = 0.25, 0.02  # the shield's clearance: FIXED + GROWTH * seconds ahead
@@ -40,15 +39,9 @@ def interval(name):
 
 def tracks(path, annotation_dt):
     """Each person's annotated run, interpolated to the simulation step: arrays (steps, 2)."""
-    rows = collections.defaultdict(list)
-    with open(path) as f:
-        for line in f:
-            parts = line.split()
-            if len(parts) == 4:
-                rows[int(float(parts[1]))].append(tuple(float(v) for v in (parts[0], parts[2], parts[3])))
     out = []
-    for ann in rows.values():
-        a = np.array(sorted(ann))
+    for ann in read(path)[1].values():
+        a = np.array(sorted(ann), dtype=float)
         cuts = np.where(np.diff(a[:, 0]) > 15)[0] + 1  # annotations 10 frames apart
         for run in np.split(a, cuts):
             if len(run) < 2:
