@@ -17,3 +17,5 @@ eval:
 variants:
   - {name: shield_penalty_0.2, set: [env.shield=true, env.shield_penalty=0.2]}
   - {name: shield_penalty_1, set: [env.shield=true, env.shield_penalty=1]}
+  # 0.5 last, so that the cells of 0.2 and 1 keep their indices (--task I) from before it.
+  - {name: shield_penalty_0.5, set: [env.shield=true, env.shield_penalty=0.5]}

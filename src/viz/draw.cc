@@ -129,9 +129,11 @@ Rgb human_color(int human_index) {
 }
 
 Rgb curve_color(int index) {
+  // Tableau's ten: a sweep of 3 variants x 3 seeds draws nine curves, each its own colour.
   static const Rgb kPalette[] = {
       {0.12, 0.47, 0.71}, {1.00, 0.50, 0.05}, {0.17, 0.63, 0.17}, {0.84, 0.15, 0.16},
       {0.58, 0.40, 0.74}, {0.55, 0.34, 0.29}, {0.89, 0.47, 0.76}, {0.50, 0.50, 0.50},
+      {0.74, 0.74, 0.13}, {0.09, 0.75, 0.81},
   };
   constexpr int n = static_cast<int>(sizeof(kPalette) / sizeof(kPalette[0]));
   return kPalette[((index % n) + n) % n];

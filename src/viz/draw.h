@@ -28,7 +28,7 @@ struct Rgb {
 // One colour per human: a colour-blind-friendly qualitative palette without red (violations) and
 // without black (the robot); cycles after its end.
 Rgb human_color(int human_index);
-// Lines/curves in plots (a palette that starts with blue, orange, green...).
+// Lines/curves in plots: Tableau's ten (blue, orange, green...); cycles after its end.
 Rgb curve_color(int index);
 
 constexpr Rgb kRobotColor{0.10, 0.10, 0.12};

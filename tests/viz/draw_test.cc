@@ -45,5 +45,16 @@ TEST(Draw, HumanColoursCycleAndAvoidTheRobotsAndTheViolationsColours) {
   EXPECT_EQ(human_color(-1).g, human_color(9).g);
 }
 
+TEST(Draw, TenCurvesGetTenColours) {
+  // A sweep of 3 variants x 3 seeds draws nine training curves in one figure.
+  std::set<std::tuple<double, double, double>> seen;
+  for (int i = 0; i < 10; ++i) {
+    const Rgb c = curve_color(i);
+    seen.insert({c.r, c.g, c.b});
+  }
+  EXPECT_EQ(seen.size(), 10u);
+  EXPECT_EQ(curve_color(10).b, curve_color(0).b);
+}
+
 }  // namespace
 }  // namespace sinav::viz
