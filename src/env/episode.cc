@@ -26,13 +26,18 @@ void EpisodeLedger::add_step(const World& world, const StepEvents& events, Episo
 
 EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
                                    const StepObserver& observer) {
+  BaselineDriver driver(policy);
+  return run_baseline_episode(scene, driver, ws, observer);
+}
+
+EpisodeLedger run_baseline_episode(const Scene& scene, BaselineDriver& driver, SimWorkspace& ws,
+                                   const StepObserver& observer) {
   World world = initial_world(scene);
   StepEvents events;
   if (ws.per_thread.empty()) ws.per_thread.resize(1);
   if (observer) observer(world, nullptr);
   EpisodeLedger stats;
   stats.straight_distance = norm(scene.agents[0].goal - scene.agents[0].start);
-  BaselineDriver driver(policy);
   while (stats.end == EpisodeEnd::kRunning) {
     const Vec2 desired = driver.desired_velocity(scene, world);
     const RobotMotion motion =

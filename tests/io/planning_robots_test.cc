@@ -192,17 +192,8 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
 // The plans a driver makes through one episode of the scene.
 int64_t plans_in_episode(const Scene& scene, BaselinePolicy policy) {
   SimWorkspace ws;
-  ws.per_thread.resize(1);
-  World world = initial_world(scene);
-  StepEvents events;
   BaselineDriver driver(policy);
-  for (EpisodeEnd end = EpisodeEnd::kRunning; end == EpisodeEnd::kRunning;) {
-    const Vec2 desired = driver.desired_velocity(scene, world);
-    step_world(scene, world,
-               robot_motion_from_action(scene, world, action_toward(scene, world, desired)), ws);
-    compute_events(scene, world, &events);
-    end = robot_episode_end(scene, world, events);
-  }
+  run_baseline_episode(scene, driver, ws);
   return driver.plans_made();
 }
 

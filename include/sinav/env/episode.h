@@ -51,6 +51,10 @@ EpisodeEnd robot_episode_end(const Scene& scene, const World& world, const StepE
 // Steps the scene with a baseline robot policy until the robot succeeds, collides or times out.
 EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, SimWorkspace& ws,
                                   const StepObserver& observer = nullptr);
+// The same with the caller's driver (a fresh one per episode), which can be asked afterwards what
+// it did (BaselineDriver::plans_made).
+EpisodeLedger run_baseline_episode(const Scene& scene, BaselineDriver& driver, SimWorkspace& ws,
+                                   const StepObserver& observer = nullptr);
 
 const char* episode_end_name(EpisodeEnd end);
 
