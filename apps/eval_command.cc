@@ -9,6 +9,7 @@
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
+#include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/io/eth_ucy.h"
@@ -28,6 +29,8 @@ struct EvalArgs {
   bool json = false;
   bool quiet = false;
   std::string out;
+  bool adaptation = false;
+  bool scenario_given = false;  // --scenario was typed
 };
 
 std::vector<std::string> split_commas(const std::string& s) {
@@ -44,7 +47,35 @@ std::vector<std::string> split_commas(const std::string& s) {
   return parts;
 }
 
+// --adaptation: the benchmark's families (eval/adaptation.h) in the world of the --set keys.
+int run_adaptation(const EvalArgs& args) {
+  if (args.scenario_given) throw UsageError("--adaptation runs its own scenes: drop --scenario");
+  if (args.humans != -1) throw UsageError("--adaptation runs its own scenes: drop --humans");
+  const std::vector<AdaptationFamily> families = adaptation_families(
+      [&](const std::string& name) { return scenario_arg(name, -1, args.sets); });
+  const RobotPolicy policy = load_robot_policy(args.policy);
+  if (!args.out.empty()) std::filesystem::create_directories(args.out);
+  AdaptationOptions opt;
+  opt.episodes = args.episodes;
+  opt.seed = args.seed;
+  opt.stop = install_stop_signals();
+  const AdaptationResult r = evaluate_adaptation(families, policy, opt);
+  restore_stop_signals();
+  if (args.json) {
+    std::cout << adaptation_json(r) << "\n";
+  } else {
+    print_adaptation_table(std::cout, r);
+  }
+  if (!args.out.empty()) write_adaptation_csv(args.out + "/adaptation.csv", r);
+  if (r.interrupted) {
+    std::cerr << "sinav eval: stopped; the families above are those finished\n";
+    return stop_exit_code();
+  }
+  return 0;
+}
+
 int run_eval(const EvalArgs& args) {
+  if (args.adaptation) return run_adaptation(args);
   if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
   const std::vector<std::string> names = split_commas(args.scenarios);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
@@ -107,7 +138,12 @@ void add_eval(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("eval", "Table II metrics of a policy on scenarios");
   add_policy_options(sub, &args->policy);
   sub->add_option("--scenario", args->scenarios, "scenario names, comma separated; `recorded`: the ten ETH/UCY scenes")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([args](const std::string&) { args->scenario_given = true; });
+  sub->add_flag("--adaptation", args->adaptation,
+                "the adaptation benchmark instead of --scenario: the robot's clearance over the "
+                "humans' hidden r_prox (passing, standing, circle_crossing_he with --episodes; "
+                "docs/adaptation.md)");
   add_episodes_option(sub, &args->episodes, "episodes per scenario")->capture_default_str();
   add_seed_option(sub, "--seed", &args->seed, "seed; episode e uses a stream derived from it");
   sub->add_option("--humans", args->humans, "number of humans (random scenarios)");

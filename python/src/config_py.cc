@@ -114,6 +114,7 @@ py::dict info_to_dict(const StepInfo& info) {
   py::dict reward;
   reward["terminal"] = info.reward.terminal;
   reward["progress"] = info.reward.progress;
+  reward["time"] = info.reward.time;
   reward["social"] = info.reward.social;
   reward["velocity"] = info.reward.velocity;
   reward["proxemic"] = info.reward.proxemic;

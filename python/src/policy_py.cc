@@ -29,17 +29,20 @@ void bind_policy(py::module_& m) {
         py::dict d;  // the model file's attributes, by their names in the file
         auto value = [](const auto& v) { return py::cast(v); };
         auto frame = [](ObservationFrame f) { return py::cast(observation_frame_name(f)); };
+        auto cues = [](const ObservationConfig& o) { return py::cast(observation_cues(o)); };
 #define SINAV_PUT(kind, name, member, hashed, lo, hi) \
   d[#name] = SINAV_PY_##kind(i.member);
 #define SINAV_PY_int value
 #define SINAV_PY_bool value
 #define SINAV_PY_string value
 #define SINAV_PY_frame frame
+#define SINAV_PY_cues cues
         SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)
 #undef SINAV_PY_int
 #undef SINAV_PY_bool
 #undef SINAV_PY_string
 #undef SINAV_PY_frame
+#undef SINAV_PY_cues
 #undef SINAV_PUT
         return d;
       })

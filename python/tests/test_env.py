@@ -47,11 +47,11 @@ def test_info_mirrors_step_info():
     for a in random_actions(400, seed=1):
         _, reward, terminated, truncated, info = env.step(a)
         terms = info["reward"]
-        assert set(terms) == {"terminal", "progress", "social", "velocity", "proxemic",
+        assert set(terms) == {"terminal", "progress", "time", "social", "velocity", "proxemic",
                               "humans_in_range", "total"}
         assert terms["total"] == pytest.approx(reward, abs=0)
-        parts = (terms["terminal"] + terms["progress"] + terms["social"] + terms["velocity"]
-                 + terms["proxemic"])
+        parts = (terms["terminal"] + terms["progress"] + terms["time"] + terms["social"]
+                 + terms["velocity"] + terms["proxemic"])
         assert parts == pytest.approx(reward, abs=1e-12)
         assert set(info["events"]) >= {"robot_collisions", "robot_violations", "robot_at_goal",
                                        "human_collisions", "human_violations"}

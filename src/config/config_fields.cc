@@ -63,6 +63,11 @@ void for_each_field(PpoConfig& p, FieldVisitor& v) {
          {kPositive, kInf, "> 0"});
   v.boolean({"normalize_advantage", "", "normalise advantages per minibatch"},
             p.normalize_advantage);
+  v.real({"aux_r_prox", "",
+          "beyond the paper: > 0 adds an auxiliary head that predicts each human's hidden r_prox "
+          "from the shared LSTM's state after its row, its mean squared error weighted by this "
+          "beside PPO's loss (the fused back end; the head is not exported). docs/adaptation.md"},
+         p.aux_r_prox, {0.0, 1000.0, "[0, 1000]"});
 }
 
 void for_each_field(TrainConfig& t, FieldVisitor& v) {

@@ -36,6 +36,9 @@ void ExperimentConfig::validate() const {
                                   " must be >= ppo.n_steps = " + std::to_string(ppo.n_steps) +
                                   " (at least one update)");
   }
+  if (ppo.aux_r_prox > 0.0 && train.backend == TrainBackend::kTorch) {
+    fail("ppo.aux_r_prox", "> 0 needs train.backend: fused (the torch back end has no aux head)");
+  }
   if (train.world_warmup_start > train.world_warmup_steps) {
     fail("train.world_warmup_start", "= " + std::to_string(train.world_warmup_start) +
                                          " must be <= train.world_warmup_steps = " +

@@ -126,6 +126,15 @@ void for_each_field(ObservationConfig& o, FieldVisitor& v) {
              "divide distances and relative positions by 5 m and the heading by pi "
              "(gym-collision-avoidance's fixed normalisation); velocities and radii unchanged"},
             o.normalize);
+  v.boolean({"reveal_r_prox", "",
+             "privileged, not the paper's robot: each human's hidden r_prox is a third value of "
+             "its constant part (row size + 1), the upper bound of docs/adaptation.md"},
+            o.reveal_r_prox);
+  v.boolean({"neighbour_gap", "",
+             "a human-human cue beyond the paper's rows: every temporal part also holds the "
+             "human's surface distance to its nearest other human, at most 5 m (row size + k + "
+             "1; docs/adaptation.md)"},
+            o.neighbour_gap);
 }
 
 void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v) {
@@ -156,6 +165,10 @@ void for_each_reward_field(RewardModel& model, RewardWeights& w, FieldVisitor& v
           "socially integrated only: adds `-R_vpref · abs(speed_0 - v_pref)` to R_nav (the "
           "paper's other placement of the velocity reward; 0 is the paper's method)"},
          w.nav_velocity, kWeight);
+  v.real({"R_step", "",
+          "a cost of time beyond Table I: `-R_step` on every step, for every reward model (0 "
+          "is the paper's; docs/adaptation.md)"},
+         w.step_cost, kWeight);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -17,9 +17,10 @@ constexpr uint32_t kEnvTag = 0x53454E56;     // "SENV"
 // bytes stay what they were.
 constexpr uint32_t kRecordedEnvTag = 0x53454E52;  // "SENR"
 constexpr uint32_t kVecEnvTag = 0x53564543;  // "SVEC"
-constexpr uint32_t kStateVersion = 5;  // 5: SimConfig by its field table, the ledger by its
-                                       // member list; 4: entries and robot-human distances in
-                                       // the events; 3: field by field; 2: World::legs
+constexpr uint32_t kStateVersion = 6;  // 6: the reward's time term; 5: SimConfig by its field
+                                       // table, the ledger by its member list; 4: entries and
+                                       // robot-human distances in the events; 3: field by field;
+                                       // 2: World::legs
 
 template <typename E>
 void put_enum(BinaryWriter& out, E e) {
@@ -143,13 +144,16 @@ void load_world(World* w, BinaryReader& in) {
 }
 
 void save_reward_terms(const RewardTerms& t, BinaryWriter& out) {
-  for (double v : {t.terminal, t.progress, t.social, t.velocity, t.proxemic, t.total}) out.put(v);
+  for (double v : {t.terminal, t.progress, t.time, t.social, t.velocity, t.proxemic, t.total}) {
+    out.put(v);
+  }
   out.put<int32_t>(t.humans_in_range);
 }
 
 RewardTerms load_reward_terms(BinaryReader& in) {
   RewardTerms t;
-  for (double* v : {&t.terminal, &t.progress, &t.social, &t.velocity, &t.proxemic, &t.total}) {
+  for (double* v :
+       {&t.terminal, &t.progress, &t.time, &t.social, &t.velocity, &t.proxemic, &t.total}) {
     *v = in.get<double>();
   }
   t.humans_in_range = in.get<int32_t>();

@@ -23,6 +23,10 @@ void PolicyRunner::check_compatible(const ObservationConfig& obs, Kinematics kin
     diff += std::string(" observation.normalize: expected ") + (want.normalize ? "true" : "false") +
             ", got " + (obs.normalize ? "true" : "false") + ";";
   }
+  if (observation_cues(obs) != observation_cues(want)) {
+    diff += " observation cues: expected '" + observation_cues(want) + "', got '" +
+            observation_cues(obs) + "';";
+  }
   const std::string k = kinematics_name(kinematics);
   if (k != info_.kinematics) diff += " kinematics: expected " + info_.kinematics + ", got " + k + ";";
   if (!diff.empty()) {

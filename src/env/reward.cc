@@ -93,6 +93,7 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
       break;
     }
   }
+  t.time = -w.step_cost;
   const double speed_gap = std::fabs(norm(world.vel[0]) - scene.agents[0].v_pref);
   if (model == RewardModel::kSociallyIntegrated) {
     t.social = socially_adaptive_reward(w, scene, world, events, &t.humans_in_range);
@@ -117,7 +118,7 @@ RewardTerms compute_reward(RewardModel model, const RewardWeights& w, const Scen
       if (m > 0) t.proxemic = -w.proxemic * intrusions / m;
     }
   }
-  t.total = t.terminal + t.progress + t.social + t.velocity + t.proxemic;
+  t.total = t.terminal + t.progress + t.time + t.social + t.velocity + t.proxemic;
   return t;
 }
 

@@ -118,13 +118,14 @@ Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
   const Human standing[] = {{{0.0, 0.25}, {0.0, 0.25}, 0.1, -0.5 * kPi},
                             {{0.0, -0.9}, {0.0, -0.9}, 0.1, 0.5 * kPi}};
   for (const Human& hd : p.standing ? standing : walking) {
+    const bool second = scene.agents.size() == 2;
     AgentParams h;
     h.start = hd.start;
     h.goal = hd.goal;
     h.radius = spec.humans.radius;
     h.v_pref = hd.v_pref;
     h.cooperation = 0.5;
-    h.r_prox = p.r_prox;
+    h.r_prox = second && p.r_prox_second ? *p.r_prox_second : p.r_prox;
     h.start_heading = hd.heading;
     scene.agents.push_back(h);
   }
@@ -216,7 +217,7 @@ ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
       throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
     }
     const bool prox = name == "passing_prox" || name == "standing_prox";
-    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0};
+    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0, std::nullopt};
     return spec;
   }
   if (name == "square_crossing") {

@@ -25,7 +25,10 @@ void record_step(EpisodeRecord* rec, const World& w, const StepEvents* events, b
   if (rec == nullptr) return;
   RecordedStep s;
   s.world = w;
-  if (events != nullptr && active) s.robot_violations = events->robot_violations;
+  if (events != nullptr && active) {
+    s.robot_violations = events->robot_violations;
+    s.robot_entries = events->robot_entries;
+  }
   s.robot_active = active;
   rec->steps.push_back(std::move(s));
 }

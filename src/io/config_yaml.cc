@@ -278,6 +278,9 @@ std::string experiment_config_fingerprint(const ExperimentConfig& config,
     o << "scenario.proxemics = " << static_cast<int>(c->proxemics) << "\n";
   } else if (const auto* p = std::get_if<Passing>(&spec.kind)) {
     o << "scenario.passing_r_prox = " << io::shortest(p->r_prox) << "\n";
+    if (p->r_prox_second) {
+      o << "scenario.passing_r_prox_second = " << io::shortest(*p->r_prox_second) << "\n";
+    }
   } else if (const auto* f = std::get_if<FileScenario>(&spec.kind)) {
     // The scene's agents, every field (a changed file is another run).
     o << "scenario.time_limit = " << io::shortest(f->time_limit) << "\n";

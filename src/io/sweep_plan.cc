@@ -116,6 +116,7 @@ void read_eval(io::StrictMap& top, const std::string& path, SweepPlan* plan) {
   }
   plan->eval.episodes = e.integer("episodes", plan->eval.episodes, 1, 1000000);
   plan->eval.seed = e.seed("seed", plan->eval.seed);
+  plan->eval.adaptation = e.boolean("adaptation", false);
   e.finish();
 }
 
@@ -262,6 +263,9 @@ SweepCellStatus sweep_cell_status(const SweepPlan& plan, const SweepCell& cell) 
     }
   } catch (const std::runtime_error& e) {
     return {SweepCellState::kDamaged, e.what()};
+  }
+  if (plan.eval.adaptation && !fs::exists(run.adaptation(), ec)) {
+    return {SweepCellState::kTrained, ""};
   }
   return {SweepCellState::kDone, ""};
 }

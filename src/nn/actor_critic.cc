@@ -205,6 +205,13 @@ ParamLayout param_layout(const NetShape& s) {
   add_mlp(&l, "v", "v_out", s.features(), s.value_layers, 1, &l.v_w, &l.v_b);
   add_tensor(&l, "log_std", {kActionSize});
   l.log_std = last(l);
+  l.policy_total = l.total;
+  if (s.aux_head) {
+    add_tensor(&l, "aux.weight", {1, s.hidden});
+    l.aux_w = last(l);
+    add_tensor(&l, "aux.bias", {1});
+    l.aux_b = last(l);
+  }
   return l;
 }
 
@@ -225,6 +232,7 @@ void Workspace::resize(const NetShape& s, int b) {
   for (size_t i = 0; i < v_act.size(); ++i) v_act[i].assign(B * s.value_layers[i], 0.0f);
   mean.assign(B * kActionSize, 0.0f);
   value.assign(B, 0.0f);
+  aux.assign(s.aux_head ? T * B : 0, 0.0f);
   d_gates.assign(T * B * G, 0.0f);
   dh.assign(B * H, 0.0f);
   dc.assign(B * H, 0.0f);
@@ -311,6 +319,12 @@ void ActorCritic::forward(const float* params, const float* obs, const float* ma
                  H, ws->c.data() + (t + 1) * state, ws->h.data() + (t + 1) * state,
                  ws->tanh_c.data() + t * state);
   }
+  if (shape_.aux_head) {  // r_prox of each row from the state after it: h[1..T] in one product
+    gemm(false, true, T * B, 1, H, 1.0f, ws->h.data() + state, H, tensor(params, layout_.aux_w),
+         H, 0.0f, ws->aux.data(), 1);
+    const float bias = *tensor(params, layout_.aux_b);
+    for (float& a : ws->aux) a += bias;
+  }
   // Features: the last hidden state and o_0 of the last (closest) row.
   const int nf = shape_.features();
   for (int b = 0; b < B; ++b) {
@@ -358,7 +372,7 @@ void ActorCritic::mlp_backward(const float* params, const std::vector<int>& w,
 }
 
 void ActorCritic::backward(const float* params, const float* d_mean, const float* d_value,
-                           Workspace* ws, float* grad) const {
+                           Workspace* ws, float* grad, const float* d_aux) const {
   const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H, B = ws->batch;
   mlp_backward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, B,
                ws->pi_act, d_mean, ws, grad, 0.0f);
@@ -373,8 +387,17 @@ void ActorCritic::backward(const float* params, const float* d_mean, const float
   }
   std::fill(ws->dc.begin(), ws->dc.end(), 0.0f);
   const float* w_hh = tensor(params, layout_.w_hh);
+  const bool aux = shape_.aux_head && d_aux != nullptr;
+  const float* w_aux = aux ? tensor(params, layout_.aux_w) : nullptr;
   for (int t = T - 1; t >= 0; --t) {
     const float* keep = ws->keep.data() + static_cast<size_t>(t) * B;
+    if (aux) {  // the aux head read h[t + 1]
+      for (int b = 0; b < B; ++b) {
+        const float d = d_aux[static_cast<size_t>(t) * B + b];
+        float* dh = ws->dh.data() + static_cast<size_t>(b) * H;
+        for (int j = 0; j < H; ++j) dh[j] += d * w_aux[j];
+      }
+    }
     float* dg = ws->d_gates.data() + t * B * static_cast<size_t>(G);
     cell_backward(ws->gates.data() + t * B * static_cast<size_t>(G), ws->c.data() + t * state,
                   ws->tanh_c.data() + t * state, keep, B, H, ws->dh.data(), ws->dc.data(), dg);
@@ -394,6 +417,11 @@ void ActorCritic::backward(const float* params, const float* d_mean, const float
        tensor(grad, layout_.w_hh), H);
   add_column_sums(ws->d_gates.data(), T * B, G, tensor(grad, layout_.b_ih));
   add_column_sums(ws->d_gates.data(), T * B, G, tensor(grad, layout_.b_hh));
+  if (aux) {
+    gemm(true, false, 1, H, T * B, 1.0f, d_aux, 1, ws->h.data() + state, H, 1.0f,
+         tensor(grad, layout_.aux_w), H);
+    add_column_sums(d_aux, T * B, 1, tensor(grad, layout_.aux_b));
+  }
 }
 
 }  // namespace sinav::nn

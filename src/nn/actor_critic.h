@@ -8,6 +8,11 @@
 // the two back ends exchange them as they are: lstm weight_ih (4H, F), weight_hh (4H, H), bias_ih
 // (4H), bias_hh (4H); for each policy layer weight (out, in), bias (out); pi_out (2, in), (2);
 // the value layers; v_out (1, in), (1); log_std (2). Gate order i, f, g, o, as torch's.
+//
+// Beyond the paper (NetShape::aux_head, ppo.aux_r_prox, docs/adaptation.md): an auxiliary head
+// reads the LSTM's state after each row and predicts that row's human's hidden r_prox, a
+// supervised loss beside PPO's that shapes the shared features. Its tensors come last (aux
+// (1, H), (1)), after everything the policy acts with, and are not exported.
 #pragma once
 
 #include <cstddef>
@@ -28,6 +33,7 @@ struct NetShape {
   std::vector<int> policy_layers{256, 256};
   std::vector<int> value_layers{256, 256};
   bool tanh = false;   // MLP activation: ReLU (false) or tanh
+  bool aux_head = false;  // the per-row r_prox head (above)
 
   int features() const { return hidden + kRobotPart; }
 };
@@ -46,6 +52,8 @@ struct ParamLayout {
   // Indices into `tensors`.
   int w_ih = 0, w_hh = 0, b_ih = 0, b_hh = 0, log_std = 0;
   std::vector<int> pi_w, pi_b, v_w, v_b;  // hidden layers, then the output layer last
+  int aux_w = -1, aux_b = -1;             // the aux head's, when NetShape::aux_head
+  size_t policy_total = 0;                // floats of the network without the aux head
 };
 ParamLayout param_layout(const NetShape& shape);
 
@@ -60,6 +68,7 @@ struct Workspace {
   std::vector<float> features; // (B, H + 6)
   std::vector<std::vector<float>> pi_act, v_act;  // per layer (B, width), after the activation
   std::vector<float> mean, value;                 // (B, 2), (B)
+  std::vector<float> aux;                         // (T, B): the aux head's r_prox per row
   // Backward scratch.
   std::vector<float> d_gates;  // (T, B, 4H)
   std::vector<float> dh, dc, dh_next;  // (B, H)
@@ -86,10 +95,10 @@ class ActorCritic {
                bool with_value = true) const;
 
   // Adds the gradient of L to `grad` (num_params floats) given dL/dmean (B, 2) and dL/dvalue (B)
-  // of the last forward on `ws`. log_std's gradient is the caller's (it does not depend on the
-  // observations).
+  // of the last forward on `ws`, and dL/daux (T, B) when the aux head is there (nullptr: 0).
+  // log_std's gradient is the caller's (it does not depend on the observations).
   void backward(const float* params, const float* d_mean, const float* d_value, Workspace* ws,
-                float* grad) const;
+                float* grad, const float* d_aux = nullptr) const;
 
  private:
   const float* tensor(const float* params, int index) const {

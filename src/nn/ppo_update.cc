@@ -15,8 +15,8 @@ namespace {
 
 struct PpoUpdate::Part {
   Workspace ws;
-  std::vector<float> obs, mask, d_mean, d_value, grad;
-  double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0;
+  std::vector<float> obs, mask, d_mean, d_value, d_aux, grad;
+  double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0, aux_loss = 0;
 };
 
 double explained_variance(const float* values, const float* returns, int n) {
@@ -174,15 +174,44 @@ void PpoUpdate::run_part(const RolloutView& r, const int64_t* index, int begin, 
   }
   // The entropy term, -ent_coef * mean(entropy), on this part's share of the minibatch.
   for (int a = 0; a < kActionSize; ++a) d_log_std[a] -= config_.ent_coef * m * inv_len;
+  const bool aux = net_.shape().aux_head;
+  if (aux) aux_loss_gradient(r, index, begin, m, part);
 
   part->grad.assign(net_.num_params(), 0.0f);
-  net_.backward(params, part->d_mean.data(), part->d_value.data(), &part->ws, part->grad.data());
+  net_.backward(params, part->d_mean.data(), part->d_value.data(), &part->ws, part->grad.data(),
+                aux ? part->d_aux.data() : nullptr);
   float* g_log_std = part->grad.data() + layout.tensors[layout.log_std].offset;
   for (int a = 0; a < kActionSize; ++a) g_log_std[a] += static_cast<float>(d_log_std[a]);
 }
 
+void PpoUpdate::aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int m,
+                                  Part* part) const {
+  // aux_r_prox * the mean over the minibatch's real rows of (prediction - r_prox)^2.
+  const int rows = r.rows;
+  part->d_aux.assign(static_cast<size_t>(rows) * m, 0.0f);
+  part->aux_loss = 0.0;
+  const double inv_rows = aux_real_rows_ > 0 ? 1.0 / aux_real_rows_ : 0.0;
+  for (int k = 0; k < m; ++k) {
+    const int64_t i = index[begin + k];
+    for (int t = 0; t < rows; ++t) {
+      if (r.mask[i * rows + t] < 0.5f) continue;
+      const size_t at = static_cast<size_t>(t) * m + k;  // the workspace is time-major
+      const double e = static_cast<double>(part->ws.aux[at]) - r.targets[i * rows + t];
+      part->aux_loss += e * e * inv_rows;
+      part->d_aux[at] = static_cast<float>(config_.aux_r_prox * 2.0 * e * inv_rows);
+    }
+  }
+}
+
 UpdateStats PpoUpdate::minibatch_gradient(const RolloutView& r, const int64_t* index, int len,
                                           const float* params, float* grad) {
+  if (net_.shape().aux_head) {
+    if (r.targets == nullptr) throw std::invalid_argument("the aux head needs rollout targets");
+    aux_real_rows_ = 0;
+    for (int k = 0; k < len; ++k) {
+      for (int t = 0; t < r.rows; ++t) aux_real_rows_ += r.mask[index[k] * r.rows + t] > 0.5f;
+    }
+  }
   // Advantages normalised over the whole minibatch (unbiased std, as torch's std()).
   normalized_adv_.resize(len);
   for (int k = 0; k < len; ++k) normalized_adv_[k] = r.advantages[index[k]];
@@ -227,6 +256,7 @@ UpdateStats PpoUpdate::minibatch_gradient(const RolloutView& r, const int64_t* i
     s.value_loss += parts_[p]->value_loss;
     s.approx_kl += parts_[p]->approx_kl;
     s.clip_fraction += parts_[p]->clip_fraction;
+    if (net_.shape().aux_head) s.aux_loss += parts_[p]->aux_loss;
   }
   return s;
 }
@@ -257,6 +287,7 @@ UpdateStats PpoUpdate::update(const RolloutView& r, Rng& rng, float* params, Ada
       total.entropy += s.entropy;
       total.approx_kl += s.approx_kl;
       total.clip_fraction += s.clip_fraction;
+      total.aux_loss += s.aux_loss;
       ++minibatches;
     }
   }
@@ -267,6 +298,7 @@ UpdateStats PpoUpdate::update(const RolloutView& r, Rng& rng, float* params, Ada
   total.approx_kl *= k;
   total.clip_fraction *= k;
   total.grad_norm *= k;
+  total.aux_loss *= k;
   total.explained_variance = explained_variance(r.values, r.returns, r.size);
   total.finite = std::isfinite(total.policy_loss) && std::isfinite(total.value_loss) &&
                  std::isfinite(total.entropy) && std::isfinite(total.grad_norm);

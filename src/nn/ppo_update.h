@@ -25,6 +25,7 @@ struct UpdateStats {
   double clip_fraction = 0.0;       // fraction of samples with |ratio - 1| > clip
   double explained_variance = 0.0;  // of the rollout's values for its returns
   double grad_norm = 0.0;           // mean pre-clip gradient norm
+  double aux_loss = 0.0;            // mean squared error of the aux head (ppo.aux_r_prox)
   bool finite = true;               // false if a loss or gradient was NaN/inf
 };
 
@@ -39,6 +40,7 @@ struct RolloutView {
   const float* advantages = nullptr; // (n)
   const float* returns = nullptr;    // (n)
   const float* values = nullptr;     // (n), for the explained variance
+  const float* targets = nullptr;    // (n, rows): each row's hidden r_prox, for the aux head
 };
 
 // 1 - Var(returns - values) / Var(returns); NaN when Var(returns) = 0 (as SB3).
@@ -81,12 +83,16 @@ class PpoUpdate {
   struct Part;
   void run_part(const RolloutView& r, const int64_t* index, int begin, int end, int len,
                 const float* params, Part* part);
+  // The aux head's loss and its gradient dL/daux (rows, m) on the part's samples [begin, begin + m).
+  void aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int m,
+                         Part* part) const;
 
   const ActorCritic& net_;
   PpoConfig config_;
   ThreadPool* pool_;
   std::vector<std::unique_ptr<Part>> parts_;
   std::vector<float> normalized_adv_;
+  int64_t aux_real_rows_ = 0;  // real rows of the minibatch: the aux loss's mean is over them
   std::vector<float> grad_;
   GradientHook hook_;
 };

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "sinav/base/files.h"
+#include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
@@ -104,6 +105,74 @@ ReportTable evaluation_table(const SweepPlan& plan, const std::vector<SweepBasel
   return t;
 }
 
+// The adaptation table: per (config, variant, family) the slope of the robot's clearance over the
+// hidden r_prox, its r2, the clearance at the grid's ends and the entries per 100 humans passed,
+// each across the evaluated cells' seeds; then the robots without learning.
+ReportTable adaptation_table(const SweepPlan& plan, const std::vector<SweepBaseline>& baselines) {
+  ReportTable t;
+  t.title = "Adaptation benchmark (the robot's own clearance over the hidden r_prox)";
+  t.header = {"config", "variant", "family", "seeds", "slope (m/m)", "r²",
+              "clearance at the smallest r_prox (m)", "at the largest (m)",
+              "entries per 100 humans passed", "collisions"};
+  struct Column {
+    std::vector<double> slope, r2, low, high, entries, collisions;
+    void add(const AdaptationFamilyResult& f) {
+      slope.push_back(f.fit.slope);
+      r2.push_back(f.fit.r2);
+      if (!f.bins.empty() && f.bins.front().humans > 0) low.push_back(f.bins.front().clearance);
+      if (!f.bins.empty() && f.bins.back().humans > 0) high.push_back(f.bins.back().clearance);
+      double n = 0.0, e = 0.0;
+      for (const AdaptationBin& b : f.bins) {
+        n += b.humans;
+        e += b.entries;
+      }
+      entries.push_back(n > 0.0 ? 100.0 * e / n : 0.0);
+      collisions.push_back(f.collisions);
+    }
+    std::vector<std::string> cells(int seeds) const {
+      return {std::to_string(seeds), mean_ci(slope, 2), mean_ci(r2, 2), mean_ci(low, 2),
+              mean_ci(high, 2), mean_ci(entries, 1), mean_ci(collisions, 1)};
+    }
+  };
+  for (size_t group = 0; group < plan.configs.size() * plan.variants.size(); ++group) {
+    const std::string& config = plan.configs[group / plan.variants.size()];
+    const std::string& variant = plan.variants[group % plan.variants.size()];
+    std::vector<AdaptationResult> seeds;
+    for (const SweepCell& c : group_cells(plan, group)) {
+      if (sweep_cell_state(plan, c) != SweepCellState::kDone) continue;
+      const std::string path = RunDir{c.run_dir}.adaptation();
+      seeds.push_back(adaptation_from_json(read_file(path), path));
+    }
+    if (seeds.empty()) continue;
+    for (const AdaptationFamilyResult& first : seeds[0].families) {
+      Column col;
+      for (const AdaptationResult& r : seeds) {
+        for (const AdaptationFamilyResult& f : r.families) {
+          if (f.name == first.name) col.add(f);
+        }
+      }
+      std::vector<std::string> row = {fs::path(config).stem().string(), variant, first.name};
+      for (const std::string& cell : col.cells(static_cast<int>(seeds.size()))) row.push_back(cell);
+      t.rows.push_back(row);
+    }
+  }
+  for (const SweepBaseline& b : baselines) {
+    for (const AdaptationFamilyResult& f : b.adaptation.families) {
+      Column col;
+      col.add(f);
+      std::vector<std::string> row = {b.policy + " (no learning)", b.variant, f.name};
+      for (const std::string& cell : col.cells(1)) row.push_back(cell);
+      t.rows.push_back(row);
+    }
+  }
+  t.note = "docs/adaptation.md: passing measures the robot's distance from its start-goal line "
+           "when closest to each walking human, standing its closest distance from where the "
+           "nearer standing human stood, circle_he its closest distance to every human it came "
+           "within 1.5 m of (the humans' own keeping included). A fixed bubble has slope 0, a "
+           "robot that keeps exactly each person's space 1.";
+  return t;
+}
+
 }  // namespace
 
 namespace {
@@ -191,6 +260,9 @@ ReportPage write_sweep_report(const SweepPlan& plan, const std::vector<SweepBase
   std::vector<Curve> curves;
   page.tables.push_back(training_table(plan, &curves));
   if (plan.eval.enabled()) page.tables.push_back(evaluation_table(plan, baselines));
+  if (plan.eval.enabled() && plan.eval.adaptation) {
+    page.tables.push_back(adaptation_table(plan, baselines));
+  }
   fs::create_directories(plan.out);
   if (!curves.empty()) {
     plot_curves(curves, "Training success rate per seed", "env steps",

@@ -18,6 +18,7 @@
 
 #include "sinav/base/files.h"
 #include "sinav/base/machine.h"
+#include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/eval/shield.h"
@@ -175,7 +176,22 @@ EvalResult evaluate_in_world(const std::string& scenario, const ExperimentConfig
   return r;
 }
 
-// Every seed of a learned method: training success, curves, and its model on every scenario.
+// The adaptation benchmark of `policy` in the world of `world` (eval/adaptation.h), written to
+// `path`.
+AdaptationResult adaptation_in_world(const ExperimentConfig& world, const RobotPolicy& policy,
+                                     const ReproduceOptions& options, const std::string& path) {
+  AdaptationOptions ao;
+  ao.episodes = options.episodes;
+  ao.seed = options.eval_seed;
+  const AdaptationResult r = evaluate_adaptation(
+      adaptation_families([&](const std::string& name) { return scenario_in_world(name, world); }),
+      policy, ao);
+  write_file_atomic(path, adaptation_json(r) + "\n");
+  return r;
+}
+
+// Every seed of a learned method: training success, curves, its model on every scenario and
+// the adaptation benchmark.
 MethodResults evaluate_method(size_t m, const std::vector<ReproduceRun>& runs,
                               const std::vector<double>& train_seconds,
                               const ReproduceOptions& options, std::vector<Curve>* curves,
@@ -213,6 +229,8 @@ MethodResults evaluate_method(size_t m, const std::vector<ReproduceRun>& runs,
     }
     write_file_atomic(prefix + ".json", scenario_metrics_json_array(evaluated) + "\n");
     mr.seeds.push_back(per_scenario);
+    mr.adaptation.push_back(
+        adaptation_in_world(run.config, policy, options, prefix + "_adaptation.json"));
     log.line("evaluated " + run.dir);
   }
   return mr;
@@ -231,6 +249,8 @@ MethodResults evaluate_baseline(BaselinePolicy baseline, const ExperimentConfig&
     per_scenario[scenario] = evaluate_in_world(scenario, world, policy, options, 0).summary;
   }
   mr.seeds.push_back(per_scenario);
+  mr.adaptation.push_back(adaptation_in_world(
+      world, policy, options, options.out_dir + "/eval/" + mr.key + "_adaptation.json"));
   return mr;
 }
 
@@ -240,6 +260,20 @@ void write_figures(const std::vector<Curve>& curves, const FigureEpisodes& episo
               "success rate (last 100 episodes)", out + "/figures/training_success.png");
   report->figures.push_back({"figures/training_success.png",
                              "Success rate during training (window of the last 100 episodes)."});
+  // The quantitative Fig. 6: the robot's own clearance over the hidden r_prox.
+  const std::pair<const char*, const char*> families[] = {
+      {"passing", "distance from its start-goal line when passing a human (m)"},
+      {"standing", "closest distance from where the nearer human stood (m)"}};
+  for (const auto& [family, y_label] : families) {
+    const std::string path = std::string("figures/adaptation_") + family + ".png";
+    plot_curves(adaptation_curves(report->methods, family),
+                std::string("Adaptation, ") + family + " pair (mean over seeds)",
+                "the humans' hidden r_prox (m)", y_label, out + "/" + path);
+    report->figures.push_back(
+        {path, std::string("Adaptation, ") + family +
+                   ": the robot's own clearance at each hidden r_prox, one line per robot. A "
+                   "fixed bubble is flat; keeping each person's space rises by 1 m per m."});
+  }
   std::vector<std::string> titles;
   for (const ReproduceMethod& m : reproduce_methods()) titles.push_back(m.label);
   for (const std::string& scenario : reproduce_scenarios()) {
@@ -418,6 +452,7 @@ ReproduceOutputs run_reproduction(const ReproduceOptions& options, std::ostream&
     report.methods.push_back(evaluate_baseline(baseline, world, options));
   }
   write_figures(curves, episodes, options.out_dir, &report);
+  report.extra_tables.push_back(adaptation_table(report.methods));
   report.extra_tables.push_back(evaluate_recorded(runs, options, &report, log));
 
   ReproduceOutputs paths{options.out_dir + "/report.md", options.out_dir + "/report.html",

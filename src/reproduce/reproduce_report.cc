@@ -240,4 +240,95 @@ std::string report_html(const ReproduceReport& r, const std::string& dir) {
   return page_html(reproduce_page(r), dir);
 }
 
+// The family `name` of one seed's benchmark, or nullptr.
+const AdaptationFamilyResult* find_family(const AdaptationResult& r, const std::string& name) {
+  for (const AdaptationFamilyResult& f : r.families) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+ReportTable adaptation_table(const std::vector<MethodResults>& methods) {
+  Table t;
+  t.title = "Adaptation: the robot's own clearance over the humans' hidden r_prox";
+  std::vector<double> grid;
+  for (const MethodResults& m : methods) {
+    if (!m.adaptation.empty() && !m.adaptation[0].families.empty()) {
+      for (const AdaptationBin& b : m.adaptation[0].families[0].bins) grid.push_back(b.r_prox);
+      break;
+    }
+  }
+  t.header = {"Method", "Family", "Measure", "Slope (m/m)", "r²", "Collisions"};
+  for (double r : grid) t.header.push_back(fmt2("at %.1f m", r, 0.0));
+  t.header.push_back("Entries per r_prox");
+  for (const MethodResults& m : methods) {
+    if (m.adaptation.empty()) continue;
+    for (const AdaptationFamilyResult& first : m.adaptation[0].families) {
+      std::vector<double> slope, r2, collisions;
+      std::vector<std::vector<double>> clearance(grid.size()), entries(grid.size());
+      for (const AdaptationResult& seed : m.adaptation) {
+        const AdaptationFamilyResult* f = find_family(seed, first.name);
+        if (f == nullptr) continue;
+        slope.push_back(f->fit.slope);
+        r2.push_back(f->fit.r2);
+        collisions.push_back(f->collisions);
+        for (size_t k = 0; k < grid.size() && k < f->bins.size(); ++k) {
+          if (f->bins[k].humans > 0) clearance[k].push_back(f->bins[k].clearance);
+          entries[k].push_back(f->bins[k].entries);
+        }
+      }
+      std::vector<std::string> row = {m.label, first.name,
+                                      clearance_measure_names()[static_cast<int>(first.measure)],
+                                      seed_cell(slope, "%+.2f"), seed_cell(r2, "%.2f"),
+                                      seed_cell(collisions, "%.1f")};
+      for (const std::vector<double>& c : clearance) row.push_back(seed_cell(c, "%.2f"));
+      std::string e;
+      for (const std::vector<double>& v : entries) {
+        e += (e.empty() ? "" : " / ") + fmt2("%.1f", seed_stats(v).mean, 0.0);
+      }
+      row.push_back(e);
+      t.rows.push_back(row);
+    }
+  }
+  t.note =
+      "Scenes that differ only in the humans' hidden r_prox (docs/adaptation.md): `passing` "
+      "(passing_prox's walking pair, every pair of r_prox values of the grid; the robot's "
+      "distance from its start-goal line when closest to each of them: what the robot did, the "
+      "humans giving way themselves), `standing` (standing_prox's pair; the robot's smallest "
+      "surface distance from where the nearer one stood), `circle_he` (the HE circle crossing; "
+      "its closest surface distance to every human it came within 1.5 m of, which also holds the "
+      "humans' own keeping). Slope: least squares of the clearance over r_prox; a robot that "
+      "keeps one bubble from everybody has 0, one that keeps exactly each person's space 1. "
+      "With several seeds, the mean ± the 95 % half-width across them. Entries: into that "
+      "r_prox's spaces, per seed.";
+  return t;
+}
+
+std::vector<Curve> adaptation_curves(const std::vector<MethodResults>& methods,
+                                     const std::string& family) {
+  std::vector<Curve> curves;
+  for (const MethodResults& m : methods) {
+    Curve c;
+    c.label = m.label;
+    std::vector<std::vector<double>> at;
+    for (const AdaptationResult& seed : m.adaptation) {
+      const AdaptationFamilyResult* f = find_family(seed, family);
+      if (f == nullptr) continue;
+      if (c.xs.empty()) {
+        for (const AdaptationBin& b : f->bins) c.xs.push_back(b.r_prox);
+        at.resize(f->bins.size());
+      }
+      for (size_t k = 0; k < at.size() && k < f->bins.size(); ++k) {
+        if (f->bins[k].humans > 0) at[k].push_back(f->bins[k].clearance);
+      }
+    }
+    if (c.xs.empty()) continue;
+    for (const std::vector<double>& v : at) {
+      c.ys.push_back(v.empty() ? std::nan("") : seed_stats(v).mean);
+    }
+    curves.push_back(std::move(c));
+  }
+  return curves;
+}
+
 }  // namespace sinav

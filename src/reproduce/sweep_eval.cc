@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "sinav/base/files.h"
+#include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/io/run_dir.h"
@@ -30,6 +31,17 @@ std::vector<ScenarioMetrics> evaluate_on_plan(const SweepEval& plan_eval,
   return out;
 }
 
+// The adaptation benchmark of `policy` in the world of `world`.
+AdaptationResult adaptation_on_plan(const SweepEval& plan_eval, const ExperimentConfig& world,
+                                    const RobotPolicy& policy) {
+  AdaptationOptions options;
+  options.episodes = plan_eval.episodes;
+  options.seed = plan_eval.seed;
+  return evaluate_adaptation(
+      adaptation_families([&](const std::string& name) { return scenario_in_world(name, world); }),
+      policy, options);
+}
+
 }  // namespace
 
 void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell) {
@@ -38,6 +50,10 @@ void evaluate_sweep_cell(const SweepPlan& plan, const SweepCell& cell) {
   const RobotPolicy policy = model_robot_policy(runner, cell.config_name + "/" + cell.variant);
   const std::vector<ScenarioMetrics> metrics = evaluate_on_plan(plan.eval, config, policy);
   write_file_atomic(sweep_eval_path(cell), scenario_metrics_json_array(metrics) + "\n");
+  if (plan.eval.adaptation) {
+    write_file_atomic(RunDir{cell.run_dir}.adaptation(),
+                      adaptation_json(adaptation_on_plan(plan.eval, config, policy)) + "\n");
+  }
 }
 
 std::vector<SweepBaseline> evaluate_sweep_baselines(const SweepPlan& plan) {
@@ -50,7 +66,9 @@ std::vector<SweepBaseline> evaluate_sweep_baselines(const SweepPlan& plan) {
     const ExperimentConfig world = sweep_cell_config(first);
     for (BaselinePolicy b : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
       const RobotPolicy policy = baseline_robot_policy(b);
-      out.push_back({variant, policy.name, evaluate_on_plan(plan.eval, world, policy)});
+      SweepBaseline baseline{variant, policy.name, evaluate_on_plan(plan.eval, world, policy), {}};
+      if (plan.eval.adaptation) baseline.adaptation = adaptation_on_plan(plan.eval, world, policy);
+      out.push_back(std::move(baseline));
     }
   }
   return out;

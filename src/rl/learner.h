@@ -33,6 +33,8 @@ class Learner {
   // Deterministic outputs for a batch: mean (batch, 2), value (batch). mask: (batch, rows).
   virtual void act(const float* obs, const float* mask, int batch, float* mean, float* value) = 0;
   virtual std::array<float, 2> log_std() const = 0;
+  // Whether the update needs each row's hidden r_prox (RolloutView::targets; ppo.aux_r_prox).
+  virtual bool has_aux_head() const { return false; }
   // One PPO update (n_epochs over the rollout in minibatches drawn with rng).
   virtual UpdateStats update(const nn::RolloutView& rollout, Rng& rng) = 0;
 
@@ -41,7 +43,9 @@ class Learner {
   virtual void set_state(const LearnerState& state) = 0;
 };
 
-// The network shape of an experiment (rows = observation.max_humans).
+// The network shape of an experiment (rows = observation.max_humans), with the aux head when
+// ppo.aux_r_prox > 0: its tensors follow the policy's in the flat layout, so the first
+// ParamLayout::policy_total floats are the policy libtorch and the TorchScript export hold.
 nn::NetShape net_shape(const ExperimentConfig& config);
 
 // The back end of config.train.backend. Initial parameters: libtorch's initialisation seeded with

@@ -12,6 +12,7 @@ class FusedLearner : public Learner {
   FusedLearner(const ExperimentConfig& config, ThreadPool* pool)
       : net_(net_shape(config)), update_(net_, config.ppo, pool), pool_(pool) {
     params_ = torch_initial_params(config);
+    params_.resize(net_.num_params(), 0.0f);  // the aux head's tensors (if any) start at 0
     const nn::ParamLayout& l = net_.layout();
     log_std_offset_ = l.tensors[l.log_std].offset;
     ws_.resize(pool_ != nullptr ? pool_->num_threads() : 1);
@@ -45,6 +46,8 @@ class FusedLearner : public Learner {
   std::array<float, 2> log_std() const override {
     return {params_[log_std_offset_], params_[log_std_offset_ + 1]};
   }
+
+  bool has_aux_head() const override { return net_.shape().aux_head; }
 
   UpdateStats update(const nn::RolloutView& rollout, Rng& rng) override {
     return update_.update(rollout, rng, params_.data(), &adam_);
@@ -84,6 +87,7 @@ nn::NetShape net_shape(const ExperimentConfig& c) {
   s.policy_layers = c.policy.policy_layers;
   s.value_layers = c.policy.value_layers;
   s.tanh = c.policy.activation == "tanh";
+  s.aux_head = c.ppo.aux_r_prox > 0.0;
   return s;
 }
 

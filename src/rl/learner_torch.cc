@@ -145,15 +145,26 @@ std::unique_ptr<Learner> make_torch_learner(const ExperimentConfig& config) {
   return std::make_unique<TorchLearner>(config);
 }
 
+namespace {
+
+// The layout of the policy itself (the aux head, fused only, is not libtorch's).
+nn::ParamLayout policy_layout(const ExperimentConfig& config) {
+  nn::NetShape shape = net_shape(config);
+  shape.aux_head = false;
+  return nn::param_layout(shape);
+}
+
+}  // namespace
+
 std::vector<float> torch_initial_params(const ExperimentConfig& config) {
   ActorCritic model = seeded_model(config);
-  return to_flat(model, nn::param_layout(net_shape(config)));
+  return to_flat(model, policy_layout(config));
 }
 
 void export_policy(const ExperimentConfig& config, const std::vector<float>& params,
                    const std::string& path) {
   ActorCritic model(config.policy, config.env.observation.row_size());
-  from_flat(params, nn::param_layout(net_shape(config)), model);
+  from_flat(params, policy_layout(config), model);
   export_torchscript(model, model_info_of(config), path);
 }
 

@@ -187,6 +187,9 @@ std::string policy_content_hash(const torch::jit::Module& m) {
 #define KIND "string"
   SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
 #undef KIND
+#define KIND "cues"
+  SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_MIX)
+#undef KIND
 #undef MIXER
 #undef SINAV_MIX
   mix_string("format");
@@ -233,6 +236,9 @@ void register_attributes(const PolicyModelInfo& info, torch::jit::Module& m) {
   };
   auto put_frame = [&](const char* key, ObservationFrame v) {
     put_string(key, observation_frame_name(v));
+  };
+  auto put_cues = [&](const char* key, const ObservationConfig& o) {
+    if (!observation_cues(o).empty()) put_string(key, observation_cues(o));
   };
 #define SINAV_PUT(kind, name, member, hashed, lo, hi) put_##kind(#name, info.member);
   SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)

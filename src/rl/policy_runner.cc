@@ -109,6 +109,11 @@ void read_frame(const torch::jit::Module& m, const char*, int64_t, int64_t,
                 ObservationFrame* out) {
   *out = model_frame(m);
 }
+// Models of the paper's rows have no `cues` attribute.
+void read_cues(const torch::jit::Module& m, const char* key, int64_t, int64_t,
+               ObservationConfig* out) {
+  set_observation_cues(m.hasattr(key) ? m.attr(key).toStringRef() : "", out);
+}
 
 // Larger than any policy sinav writes (the paper's network is 0.8 MB): refused unread.
 constexpr size_t kMaxModelBytes = size_t{1} << 30;

@@ -104,6 +104,11 @@ std::string progress_bar_line(const ProgressRow& row, int64_t total_steps, doubl
                 bar.c_str(), 100.0 * frac, human(double(row.step)).c_str(),
                 human(double(total_steps)).c_str(), human(rate).c_str(), row.success_rate,
                 row.collision_rate, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
+  if (row.aux_loss > 0.0) {
+    char aux[48];
+    std::snprintf(aux, sizeof(aux), "  aux r_prox mse %.4f", row.aux_loss);
+    return std::string(buf) + aux;
+  }
   return buf;
 }
 

@@ -23,8 +23,10 @@ struct RolloutBuffer {
   std::vector<uint8_t> dones;     // (steps, envs)
   std::vector<float> advantages;  // (steps, envs), after compute_advantages
   std::vector<float> returns;     // (steps, envs)
+  std::vector<float> targets;     // (steps, envs, rows): each row's hidden r_prox, only for the
+                                  // aux head (ppo.aux_r_prox), else empty
 
-  void resize(int steps_, int envs_, int rows_, int row_size_) {
+  void resize(int steps_, int envs_, int rows_, int row_size_, bool with_targets = false) {
     steps = steps_, envs = envs_, rows = rows_, row_size = row_size_;
     const size_t n = static_cast<size_t>(steps) * envs;
     obs.assign(n * rows * row_size, 0.0f);
@@ -36,6 +38,7 @@ struct RolloutBuffer {
     dones.assign(n, 0);
     advantages.assign(n, 0.0f);
     returns.assign(n, 0.0f);
+    targets.assign(with_targets ? n * rows : 0, 0.0f);
   }
   int size() const { return steps * envs; }
   int obs_size() const { return rows * row_size; }

@@ -65,7 +65,8 @@ struct Trainer::Impl {
         rng(mix_seed(c.train.seed, kActionNoiseStream)) {
     configure_torch_threads(1);  // one BLAS thread: the matrices are small (docs/ppo.md)
     const int n = venv.num_envs();
-    buffer.resize(c.ppo.n_steps / n, n, venv.max_humans(), venv.row_size());
+    buffer.resize(c.ppo.n_steps / n, n, venv.max_humans(), venv.row_size(),
+                  learner->has_aux_head());
     actions.assign(static_cast<size_t>(n) * 2, 0.0f);
     means.assign(static_cast<size_t>(n) * 2, 0.0f);
     values.assign(n, 0.0f);
@@ -103,6 +104,7 @@ nn::RolloutView Trainer::Impl::view() const {
   v.advantages = buffer.advantages.data();
   v.returns = buffer.returns.data();
   v.values = buffer.values.data();
+  if (!buffer.targets.empty()) v.targets = buffer.targets.data();
   return v;
 }
 
@@ -128,6 +130,9 @@ void Trainer::Impl::collect_rollout() {
     const size_t row = static_cast<size_t>(t) * n;
     std::memcpy(&buffer.obs[row * buffer.obs_size()], venv.observations(), sizeof(float) * obs_n);
     std::memcpy(&buffer.mask[row * buffer.rows], venv.masks(), sizeof(float) * mask_n);
+    if (!buffer.targets.empty()) {  // what the aux head learns to predict from these rows
+      for (int i = 0; i < n; ++i) venv.env(i).row_r_prox(&buffer.targets[(row + i) * buffer.rows]);
+    }
     const auto ti = Clock::now();
     learner->act(venv.observations(), venv.masks(), n, means.data(), values.data());
     inference += seconds_since(ti);
@@ -202,6 +207,7 @@ ProgressRow Trainer::Impl::iterate() {
   row.approx_kl = s.approx_kl;
   row.clip_fraction = s.clip_fraction;
   row.explained_variance = s.explained_variance;
+  row.aux_loss = s.aux_loss;
   return row;
 }
 

@@ -169,6 +169,19 @@ run "eval --shield" 0 eval --policy straight --shield --scenario zara1 --episode
 run "render --shield" 0 render --policy straight --shield --scenario zara1 --out "$TMP/shield.png" &&
   expect_in "render --shield" "$TMP/out" "straight+shield" && [ -s "$TMP/shield.png" ] &&
   ok "render --shield draws"
+# The adaptation benchmark: its three families, the JSON read by reproduce, the samples' CSV, and
+# the refusals of what it does not take.
+run "eval --adaptation" 0 eval --policy straight --adaptation --episodes 4 --out "$TMP/adapt" &&
+  expect_in "eval --adaptation" "$TMP/out" "passing" "standing" "circle_he" "deviation" \
+    "from_start" && expect_in "eval --adaptation csv" "$TMP/adapt/adaptation.csv" \
+    "family,measure,r_prox,clearance,entries" "standing,from_start,0.800000" && ok "eval --adaptation"
+run "eval --adaptation --json" 0 eval --policy orca --adaptation --episodes 2 --json \
+  --set sim.human_robot_space=0 &&
+  expect_in "eval --adaptation --json" "$TMP/out" '"family": "passing"' '"slope"' '"r2"' &&
+  ok "eval --adaptation --json"
+run "eval --adaptation with --scenario" 2 eval --policy straight --adaptation \
+  --scenario circle_crossing_ho && expect_in "eval --adaptation with --scenario" "$TMP/err" \
+  "drop --scenario" && ok "eval --adaptation with --scenario"
 run "eval --inference unknown" 2 eval --policy straight --inference onnx --episodes 1 &&
   expect_in "eval --inference unknown" "$TMP/err" "onnx not in {fused,torchscript}"
 

@@ -30,7 +30,7 @@ for m in si sa_k0 sa_k15; do
   check "model for $m" test -s "$out/train/${m}_seed0/model.pt"
   check "eval json for $m" python3 -c "import json,sys; d=json.load(open('$out/eval/${m}_seed0.json')); sys.exit(0 if len(d)==6 and all(x['episodes']==2 for x in d) else 1)"
 done
-for f in training_success circle_crossing_ho circle_crossing_he passing_prox passing_noprox standing_prox standing_noprox; do
+for f in training_success adaptation_passing adaptation_standing circle_crossing_ho circle_crossing_he passing_prox passing_noprox standing_prox standing_noprox; do
   check "figure $f is a PNG" python3 -c "import sys; sys.exit(0 if open('$out/figures/$f.png','rb').read(8)==b'\x89PNG\r\n\x1a\n' else 1)"
 done
 check "html embeds the figures" grep -q "data:image/png;base64" "$out/report.html"
@@ -41,6 +41,12 @@ check "orca row" grep -q "orca (no learning)" "$out/report.md"
 check "the world is named" grep -q "of their personal space from the robot" "$out/report.md"
 check "the log-std deviation is named" grep -q "log-std -1" "$out/report.md"
 check "the CPU is named" grep -qF "Machine: $(grep -m1 'model name' /proc/cpuinfo | sed 's/.*: //')" "$out/report.md"
+check "adaptation table" grep -q "Adaptation: the robot's own clearance" "$out/report.md"
+check "adaptation rows of a learned robot" grep -q "| Ours (SI) | standing | from_start |" "$out/report.md"
+check "adaptation rows of a robot without learning" grep -q "| straight (no learning) | passing | deviation |" "$out/report.md"
+for m in si_seed0 sa_k0_seed0 sa_k15_seed0 straight orca; do
+  check "adaptation json for $m" python3 -c "import json,sys; d=json.load(open('$out/eval/${m}_adaptation.json')); sys.exit(0 if [f['family'] for f in d['families']]==['passing','standing','circle_he'] and d['families'][0]['episodes']==25 else 1)"
+done
 check "recorded pedestrians table" grep -q "Recorded pedestrians (ETH/UCY)" "$out/report.md"
 check "recorded scene rows" grep -q "| zara2_reactive |" "$out/report.md"
 check "oracle row (the floor)" grep -q "| oracle | univ |" "$out/report.md"

@@ -64,6 +64,24 @@ check "report rows" grep -q "| tiny | b | 2/2 |" runs/tiny/report.md
 check "report html" grep -q "<td>2/2</td>" runs/tiny/report.html
 check "report figure" test -s runs/tiny/success_curves.png
 
+# A plan that evaluates: eval.json and the adaptation benchmark's adaptation.json per cell, the
+# cell "trained" until both are there, and the report's evaluation and adaptation tables.
+printf 'name: ev\nout: runs/ev\nconfigs: [tiny.yaml]\nseeds: 1\neval:\n  scenarios: [circle_crossing_ho]\n  episodes: 2\n  adaptation: true\n' >ev_plan.yaml
+check "evaluating plan runs" "$SINAV" sweep ev_plan.yaml --jobs 1
+check "eval.json written" test -s runs/ev/tiny/base/seed0/eval.json
+check "adaptation.json written" python3 -c "import json,sys; d=json.load(open('runs/ev/tiny/base/seed0/adaptation.json')); sys.exit(0 if len(d['families'])==3 else 1)"
+rm runs/ev/tiny/base/seed0/adaptation.json
+check "without its benchmark the cell is trained" grep -q " trained " <("$SINAV" sweep ev_plan.yaml --list)
+check "the next run evaluates it" "$SINAV" sweep ev_plan.yaml --jobs 1
+check "and it is done" grep -q " done " <("$SINAV" sweep ev_plan.yaml --list)
+"$SINAV" sweep ev_plan.yaml --report >ev_report.txt 2>&1
+check "report: adaptation table" grep -q "Adaptation benchmark" runs/ev/report.md
+check "report: a learned row" grep -q "| tiny | base | standing | 1 |" runs/ev/report.md
+check "report: straight beside it" grep -q "| straight (no learning) | base | passing |" runs/ev/report.md
+printf 'configs: [tiny.yaml]\nseeds: 1\neval: {scenarios: [circle_crossing_ho], adaptation: 3}\n' >bad_ev.yaml
+"$SINAV" sweep bad_ev.yaml --list >/dev/null 2>bad_ev.err
+check "eval.adaptation must be a boolean" grep -q "bad_ev.yaml:3.*adaptation" bad_ev.err
+
 # The plain local run of a plan with a longer cell, stopped by SIGTERM: exit 143, the cell is
 # partial, and the next run resumes and finishes it.
 sed 's/total_steps: 2048/total_steps: 4000000/; s/checkpoint_every: 512/checkpoint_every: 2048/' \

@@ -58,6 +58,46 @@ TEST(Observation, ValuesForHandPlacedWorld) {
   EXPECT_EQ(mask[1], 1.0f);
 }
 
+TEST(Observation, TheCuesBeyondThePaperAddTheirValues) {
+  Hand h;
+  ObservationConfig cfg;
+  cfg.frame = ObservationFrame::kWorld;
+  cfg.history = 1;
+  cfg.max_humans = 3;
+  cfg.reveal_r_prox = true;
+  cfg.neighbour_gap = true;
+  EXPECT_EQ(cfg.row_size(), 6 + 3 + 6 * 2);
+  EXPECT_EQ(observation_cues(cfg), "r_prox,neighbour_gap");
+  ObservationBuilder b(cfg);
+  b.reset(h.scene, h.world);
+  std::vector<float> obs(cfg.obs_size()), mask(3);
+  b.write(h.scene, h.world, obs.data(), mask.data());
+  const int row = cfg.row_size();
+  // Row 0 is padding; row 1 human A (r_prox 0.4), row 2 human B (r_prox 0).
+  const float gap = static_cast<float>(std::sqrt(5.0) - 0.3 - 0.25);  // A-B, surface
+  const float* a = &obs[1 * row];
+  EXPECT_FLOAT_EQ(a[8], 0.4f);  // the hidden space after r_i, r_i + r_0
+  EXPECT_FLOAT_EQ(a[9], 2.0f);  // then the temporal part: d
+  EXPECT_FLOAT_EQ(a[14], gap);  // its sixth value: the gap to the nearest other human
+  EXPECT_FLOAT_EQ(a[20], gap);  // and in the history slot
+  EXPECT_FLOAT_EQ(obs[2 * row + 8], 0.0f);
+  std::vector<float> targets(3, -1.0f);
+  b.write_row_r_prox(h.scene, h.world, targets.data());
+  EXPECT_EQ(targets, (std::vector<float>{0.0f, 0.4f, 0.0f}));
+  // Alone, a human's gap is the cap.
+  Scene one = scene_of({agent({0, 0}, {3, 4}), agent({2, 0}, {2, -5})});
+  const World w1 = initial_world(one);
+  b.reset(one, w1);
+  b.write(one, w1, obs.data(), mask.data());
+  EXPECT_FLOAT_EQ(obs[2 * row + 14], static_cast<float>(ObservationConfig::kNeighbourGapCap));
+
+  ObservationConfig parsed;
+  set_observation_cues("neighbour_gap", &parsed);
+  EXPECT_TRUE(parsed.neighbour_gap);
+  EXPECT_FALSE(parsed.reveal_r_prox);
+  EXPECT_THROW(set_observation_cues("r_prox,velocity", &parsed), std::invalid_argument);
+}
+
 TEST(Observation, PaddingRowsComeFirstAndAreMasked) {
   Hand h;
   ObservationConfig cfg;

@@ -117,6 +117,25 @@ TEST(NavigationReward, TerminalTermsReplaceProgress) {
   EXPECT_EQ(at_end(EpisodeEnd::kSuccess).progress, 0.0);
 }
 
+TEST(NavigationReward, AStepCostIsPaidOnEveryStepByEveryModel) {
+  HandWorld hw = hand_world({1.0, 0.0}, {}, {});
+  RewardWeights w;
+  for (RewardModel model : {RewardModel::kSociallyIntegrated, RewardModel::kSociallyAware,
+                            RewardModel::kCollisionAvoidance}) {
+    EXPECT_EQ(compute_reward(model, w, hw.scene, hw.world, kNoEvents, EpisodeEnd::kRunning, 5.0,
+                             4.8).time, 0.0);  // Table I has none
+    w.step_cost = 0.03;
+    for (EpisodeEnd end : {EpisodeEnd::kRunning, EpisodeEnd::kSuccess}) {
+      const RewardTerms t =
+          compute_reward(model, w, hw.scene, hw.world, kNoEvents, end, 5.0, 4.8);
+      EXPECT_EQ(t.time, -0.03);
+      EXPECT_NEAR(t.total, t.terminal + t.progress + t.time + t.social + t.velocity + t.proxemic,
+                  1e-15);
+    }
+    w.step_cost = 0.0;
+  }
+}
+
 TEST(SociallyAwareReward, FixedPersonalSpaceAndPreferredSpeed) {
   // Robot at 0.5 m/s (v_pref 1.0). Two humans in range: one at surface 0.1 < r_0prox 0.2 (its own
   // r_prox 0 is irrelevant), one at surface 1.0; a third outside r_SI.

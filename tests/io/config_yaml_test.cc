@@ -268,7 +268,7 @@ TEST(ConfigErrors, UnknownKeyNamesLineAndAllowedKeys) {
   const std::string e = parse_error("reward:\n  R_g: 4\n  R_goal: 5\n");
   EXPECT_NE(e.find("cfg.yaml:3:"), std::string::npos) << e;
   EXPECT_NE(e.find("unknown key 'reward.R_goal'"), std::string::npos) << e;
-  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_time, R_v, R_vpref, model, "
+  EXPECT_NE(e.find("allowed: R_c, R_g, R_gd1, R_gd2, R_prox, R_step, R_time, R_v, R_vpref, model, "
                    "proxemic_payment, r_0prox, r_si, weighting"),
             std::string::npos)
       << e;

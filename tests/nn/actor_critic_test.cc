@@ -18,20 +18,24 @@ namespace {
 using test::random_vector;
 using test::small_shape;
 
-// L = sum(w_mean * mean) + sum(w_value * value) for fixed random weights.
+// L = sum(w_mean * mean) + sum(w_value * value) (+ sum(w_aux * aux) with the aux head) for
+// fixed random weights.
 double loss(const ActorCritic& net, const std::vector<float>& p, const std::vector<float>& obs,
             const std::vector<float>& mask, int batch, const std::vector<float>& wm,
-            const std::vector<float>& wv) {
+            const std::vector<float>& wv, const std::vector<float>& wa) {
   Workspace ws;
   net.forward(p.data(), obs.data(), mask.data(), batch, &ws);
   double l = 0.0;
   for (size_t i = 0; i < ws.mean.size(); ++i) l += static_cast<double>(wm[i]) * ws.mean[i];
   for (size_t i = 0; i < ws.value.size(); ++i) l += static_cast<double>(wv[i]) * ws.value[i];
+  for (size_t i = 0; i < ws.aux.size(); ++i) l += static_cast<double>(wa[i]) * ws.aux[i];
   return l;
 }
 
-void check_gradient(bool use_tanh) {
-  const ActorCritic net(small_shape(use_tanh));
+void check_gradient(bool use_tanh, bool aux_head = false) {
+  NetShape shape = small_shape(use_tanh);
+  shape.aux_head = aux_head;
+  const ActorCritic net(shape);
   Rng rng(5);
   const int batch = 4;
   std::vector<float> p = net.initial_params(3, -0.5);
@@ -41,11 +45,13 @@ void check_gradient(bool use_tanh) {
   mask[0] = 0.0f;  // one padding row in front of sample 0
   const std::vector<float> wm = random_vector(rng, batch * 2, 1.0);
   const std::vector<float> wv = random_vector(rng, batch, 1.0);
+  std::vector<float> wa = random_vector(rng, aux_head ? batch * 3 : 0, 1.0);
+  if (aux_head) wa[0] = 0.0f;  // the padding row has no target
 
   Workspace ws;
   net.forward(p.data(), obs.data(), mask.data(), batch, &ws);
   std::vector<float> grad(net.num_params(), 0.0f);
-  net.backward(p.data(), wm.data(), wv.data(), &ws, grad.data());
+  net.backward(p.data(), wm.data(), wv.data(), &ws, grad.data(), aux_head ? wa.data() : nullptr);
 
   const ParamLayout& layout = net.layout();
   for (const ParamTensor& t : layout.tensors) {
@@ -56,8 +62,8 @@ void check_gradient(bool use_tanh) {
       const float h = 1e-2f;
       hi[t.offset + i] += h;
       lo[t.offset + i] -= h;
-      const double fd = (loss(net, hi, obs, mask, batch, wm, wv) -
-                         loss(net, lo, obs, mask, batch, wm, wv)) / (2.0 * h);
+      const double fd = (loss(net, hi, obs, mask, batch, wm, wv, wa) -
+                         loss(net, lo, obs, mask, batch, wm, wv, wa)) / (2.0 * h);
       diff += (fd - grad[t.offset + i]) * (fd - grad[t.offset + i]);
       norm += fd * fd;
     }
@@ -68,6 +74,41 @@ void check_gradient(bool use_tanh) {
 
 TEST(FusedActorCritic, BackwardMatchesFiniteDifferencesRelu) { check_gradient(false); }
 TEST(FusedActorCritic, BackwardMatchesFiniteDifferencesTanh) { check_gradient(true); }
+// tanh: with the aux head's draws the ReLU net's random inputs put a value unit within h of its
+// kink, where central differences are off by construction.
+TEST(FusedActorCritic, BackwardWithTheAuxHeadMatchesFiniteDifferences) {
+  check_gradient(true, true);
+}
+
+TEST(FusedActorCritic, TheAuxHeadComesAfterThePolicyAndLeavesItAsItIs) {
+  NetShape s = small_shape(false);
+  const ActorCritic plain(s);
+  s.aux_head = true;
+  const ActorCritic with_aux(s);
+  const ParamLayout& l = with_aux.layout();
+  EXPECT_EQ(l.policy_total, plain.num_params());
+  EXPECT_EQ(l.tensors[l.aux_w].offset, plain.num_params());
+  EXPECT_EQ(with_aux.num_params(), plain.num_params() + s.hidden + 1);
+  Rng rng(4);
+  std::vector<float> p = random_vector(rng, with_aux.num_params(), 0.3);
+  const std::vector<float> obs = random_vector(rng, 2 * 3 * 10, 1.0);
+  Workspace a, b;
+  plain.forward(p.data(), obs.data(), nullptr, 2, &a);
+  with_aux.forward(p.data(), obs.data(), nullptr, 2, &b);
+  for (int i = 0; i < 4; ++i) EXPECT_EQ(a.mean[i], b.mean[i]);
+  ASSERT_EQ(b.aux.size(), 6u);  // (rows, batch)
+  // The prediction of row t reads the state after it: w . h[t + 1] + bias.
+  const float* w = p.data() + l.tensors[l.aux_w].offset;
+  for (int t = 0; t < 3; ++t) {
+    for (int k = 0; k < 2; ++k) {
+      double expected = p[l.tensors[l.aux_b].offset];
+      for (int j = 0; j < s.hidden; ++j) {
+        expected += w[j] * b.h[(static_cast<size_t>(t + 1) * 2 + k) * s.hidden + j];
+      }
+      EXPECT_NEAR(b.aux[t * 2 + k], expected, 1e-5) << t << " " << k;
+    }
+  }
+}
 
 TEST(FusedActorCritic, PaddingRowsWithGarbageChangeNothing) {
   NetShape s = small_shape(false);

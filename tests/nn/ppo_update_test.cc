@@ -65,5 +65,68 @@ TEST(FusedPpo, ClipAndAdamFollowTorchsFormulas) {
   EXPECT_NEAR(adam.exp_avg[0], 0.1 * 3.0 * 0.5 / (3.0 + 1e-6), 1e-7);
 }
 
+TEST(FusedPpo, TheAuxLossIsTheMeanSquaredErrorOverRealRowsWithItsGradient) {
+  NetShape shape = small_shape(true);
+  shape.aux_head = true;
+  const ActorCritic net(shape);
+  Rng rng(6);
+  const int n = 8;
+  const std::vector<float> p = random_vector(rng, net.num_params(), 0.3);
+  const std::vector<float> obs = random_vector(rng, n * 30, 1.0);
+  std::vector<float> mask(n * 3, 1.0f);
+  mask[0] = mask[3] = 0.0f;  // padding rows carry no target
+  std::vector<float> targets = random_vector(rng, n * 3, 0.3);
+  targets[0] = 1e6f;  // a padding row's target must be ignored
+  const std::vector<float> actions = random_vector(rng, 2 * n, 0.5);
+  const std::vector<float> logp = random_vector(rng, n, 0.3);
+  const std::vector<float> adv = random_vector(rng, n, 1.0);
+  const std::vector<float> ret = random_vector(rng, n, 1.0);
+  const std::vector<float> values(n, 0.0f);
+  RolloutView v{n, 3, 10, obs.data(), mask.data(), actions.data(), logp.data(), adv.data(),
+                ret.data(), values.data(), targets.data()};
+  std::vector<int64_t> index(n);
+  std::iota(index.begin(), index.end(), 0);
+  // The loss, from the network's own predictions.
+  auto mse = [&](const std::vector<float>& params) {
+    Workspace ws;
+    net.forward(params.data(), obs.data(), mask.data(), n, &ws);
+    double sum = 0.0;
+    int count = 0;
+    for (int k = 0; k < n; ++k) {
+      for (int t = 0; t < 3; ++t) {
+        if (mask[k * 3 + t] < 0.5f) continue;
+        const double e = ws.aux[t * n + k] - targets[k * 3 + t];
+        sum += e * e;
+        ++count;
+      }
+    }
+    return sum / count;
+  };
+  PpoConfig one, two;
+  one.aux_r_prox = 1.0;
+  two.aux_r_prox = 2.0;
+  std::vector<float> g1(net.num_params()), g2(net.num_params());
+  PpoUpdate u1(net, one, nullptr), u2(net, two, nullptr);
+  const UpdateStats s = u1.minibatch_gradient(v, index.data(), n, p.data(), g1.data());
+  u2.minibatch_gradient(v, index.data(), n, p.data(), g2.data());
+  EXPECT_NEAR(s.aux_loss, mse(p), 1e-6);
+  // Doubling the coefficient adds the aux loss's gradient once: compare it with differences.
+  const ParamLayout& l = net.layout();
+  for (int index_of : {l.aux_w, l.aux_b, l.w_ih, l.w_hh}) {
+    const ParamTensor& t = l.tensors[index_of];
+    for (size_t i = 0; i < t.size; i += 7) {
+      std::vector<float> hi = p, lo = p;
+      hi[t.offset + i] += 1e-2f;
+      lo[t.offset + i] -= 1e-2f;
+      const double fd = (mse(hi) - mse(lo)) / 2e-2;
+      EXPECT_NEAR(g2[t.offset + i] - g1[t.offset + i], fd, 2e-3 + 2e-2 * std::fabs(fd))
+          << t.name << "[" << i << "]";
+    }
+  }
+  v.targets = nullptr;
+  EXPECT_THROW(u1.minibatch_gradient(v, index.data(), n, p.data(), g1.data()),
+               std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace sinav::nn

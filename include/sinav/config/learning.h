@@ -29,6 +29,9 @@ struct PpoConfig {
   double ent_coef = 0.0;
   double max_grad_norm = 0.5;
   bool normalize_advantage = true;  // per minibatch
+  // Beyond the paper (docs/adaptation.md): > 0 adds the auxiliary head that predicts each row's
+  // hidden r_prox from the shared LSTM, its mean squared error weighted by this beside PPO's loss.
+  double aux_r_prox = 0.0;
 };
 
 // How the network and its PPO update are computed (docs/ppo.md).

@@ -71,6 +71,10 @@ class Env {
   // the episode ended without a reset (throws std::logic_error).
   StepResult step(const float* action, float* obs, float* mask);
 
+  // The hidden r_prox of each row's human in the last observation (max_humans floats; 0 for
+  // padding rows): the aux head's target (ppo.aux_r_prox), never part of the observation.
+  void row_r_prox(float* out) const { observation_.write_row_r_prox(scene_, world_, out); }
+
   const StepInfo& info() const { return info_; }
   const Scene& scene() const { return scene_; }
   const World& world() const { return world_; }

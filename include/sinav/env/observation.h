@@ -5,6 +5,9 @@
 //   (2)       human constant r_i, r_i + r_0
 //   (5)(k+1)  human temporal d, dp.x, dp.y, dv.x, dv.y for t, t-1, ..., t-k   (dp = p_0 - p_i,
 //                                                                             dv = v_0 - v_i)
+// Two options beyond the paper, for the adaptation study (docs/adaptation.md), add a value: the
+// human's hidden r_prox after its constant part (privileged), and its surface distance to its
+// nearest other human after each temporal part (a human-human cue).
 // Rows are sorted by centre distance, farthest first and closest last. With fewer humans than
 // max_humans the padding rows come first (mask 0; the robot part o_0 filled in, the human part
 // zero), so the real rows always end at the last row, an LSTM reading the rows in order finishes
@@ -34,6 +37,13 @@ enum class ObservationFrame {
              // heading relative to the goal direction, in (-pi, pi]
 };
 const std::vector<std::string>& observation_frame_names();  // world, heading, goal (by value)
+
+struct ObservationConfig;
+// The options beyond the paper's rows that a config turns on, as a model file names them:
+// "r_prox" and "neighbour_gap", comma separated ("" for the paper's rows).
+std::string observation_cues(const ObservationConfig& config);
+// Sets them from such a text; throws std::invalid_argument naming an unknown cue.
+void set_observation_cues(const std::string& cues, ObservationConfig* config);
 inline const char* observation_frame_name(ObservationFrame f) {
   return observation_frame_names()[static_cast<int>(f)].c_str();
 }
@@ -47,8 +57,19 @@ struct ObservationConfig {
   // radii stay in m/s and m.
   bool normalize = false;
   static constexpr double kPositionScale = 5.0;  // m
+  // The human's hidden r_prox in its row (the upper bound of the adaptation study: what a robot
+  // that knew each personal space would do); not the paper's robot.
+  bool reveal_r_prox = false;
+  // Each temporal part also holds the human's surface distance to its nearest other human, at
+  // most kNeighbourGapCap (how humans space themselves shows their personal spaces).
+  bool neighbour_gap = false;
+  static constexpr double kNeighbourGapCap = 5.0;  // m, also with nobody else present
 
-  int row_size() const { return kRobotFeatures + kHumanConstantFeatures + kTemporalFeatures * (history + 1); }
+  int constant_size() const { return kHumanConstantFeatures + (reveal_r_prox ? 1 : 0); }
+  int temporal_size() const { return kTemporalFeatures + (neighbour_gap ? 1 : 0); }
+  int row_size() const {
+    return kRobotFeatures + constant_size() + temporal_size() * (history + 1);
+  }
   int obs_size() const { return max_humans * row_size(); }
   void validate() const;
 };
@@ -65,6 +86,9 @@ class ObservationBuilder {
   void update(const Scene& scene, const World& world);
   // Writes obs (max_humans x row_size) and mask (max_humans), float32, for the current state.
   void write(const Scene& scene, const World& world, float* obs, float* mask) const;
+  // Writes the hidden r_prox of the human of each row that write() fills for this state
+  // (max_humans floats, 0 for padding): a training target (the aux head), not an observation.
+  void write_row_r_prox(const Scene& scene, const World& world, float* out) const;
 
   const ObservationConfig& config() const { return config_; }
 
@@ -73,7 +97,13 @@ class ObservationBuilder {
   void load(BinaryReader& in);
 
  private:
+  // Writes human's temporal part (temporal_size() values) at `out`.
   void temporal(const Scene& scene, const World& world, int human, float* out) const;
+  // The humans of the rows, farthest first (order_[skipped, present)), for write(): returns
+  // present; the farthest `present - max_humans` are left out.
+  int sort_rows(const Scene& scene, const World& world) const;
+  // Each human's gap to its nearest other human (neighbour_gap), into gaps_.
+  void measure_gaps(const Scene& scene, const World& world) const;
 
   ObservationConfig config_;
   int num_humans_ = 0;
@@ -82,6 +112,7 @@ class ObservationBuilder {
   std::vector<float> column_scale_;  // (row_size), 1 unless config_.normalize
   mutable std::vector<int> order_;
   mutable std::vector<double> dist_;
+  mutable std::vector<double> gaps_;  // (num_humans), measure_gaps
 };
 
 }  // namespace sinav

@@ -13,7 +13,9 @@ namespace sinav {
 // model.pt's attributes, each once: (kind, name in the file, member of PolicyModelInfo, in the
 // content hash, lo, hi). The exporter writes them in this order, the loader reads them (ints
 // range-checked against [lo, hi]), the content hash mixes the hashed ones and Python's
-// PolicyRunner.info lists them: a new model field touches this list and its test.
+// PolicyRunner.info lists them: a new model field touches this list and its test. `cues` (the
+// observation's options beyond the paper's rows, observation_cues) is written only when there are
+// some, so a model of the paper's rows has the bytes and the hash it had before the option.
 #define SINAV_POLICY_MODEL_ATTRIBUTES(X)                                 \
   X(int, history, observation.history, true, 0, 1000)                   \
   X(int, max_humans, observation.max_humans, true, 1, 4096)             \
@@ -23,7 +25,8 @@ namespace sinav {
   X(int, lstm_hidden, lstm_hidden, true, 1, 65536)                      \
   X(string, kinematics, kinematics, true, 0, 0)                         \
   X(string, reward_model, reward_model, true, 0, 0)                     \
-  X(string, sinav_version, sinav_version, false, 0, 0)
+  X(string, sinav_version, sinav_version, false, 0, 0)                  \
+  X(cues, cues, observation, true, 0, 0)
 
 // What a saved model expects of its observations, and where it came from: written into model.pt
 // by the exporter and read back by the loader — one struct for both directions.

@@ -45,6 +45,9 @@ struct RewardWeights {
   // R_vpref: socially integrated only, the weight of a preferred-speed term -R_vpref | |v_0| - v_pref |
   // added to R_nav (the paper's other placement of the velocity reward). 0 = the paper's method.
   double nav_velocity = 0.0;
+  // R_step: a cost of time, -R_step on every step (docs/adaptation.md: what makes one bubble
+  // for everybody cost something). 0 = Table I.
+  double step_cost = 0.0;
   SocialWeighting weighting = SocialWeighting::kUniform;
   ProxemicPayment proxemic_payment = ProxemicPayment::kPerEntry;  // docs/learning.md
 
@@ -54,6 +57,7 @@ struct RewardWeights {
 struct RewardTerms {
   double terminal = 0.0;   // +R_g, -R_c or -R_time
   double progress = 0.0;   // dense goal-distance term (0 on terminal steps)
+  double time = 0.0;       // -R_step on every step (0 unless reward.R_step is set)
   double social = 0.0;     // R_SA (socially integrated), 0 for the other models
   double velocity = 0.0;   // velocity term of the baselines (SA, CA)
   double proxemic = 0.0;   // proxemic term of the socially aware baseline

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <variant>
 #include <vector>
@@ -57,8 +58,10 @@ struct CircleCrossing {
 //   standing (standing_*): they stand talking across the robot's path and barely move (0.1 m/s),
 //     so they cannot simply give way (Fig. 6's contrast in a world where walking humans do).
 struct Passing {
-  double r_prox = 0.8;  // m, both humans
+  double r_prox = 0.8;  // m, both humans (the first one's when r_prox_second is set)
   bool standing = false;
+  std::optional<double> r_prox_second;  // m, the second human's (the adaptation benchmark's
+                                        // mixed pairs, eval/adaptation.h)
 };
 
 // CrowdNav's square crossing: humans start and end on opposite halves of a square.

@@ -12,6 +12,7 @@ namespace sinav {
 struct RecordedStep {
   World world;                        // state after the step (frame 0: the initial state)
   std::vector<int> robot_violations;  // humans whose personal space the robot is inside
+  std::vector<int> robot_entries;     // of them, those it was not inside at the step before
   bool robot_active = true;           // false after the robot's episode ended (humans walk on)
 };
 

@@ -23,6 +23,7 @@ struct RunDir {
   std::string model() const { return dir + "/model.pt"; }
   std::string summary() const { return dir + "/summary.json"; }
   std::string eval() const { return dir + "/eval.json"; }
+  std::string adaptation() const { return dir + "/adaptation.json"; }  // a sweep's benchmark
 };
 
 // summary.json's members, each once: (type, name). The JSON writer and the strict reader are made

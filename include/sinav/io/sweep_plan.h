@@ -13,6 +13,7 @@
 //     scenarios: [circle_crossing_ho, circle_crossing_he]   # in the cell's own world
 //     episodes: 100
 //     seed: 1000
+//     adaptation: true                  # also the adaptation benchmark (adaptation.json)
 //
 // Cell i (0-based) is config i / (V·S), variant (i / S) % V, seed index i % S; its run directory
 // is OUT/CONFIG_STEM/VARIANT/seedSEED.
@@ -42,6 +43,9 @@ struct SweepEval {
   std::vector<std::string> scenarios;  // empty: no evaluation
   int episodes = 100;
   uint64_t seed = 1000;
+  // Also the adaptation benchmark (eval/adaptation.h; RUN_DIR/adaptation.json), its circle
+  // crossing with `episodes` episodes from `seed`.
+  bool adaptation = false;
   bool enabled() const { return !scenarios.empty(); }
 };
 
@@ -81,7 +85,8 @@ std::string sweep_eval_path(const SweepCell& cell);
 // A cell's run directory:
 //   pending  nothing trained yet
 //   partial  training started (progress.csv), not finished
-//   trained  finished (summary.json intact), the plan evaluates and eval.json is not there yet
+//   trained  finished (summary.json intact), the plan evaluates and eval.json (or, when it asks
+//            for the benchmark, adaptation.json) is not there yet
 //   done     finished (and evaluated when the plan evaluates)
 //   stale    it holds a run of another config than the cell's (the plan was changed since)
 //   damaged  summary.json, progress.csv, config.yaml or eval.json cannot be read

@@ -7,8 +7,10 @@
 #include <string>
 #include <vector>
 
+#include "sinav/eval/adaptation.h"
 #include "sinav/eval/metrics.h"
 #include "sinav/report/report.h"
+#include "sinav/viz/plot.h"
 
 namespace sinav {
 
@@ -20,6 +22,7 @@ struct MethodResults {
   std::vector<std::map<std::string, ScenarioMetrics>> seeds;  // per seed: scenario -> metrics
   std::vector<double> train_seconds;                          // per seed, wall time of training
   std::vector<double> final_success_rate;                     // per seed, last progress row
+  std::vector<AdaptationResult> adaptation;                   // per seed, the benchmark
   bool learned = true;  // false for the robots without learning (straight, orca): no training
 };
 
@@ -52,6 +55,15 @@ const PaperRow* paper_table2(const std::string& scenario_short, const std::strin
 // confidence half-width across the seeds (seed_cell, ratio_cell).
 std::vector<std::string> recorded_table_row(const std::string& robot, const std::string& scene,
                                             const std::vector<ScenarioMetrics>& seeds);
+
+// The adaptation benchmark of every method (eval/adaptation.h): per family its slope of clearance
+// over r_prox (one seed: the fit's; several: the mean ± the 95 % half-width across seeds), r2,
+// the mean clearance at each grid value and the entries per grid value.
+ReportTable adaptation_table(const std::vector<MethodResults>& methods);
+// The clearance of `family` at each grid value, one curve per method (its seeds' mean): the
+// quantitative Fig. 6. Methods without that family are left out.
+std::vector<Curve> adaptation_curves(const std::vector<MethodResults>& methods,
+                                     const std::string& family);
 
 std::string report_markdown(const ReproduceReport& report);
 // The same content; images are embedded (base64) so the page stands alone.

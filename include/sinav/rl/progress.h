@@ -22,6 +22,7 @@ struct ProgressRow {
          explained_variance = 0;
   // Not in the CSV:
   int update = 0;
+  double aux_loss = 0;  // the aux head's mean squared error (ppo.aux_r_prox), 0 without it
   double rollout_seconds = 0, update_seconds = 0;
 };
 
