@@ -8,7 +8,11 @@ packages=(
   libtorch-dev libopenblas0-pthread libopenblas-pthread-dev libgloo-dev
   libcairo2-dev chromium
   clang libclang-rt-14-dev parallel
-  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch
+  python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch python3-yaml
+  # What Stable-Baselines3 needs besides torch (Debian has neither SB3 nor Gymnasium, README.md)
+  python3-cloudpickle python3-pandas python3-matplotlib
+  # A one-node Slurm cluster for the sweep recipe's test (tests/cli/slurm_test.sh)
+  munge slurmctld slurmd slurm-client
 )
 missing=()
 for p in "${packages[@]}"; do

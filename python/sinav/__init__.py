@@ -7,7 +7,8 @@
 
     vec = sinav.VecEnv("circle_crossing", num_envs=16, seed=0, threads=2)
 
-See docs/python.md.
+With Gymnasium: gymnasium.make("sinav/circle_crossing-v0", history=15); with Stable-Baselines3:
+import sinav.sb3 (docs/python.md).
 """
 
 from . import _sinav, spaces
@@ -22,10 +23,20 @@ __all__ = ["Config", "SinavEnv", "VecEnv", "evaluate", "features", "load_config"
 
 __version__ = "0.1.0"
 
+if spaces.HAVE_GYMNASIUM:  # gymnasium.make("sinav/circle_crossing-v0", ...) (_registration.py)
+    import gymnasium as _gymnasium
+
+    from ._registration import register_envs as _register_envs
+    _register_envs(_gymnasium)
+
 
 def features() -> dict:
-    """What this build has: {"render": bool, "evaluate": bool, "gymnasium": bool}."""
-    return dict(_sinav._features, gymnasium=spaces.HAVE_GYMNASIUM)
+    """What this build and this Python have: {"render", "evaluate", "policy_runner" (the C++
+    parts built), "gymnasium" (real gymnasium.spaces and ids), "stable_baselines3" (sinav.sb3
+    can be imported)}, each a bool."""
+    import importlib.util
+    return dict(_sinav._features, gymnasium=spaces.HAVE_GYMNASIUM,
+                stable_baselines3=importlib.util.find_spec("stable_baselines3") is not None)
 
 
 def model_frame(module) -> str:

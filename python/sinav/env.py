@@ -29,7 +29,9 @@ class SinavEnv(_Base):
     draw (env i of VecEnv(seed=s) draws the stream vec_env_seed(s, i)). reset() without a seed continues the stream.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 5}
+    # rgb_array in builds with the renderer (sinav.features()["render"]).
+    metadata = {"render_modes": ["rgb_array"] if _sinav._features["render"] else [],
+                "render_fps": 5}
 
     def __init__(self, config, render_mode=None, render_width=640, render_height=480):
         if render_mode not in (None, "rgb_array"):
@@ -47,6 +49,8 @@ class SinavEnv(_Base):
         self.scene_seed = None  # the raw seed of the current episode's scene
 
     def reset(self, *, seed=None, options=None):
+        if seed is not None:  # ValueError for a bad seed, before Gymnasium sees it
+            seed = _check_seed(seed)
         if _Base is not object:
             super().reset(seed=seed)
         options = options or {}

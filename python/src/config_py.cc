@@ -211,6 +211,10 @@ void bind_config(py::module_& m) {
       .def_property_readonly("train_seed", [](const ExperimentConfig& c) { return c.train.seed; })
       .def("to_yaml", [](const ExperimentConfig& c) { return experiment_config_to_yaml(c); },
            "The fully resolved config as YAML (what `sinav config` prints).")
+      // Read-only from Python, so a copy may be the object itself: Gymnasium deep-copies the
+      // kwargs of gymnasium.make (a Config among them) whenever it makes an env again.
+      .def("__copy__", [](const py::object& self) { return self; })
+      .def("__deepcopy__", [](const py::object& self, const py::dict&) { return self; })
       .def("__repr__", [](const ExperimentConfig& c) {
         return "<sinav.Config scenario=" + c.env.scenario.name +
                " humans=" + std::to_string(scenario_num_humans(c.env.scenario)) +

@@ -1,11 +1,13 @@
 // sinav._sinav.PolicyRunner: the C++ inference of `sinav eval` (include/sinav/policy_runner.h;
-// fused or TorchScript), for comparing it with torch.jit.load in Python. Built only when sinav_rl
+// fused or TorchScript), for comparing it with torch.jit.load in Python; and export_policy, the
+// writer of model.pt for networks trained in Python (sinav.sb3.export). Built only when sinav_rl
 // (libtorch) exists; sinav.features()["policy_runner"] reports it.
 #include "bindings.h"
 
 #include <cmath>
 
 #ifdef SINAV_PY_HAS_RL
+#include "sinav/rl/policy_export.h"
 #include "sinav/rl/policy_file.h"
 #endif
 
@@ -71,6 +73,33 @@ void bind_policy(py::module_& m) {
            },
            py::arg("obs"), py::arg("mask"),
            "Deterministic actions (batch, 2): the Gaussian mean clipped to [-1, 1].");
+  m.def(
+      "export_policy",
+      [](ExperimentConfig config, const py::dict& tensors, const std::string& path,
+         int lstm_hidden, std::vector<int> policy_layers, std::vector<int> value_layers,
+         const std::string& activation) {
+        config.policy.lstm_hidden = lstm_hidden;
+        config.policy.policy_layers = std::move(policy_layers);
+        config.policy.value_layers = std::move(value_layers);
+        config.policy.activation = activation;
+        std::vector<NamedTensor> named;
+        for (const auto& [key, value] : tensors) {
+          using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;
+          const Floats a = Floats::ensure(value);
+          NamedTensor t;
+          t.name = key.cast<std::string>();
+          if (!a) throw py::value_error("policy tensor '" + t.name + "' is not a float array");
+          t.shape.assign(a.shape(), a.shape() + a.ndim());
+          t.values.assign(a.data(), a.data() + a.size());
+          named.push_back(std::move(t));
+        }
+        export_named_policy(config, named, path);
+      },
+      py::arg("config"), py::arg("tensors"), py::arg("path"), py::kw_only(),
+      py::arg("lstm_hidden"), py::arg("policy_layers"), py::arg("value_layers"),
+      py::arg("activation"),
+      "Writes model.pt of a network given as {name: float array} (include/sinav/rl/"
+      "policy_export.h: the names and shapes) for the env of `config`.");
 #else
   (void)m;
 #endif
