@@ -65,4 +65,8 @@ add_test(NAME viz_html_chromium COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viz/htm
 if(SINAV_WITH_TORCH)
   add_test(NAME reproduce_end_to_end COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
   set_tests_properties(reproduce_end_to_end PROPERTIES TIMEOUT 900)
+  # The shipped Slurm array recipe on a one-node cluster on localhost (docs/sweeps.md); exit 77,
+  # a skip, when Slurm is not installed or does not start (`ctest -R slurm -V` says why).
+  add_test(NAME slurm_sweep COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/slurm_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_sweep PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 endif()
