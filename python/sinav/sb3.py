@@ -25,7 +25,7 @@ try:
     import torch
     from stable_baselines3.common.monitor import Monitor
     from stable_baselines3.common.torch_layers import BaseFeaturesExtractor
-    from stable_baselines3.common.vec_env import VecNormalize
+    from stable_baselines3.common.vec_env import VecEnvWrapper, VecNormalize
     from stable_baselines3.common.vec_env.base_vec_env import VecEnv as _Sb3VecEnv
 except ImportError as e:  # pragma: no cover - depends on the machine
     raise ImportError(f"sinav.sb3 needs Stable-Baselines3 >= 2.3 and its torch and Gymnasium "
@@ -270,12 +270,16 @@ def export(model, path, config=None):
     `sinav eval --policy PATH`, `sinav render`, sinav.evaluate(..., PolicyRunner(PATH)) and
     torch.jit.load take it, and its deterministic actions are SB3's predict(...,
     deterministic=True). ValueError when the policy or the env cannot be written so (see
-    network_of; observations normalised by VecNormalize, which model.pt cannot hold)."""
+    network_of; observations normalised by VecNormalize, whose statistics model.pt cannot
+    hold)."""
     env = model.get_env()
-    if isinstance(env, VecNormalize):
-        raise ValueError("the model's env is wrapped in VecNormalize, whose statistics model.pt "
-                         "cannot hold; train without it (sinav's observation.normalize is in "
-                         "the env)")
+    wrapper = env
+    while isinstance(wrapper, VecEnvWrapper):
+        if isinstance(wrapper, VecNormalize) and wrapper.norm_obs:
+            raise ValueError("the model's env normalises observations (VecNormalize), whose "
+                             "statistics model.pt cannot hold; train without norm_obs "
+                             "(sinav's observation.normalize is in the env)")
+        wrapper = wrapper.venv
     if config is None:
         config = getattr(env.unwrapped if env is not None else None, "config", None)
         if not isinstance(config, _sinav.Config):

@@ -228,7 +228,16 @@ def test_export_refuses_what_model_pt_cannot_hold(run, sb3, tmp_path):
     other = sinav.load_config("circle_crossing", overrides=TINY + ["observation.history=2"])
     with pytest.raises(ValueError, match="the model observes"):
         sb3.export(run["model"], path, config=other)
+    from stable_baselines3.common.vec_env import VecNormalize
+    normalised = PPO(env=VecNormalize(env), **sb3.ppo_kwargs(env.config, ENVS))
+    with pytest.raises(ValueError, match=r"normalises observations \(VecNormalize\)"):
+        sb3.export(normalised, path)
     assert not os.path.exists(path)
+    if sinav.features().get("policy_runner"):  # rewards alone normalised: model.pt holds it all
+        rewards_only = PPO(env=VecNormalize(env, norm_obs=False),
+                           **sb3.ppo_kwargs(env.config, ENVS))
+        sb3.export(rewards_only, str(tmp_path / "rewards_only.pt"))
+        sinav._sinav.PolicyRunner(str(tmp_path / "rewards_only.pt"))
     if not sinav.features().get("policy_runner"):
         return
     net = sb3.network_of(run["model"].policy)
