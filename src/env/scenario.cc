@@ -104,7 +104,45 @@ Scene build(const ScenarioSpec& spec, const CircleCrossing& cc, Rng& rng) {
   return scene;
 }
 
-Scene build(const ScenarioSpec& spec, const Passing& p, Rng&) {
+// pedestrian_zone: a walking pair coming the other way (the second 1.5-4 m behind the first,
+// each within 0.5 m of the axis) or a standing pair near the robot's path (the first within 1.2 m
+// of it, 1-1.6 m apart, 0.1 m/s), their spaces HO or HE.
+Scene build_pedestrian_zone(const ScenarioSpec& spec, Rng& rng) {
+  Scene scene;
+  scene.agents.push_back(make_robot(spec.robot, {-5.0, 0.0}, {5.0, 0.0}));
+  const bool standing = rng.bernoulli(0.5);
+  const bool homogeneous = rng.bernoulli(0.5);
+  const HumanDistribution& d = spec.humans;
+  const double shared_r_prox = rng.uniform(d.r_prox_min, d.r_prox_max);
+  Vec2 first;
+  for (int k = 0; k < 2; ++k) {
+    Vec2 start;
+    if (standing) {
+      if (k == 0) {
+        start = {rng.uniform(-1.5, 1.5), rng.uniform(-1.2, 1.2)};
+      } else {
+        const double angle = rng.uniform(0.0, 2.0 * kPi), gap = rng.uniform(1.0, 1.6);
+        start = first + Vec2{gap * std::cos(angle), gap * std::sin(angle)};
+      }
+    } else {
+      start = {k == 0 ? rng.uniform(2.0, 4.0) : first.x + rng.uniform(1.5, 4.0),
+               rng.uniform(-0.5, 0.5)};
+    }
+    if (k == 0) first = start;
+    const Vec2 goal = standing ? start : start - Vec2{10.0, 0.0};
+    AgentParams h = draw_human(d, rng, start, goal);
+    if (standing) {
+      h.v_pref = 0.1;  // they barely move: they cannot simply give way
+      h.start_heading = rng.uniform(-kPi, kPi);
+    }
+    if (homogeneous) h.r_prox = shared_r_prox;
+    scene.agents.push_back(h);
+  }
+  return scene;
+}
+
+Scene build(const ScenarioSpec& spec, const Passing& p, Rng& rng) {
+  if (p.random_layout) return build_pedestrian_zone(spec, rng);
   Scene scene;
   scene.agents.push_back(make_robot(spec.robot, {-5.0, 0.0}, {5.0, 0.0}));
   struct Human {
@@ -189,7 +227,8 @@ Scene build(const ScenarioSpec& spec, const ScenarioMixture& m, Rng& rng) {
 const std::vector<std::string>& scenario_names() {
   static const std::vector<std::string> names = {
       "circle_crossing", "circle_crossing_ho", "circle_crossing_he", "passing_prox",
-      "passing_noprox",  "standing_prox",      "standing_noprox",    "square_crossing"};
+      "passing_noprox",  "standing_prox",      "standing_noprox",    "pedestrian_zone",
+      "square_crossing"};
   return names;
 }
 
@@ -217,7 +256,14 @@ ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
       throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
     }
     const bool prox = name == "passing_prox" || name == "standing_prox";
-    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0, std::nullopt};
+    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0, std::nullopt, false};
+    return spec;
+  }
+  if (name == "pedestrian_zone") {
+    if (num_humans >= 0 && num_humans != 2) {
+      throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
+    }
+    spec.kind = Passing{0.8, false, std::nullopt, true};
     return spec;
   }
   if (name == "square_crossing") {

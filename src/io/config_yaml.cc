@@ -281,6 +281,7 @@ std::string experiment_config_fingerprint(const ExperimentConfig& config,
     if (p->r_prox_second) {
       o << "scenario.passing_r_prox_second = " << io::shortest(*p->r_prox_second) << "\n";
     }
+    if (p->random_layout) o << "scenario.passing_random_layout = 1\n";
   } else if (const auto* f = std::get_if<FileScenario>(&spec.kind)) {
     // The scene's agents, every field (a changed file is another run).
     o << "scenario.time_limit = " << io::shortest(f->time_limit) << "\n";

@@ -23,12 +23,13 @@ bool is_circle(const std::string& n) { return n.rfind("circle_crossing", 0) == 0
 bool is_passing(const std::string& n) { return n.rfind("passing", 0) == 0; }
 bool is_standing(const std::string& n) { return n.rfind("standing", 0) == 0; }
 bool is_fixed(const std::string& n) { return is_passing(n) || is_standing(n); }
+bool is_pair(const std::string& n) { return is_fixed(n) || n == "pedestrian_zone"; }
 
 TEST_P(BuiltInScenario, DrawsValidScenes) {
   const std::string name = GetParam();
   const ScenarioSpec spec = scenario_by_name(name);
   const int humans = scenario_num_humans(spec);
-  EXPECT_EQ(humans, is_fixed(name) ? 2 : 7);
+  EXPECT_EQ(humans, is_pair(name) ? 2 : 7);
   int homogeneous_scenes = 0;
   for (uint64_t seed = 0; seed < 200; ++seed) {
     const Scene s = make_scene(spec, seed);
@@ -53,12 +54,13 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
       EXPECT_EQ(h.policy, HumanPolicy::kOrca);
       all_same_r_prox = all_same_r_prox && h.r_prox == s.agents[1].r_prox;
       if (is_fixed(name)) continue;
-      EXPECT_GE(h.v_pref, 0.5);
-      EXPECT_LE(h.v_pref, 1.0);
       EXPECT_GE(h.cooperation, 0.3);
       EXPECT_LE(h.cooperation, 0.7);
       EXPECT_GE(h.r_prox, 0.0);
       EXPECT_LE(h.r_prox, 0.8);
+      if (name == "pedestrian_zone") continue;  // its speeds: its own test below
+      EXPECT_GE(h.v_pref, 0.5);
+      EXPECT_LE(h.v_pref, 1.0);
     }
     if (all_same_r_prox) ++homogeneous_scenes;
     for (int i = 0; i < s.num_agents(); ++i) {
@@ -114,6 +116,40 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
     EXPECT_GT(homogeneous_scenes, 70);
     EXPECT_LT(homogeneous_scenes, 130);
   }
+}
+
+TEST(PedestrianZone, DrawsWalkingAndStandingPairsOfHoAndHeSpaces) {
+  const ScenarioSpec spec = scenario_by_name("pedestrian_zone");
+  int standing = 0, homogeneous = 0;
+  const int n = 400;
+  for (uint64_t seed = 0; seed < n; ++seed) {
+    const Scene s = make_scene(spec, seed);
+    EXPECT_EQ(s.agents[0].start, Vec2(-5, 0));
+    EXPECT_EQ(s.agents[0].goal, Vec2(5, 0));
+    const AgentParams &a = s.agents[1], &b = s.agents[2];
+    const bool stands = a.start == a.goal;
+    EXPECT_EQ(stands, b.start == b.goal) << seed;  // a pair does the same
+    if (stands) {
+      ++standing;
+      EXPECT_EQ(a.v_pref, 0.1);
+      EXPECT_LE(std::fabs(a.start.x), 1.5);
+      EXPECT_LE(std::fabs(a.start.y), 1.2);
+      EXPECT_LE(norm(b.start - a.start), 1.6 + 1e-12);  // near each other (>= 1 m: above)
+    } else {
+      for (const AgentParams* h : {&a, &b}) {
+        EXPECT_GE(h->v_pref, 0.5);
+        EXPECT_LE(std::fabs(h->start.y), 0.5);  // in the robot's way
+        EXPECT_EQ(h->goal, h->start - Vec2(10, 0));  // walking toward it
+      }
+      EXPECT_GE(b.start.x - a.start.x, 1.5);  // one after the other
+    }
+    homogeneous += a.r_prox == b.r_prox;
+  }
+  EXPECT_GT(standing, n / 2 - 40);
+  EXPECT_LT(standing, n / 2 + 40);
+  EXPECT_GT(homogeneous, n / 2 - 40);
+  EXPECT_LT(homogeneous, n / 2 + 40);
+  EXPECT_THROW(scenario_by_name("pedestrian_zone", 3), std::invalid_argument);
 }
 
 TEST(CircleCrossing, AntipodalGoalsAreTheAntipodePlusNoise) {

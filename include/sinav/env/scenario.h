@@ -57,11 +57,16 @@ struct CircleCrossing {
 //   walking (passing_*): they come the other way, one after the other, slightly off the axis;
 //   standing (standing_*): they stand talking across the robot's path and barely move (0.1 m/s),
 //     so they cannot simply give way (Fig. 6's contrast in a world where walking humans do).
+// pedestrian_zone draws both layouts at random (random_layout; docs/scenarios.md): a walking or a
+// standing pair (1/2 each) at random places along the robot's 10 m, with the humans' speeds,
+// cooperation and personal spaces (HO or HE, 1/2 each) from the humans' distribution — the
+// benchmark's situations as training episodes (docs/adaptation.md).
 struct Passing {
   double r_prox = 0.8;  // m, both humans (the first one's when r_prox_second is set)
   bool standing = false;
   std::optional<double> r_prox_second;  // m, the second human's (the adaptation benchmark's
                                         // mixed pairs, eval/adaptation.h)
+  bool random_layout = false;           // pedestrian_zone
 };
 
 // CrowdNav's square crossing: humans start and end on opposite halves of a square.
@@ -147,7 +152,7 @@ int scenario_generated_humans(const ScenarioSpec& spec);
 bool set_scenario_generated_humans(ScenarioSpec& spec, int humans);
 
 // The built-in names: circle_crossing (HO/HE mix), circle_crossing_ho, circle_crossing_he,
-// passing_prox, passing_noprox, standing_prox, standing_noprox, square_crossing.
+// passing_prox, passing_noprox, standing_prox, standing_noprox, pedestrian_zone, square_crossing.
 const std::vector<std::string>& scenario_names();
 
 // A built-in scenario by name (scene files: io/scenario_yaml.h's resolve_scenario). num_humans < 0
