@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "sinav/base/files.h"
@@ -31,7 +32,11 @@ void check_output_file(const std::string& path) {
 }
 
 int run_calibrate(const CalibrateArgs& args) {
-  if (!args.out.empty()) check_output_file(args.out);
+  std::optional<OutputFileLock> lock;  // one writer per output file
+  if (!args.out.empty()) {
+    check_output_file(args.out);
+    lock.emplace(args.out);
+  }
   CalibrationPlan plan = load_calibration_plan(args.plan);
   if (args.episodes > 0) plan.episodes = args.episodes;
   StatusLine status(args.quiet, 0.0);

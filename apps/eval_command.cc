@@ -4,11 +4,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
+#include "sinav/base/files.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/io/eth_ucy.h"
@@ -49,9 +51,14 @@ int run_eval(const EvalArgs& args) {
   const std::vector<std::string> names = split_commas(args.scenarios);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
-  for (const std::string& n : names) specs.push_back(scenario_arg(n, args.humans, args.sets));
+  for (const std::string& n : names) {
+    specs.push_back(scenario_arg(n, args.humans, args.sets));
+    check_planners_apply("--policy", args.policy.policy, args.policy.shield, specs.back());
+  }
   const RobotPolicy policy = load_robot_policy(args.policy);
-  if (!args.out.empty()) std::filesystem::create_directories(args.out);
+  // One writer per output directory: a second `eval --out` (or `train`) into it is refused.
+  std::optional<RunDirLock> lock;
+  if (!args.out.empty()) lock.emplace(args.out);
 
   // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
   // and written, and the exit code says it was stopped.

@@ -67,6 +67,27 @@ void add_policy_options(CLI::App* sub, PolicyArgs* args) {
       ->capture_default_str();
 }
 
+void check_planners_apply(const std::string& flag, const std::string& policy, bool shield,
+                          const ScenarioSpec& spec) {
+  const bool baseline = is_baseline(policy);
+  const BaselinePolicy b = baseline ? parse_baseline_policy(policy) : BaselinePolicy::kOrca;
+  const bool oracle =
+      baseline && (b == BaselinePolicy::kOracle || b == BaselinePolicy::kOracleSeen);
+  const bool plans = oracle || (baseline && b == BaselinePolicy::kPredictive);
+  try {
+    if (oracle) {
+      std::string part;
+      const ScenePeople people = scenario_people(spec, &part);
+      check_oracle_applies(spec.sim.kinematics, people,
+                           part == spec.name ? "scenario '" + part + "'"
+                                             : "part '" + part + "' of '" + spec.name + "'");
+    }
+    if (plans || shield) check_planner_step(scenario_robot_v_pref(spec), spec.sim.dt);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError((plans ? flag + " " + policy : std::string("--shield")) + ": " + e.what());
+  }
+}
+
 RobotPolicy load_robot_policy(const PolicyArgs& args) {
   const RobotPolicy policy = robot_policy(args.policy, args.inference);
   return args.shield ? shielded_policy(policy) : policy;

@@ -22,4 +22,11 @@ void add_policy_options(CLI::App* sub, PolicyArgs* args);
 // ignore `inference`.
 RobotPolicy load_robot_policy(const PolicyArgs& args);
 
+// Throws UsageError, before any episode, when a planning robot in what was typed cannot act on
+// the scenario: `policy` (`oracle` and `oracle_seen`: the holonomic robot among replayed people;
+// them and `predictive`: a robot step the planner's grid takes) or, with `shield`, the shield's
+// plan. `flag` names the option (--policy, --robot) in the message.
+void check_planners_apply(const std::string& flag, const std::string& policy, bool shield,
+                          const ScenarioSpec& spec);
+
 }  // namespace sinav::cli

@@ -6,6 +6,7 @@
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
+#include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/viz/figure.h"
@@ -36,7 +37,9 @@ int run_render(const RenderArgs& args) {
     throw UsageError("--out must end in .png, .svg, .pdf or .html (got '" + args.out + "')");
   }
   const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
+  check_planners_apply("--policy", args.policy.policy, args.policy.shield, spec);
   const RobotPolicy policy = load_robot_policy(args.policy);
+  const OutputFileLock lock(args.out);  // one writer per output file
   const EnvConfig cfg = eval_env_config(spec, policy);
   // The same episode `sinav eval --seed S` evaluates as its episode number `--episode`.
   EpisodeRecord rec;

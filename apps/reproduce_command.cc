@@ -11,6 +11,7 @@
 #include "status_line.h"
 
 #ifdef SINAV_WITH_TORCH
+#include "sinav/base/files.h"
 #include "sinav/reproduce/reproduce.h"
 #endif
 
@@ -67,6 +68,7 @@ int run_reproduce(const ReproduceArgs& args, const std::string& command_line) {
     status.show(line);
   };
   options.progress_seconds = ::isatty(STDERR_FILENO) ? 1.0 : 30.0;
+  const RunDirLock lock(args.out);  // one reproduction per output directory
   const ReproduceOutputs out = run_reproduction(options, std::cerr);
   restore_stop_signals();
   status.finish();

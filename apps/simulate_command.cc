@@ -5,7 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "policy_arg.h"
 #include "scenario_arg.h"
+#include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/episode.h"
 #include "sinav/env/scenario.h"
@@ -34,9 +36,14 @@ int run_simulate(const SimulateArgs& args) {
     throw UsageError(e.what());
   }
   const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
+  check_planners_apply("--robot", args.robot, false, spec);
 
+  std::unique_ptr<OutputFileLock> lock;  // one writer per output file
   std::unique_ptr<TrajectoryWriter> traj;
-  if (!args.trajectories.empty()) traj = std::make_unique<TrajectoryWriter>(args.trajectories);
+  if (!args.trajectories.empty()) {
+    lock = std::make_unique<OutputFileLock>(args.trajectories);
+    traj = std::make_unique<TrajectoryWriter>(args.trajectories);
+  }
 
   SimWorkspace ws;
   int success = 0, collisions = 0, timeouts = 0;

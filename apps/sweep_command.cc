@@ -128,7 +128,7 @@ int run_task(const SweepPlan& plan, int64_t task) {
       std::cerr << "sinav sweep: cell " << task << " trained; evaluating\n";
       evaluate_sweep_cell(plan, cell);
     }
-  } catch (const RunDirInUse& e) {
+  } catch (const OutputInUse& e) {
     std::cerr << "sinav sweep: cell " << task << " skipped: " << e.what() << "\n";
     return kCellInUse;
   }

@@ -3,7 +3,7 @@
 #     -DSINAV_WITH_PYTHON=OFF -DSINAV_BUILD_TESTS=OFF -DSINAV_BUILD_BENCH=OFF
 # and run scripts/fuzz.sh (docs/reliability.md).
 # yaml-cpp too: the targets catch its exceptions to report them as findings.
-foreach(target config scene set plan sweep_plan model_seal eth_ucy)
+foreach(target config scene set plan sweep_plan model_seal eth_ucy recording mixture planner)
   add_executable(fuzz_${target} fuzz_${target}.cc)
   target_link_libraries(fuzz_${target} PRIVATE sinav_core yaml-cpp)
   target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 seconds="${1:-60}"
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(config scene set plan sweep_plan model_seal eth_ucy checkpoint)
+[ ${#targets[@]} -eq 0 ] && targets=(config scene set plan sweep_plan model_seal eth_ucy recording mixture planner checkpoint)
 CC=clang CXX=clang++ cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSINAV_FUZZ=ON \
   -DSINAV_WITH_TORCH=OFF -DSINAV_WITH_PYTHON=OFF -DSINAV_BUILD_TESTS=OFF \
   -DSINAV_BUILD_BENCH=OFF >/dev/null

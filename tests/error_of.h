@@ -8,11 +8,13 @@
 
 namespace sinav::test {
 
-// The message of the std::invalid_argument that `f` throws ("" if it throws none).
-inline std::string error_of(const std::function<void()>& f) {
+// The message of the E (std::invalid_argument: what was typed or a file's key; std::runtime_error:
+// a file's contents) that `f` throws ("" if it throws none).
+template <class E = std::invalid_argument>
+std::string error_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const std::invalid_argument& e) {
+  } catch (const E& e) {
     return e.what();
   }
   return "";

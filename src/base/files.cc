@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -99,34 +100,66 @@ std::string read_file(const std::string& path, size_t max_bytes) {
   return bytes;
 }
 
-RunDirLock::RunDirLock(const std::string& dir) {
-  std::filesystem::create_directories(dir);
-  const std::string path = (std::filesystem::path(dir) / ".lock").string();
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0) fail("cannot open the run lock", path);
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+namespace {
+
+// Opens `lock_path` and takes its flock, or throws OutputInUse naming `what` and the holder's PID.
+int take_lock(const std::string& lock_path, const std::string& what) {
+  const int fd = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0) fail("cannot open the lock", lock_path);
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     const int err = errno;
     char buf[32] = {0};
-    const ssize_t n = ::pread(fd_, buf, sizeof buf - 1, 0);
+    const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
     std::string pid = n > 0 ? std::string(buf, static_cast<size_t>(n)) : "?";
     while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-    ::close(fd_);
-    fd_ = -1;
+    ::close(fd);
     if (err == EWOULDBLOCK) {
-      throw RunDirInUse(dir + " is in use by another sinav process (PID " + pid +
+      throw OutputInUse(what + " is in use by another sinav process (PID " + pid +
                         "); wait for it to finish or stop it first");
     }
     errno = err;
-    fail("cannot lock", path);
+    fail("cannot lock", lock_path);
   }
+  return fd;
+}
+
+void write_pid(int fd) {
   const std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd_, 0) != 0 || ::pwrite(fd_, pid.data(), pid.size(), 0) < 0) {
+  if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
     // The lock holds without the PID; only the message of a second writer is poorer.
   }
 }
 
+}  // namespace
+
+RunDirLock::RunDirLock(const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  fd_ = take_lock((std::filesystem::path(dir) / ".lock").string(), dir);
+  write_pid(fd_);
+}
+
 RunDirLock::~RunDirLock() {
   if (fd_ >= 0) ::close(fd_);  // releases the flock
+}
+
+OutputFileLock::OutputFileLock(const std::string& path) : lock_path_(path + ".lock") {
+  for (;;) {
+    fd_ = take_lock(lock_path_, path);
+    // The holder before us removes the lock file before it lets go of it: a lock taken on the
+    // removed file is nobody's, so take the one now at the path.
+    struct stat held, named;
+    if (::fstat(fd_, &held) == 0 && ::stat(lock_path_.c_str(), &named) == 0 &&
+        held.st_dev == named.st_dev && held.st_ino == named.st_ino) {
+      break;
+    }
+    ::close(fd_);
+  }
+  write_pid(fd_);
+}
+
+OutputFileLock::~OutputFileLock() {
+  ::unlink(lock_path_.c_str());  // while still held: see the constructor
+  ::close(fd_);
 }
 
 }  // namespace sinav

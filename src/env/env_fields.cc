@@ -22,20 +22,54 @@ const std::vector<std::string>& invalid_action_names() {
   static const std::vector<std::string> n = {"reject", "zero"};
   return n;
 }
-void for_each_field(HumanDistribution& h, FieldVisitor& v) {
-  v.interval({"v_pref", "m/s", "preferred (and maximum) speed"}, h.v_pref_min, h.v_pref_max,
-             {kPositive, 10.0, "(0, 10] m/s"});
-  v.interval({"cooperation", "", "ORCA cooperation coefficient c"}, h.cooperation_min,
-             h.cooperation_max, {0.0, 1.0, "[0, 1]"});
+void for_each_field(HumanDistribution& h, FieldVisitor& v, HumanKeys keys) {
+  if (keys.v_pref) {
+    v.interval({"v_pref", "m/s", "preferred (and maximum) speed"}, h.v_pref_min, h.v_pref_max,
+               {kPositive, 10.0, "(0, 10] m/s"});
+  }
+  if (keys.cooperation) {
+    v.interval({"cooperation", "", "ORCA cooperation coefficient c"}, h.cooperation_min,
+               h.cooperation_max, {0.0, 1.0, "[0, 1]"});
+  }
   v.interval({"r_prox", "m", "personal-space radius (HO: one draw for all humans)"},
              h.r_prox_min, h.r_prox_max, {0.0, 10.0, "[0, 10] m"});
   v.real({"radius", "m", "disc radius of every human"}, h.radius,
          {kPositive, 10.0, "(0, 10] m"});
-  v.real({"unaware_share", "",
-          "share of the humans who do not see the robot (`orca_unaware`: they avoid each other, "
-          "never the robot), drawn per human; for training a robot that does not rely on being "
-          "avoided (docs/recorded.md)"},
-         h.unaware_share, {0.0, 1.0, "[0, 1]"});
+  if (keys.unaware_share) {
+    v.real({"unaware_share", "",
+            "share of the humans who do not see the robot (`orca_unaware`: they avoid each "
+            "other, never the robot; the `_reactive` recorded people `replay_unaware`: they "
+            "follow their tracks avoiding each other, never the robot), drawn per human; for "
+            "training a robot that does not rely on being avoided (docs/recorded.md)"},
+           h.unaware_share, {0.0, 1.0, "[0, 1]"});
+  }
+}
+
+HumanKeys human_keys_of(const ScenarioSpec& spec) {
+  std::vector<const ScenarioSpec*> parts = {&spec};
+  if (const auto* m = std::get_if<ScenarioMixture>(&spec.kind)) {
+    parts.clear();
+    for (const ScenarioSpec& part : m->parts) parts.push_back(&part);
+  }
+  HumanKeys keys{false, false, false};
+  for (const ScenarioSpec* part : parts) {
+    const auto* r = std::get_if<RecordedScene>(&part->kind);
+    if (r == nullptr) return {};  // generated humans: every key
+    const bool reactive = r->people != HumanPolicy::kReplay;
+    keys.cooperation = keys.cooperation || reactive;
+    keys.unaware_share = keys.unaware_share || reactive;
+  }
+  return keys;
+}
+
+const std::vector<HumanKeyReason>& human_key_reasons() {
+  static const std::vector<HumanKeyReason> reasons = {
+      {"v_pref", "recorded people walk at their recorded speeds"},
+      {"cooperation",
+       "replayed people walk their tracks and avoid nobody (it acts on the _reactive scenes)"},
+      {"unaware_share",
+       "replayed people never see the robot anyway (it acts on the _reactive scenes)"}};
+  return reasons;
 }
 
 void for_each_env_field(EnvConfig& c, FieldVisitor& v) {
@@ -97,7 +131,7 @@ void for_each_field(RecordedScene& r, FieldVisitor& v) {
 void for_each_field(ScenarioSpec& s, FieldVisitor& v) {
   if (std::holds_alternative<FileScenario>(s.kind)) return;  // the file fixes every agent
   v.begin_section("humans_distribution");
-  for_each_field(s.humans, v);
+  for_each_field(s.humans, v, human_keys_of(s));
   v.end_section();
   v.begin_section("robot");
   for_each_field(s.robot, v);

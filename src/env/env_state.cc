@@ -72,7 +72,7 @@ AgentParams load_agent(BinaryReader& in) {
   for (double* v : {&a.radius, &a.v_pref, &a.cooperation, &a.r_prox, &a.start_heading}) {
     *v = in.get<double>();
   }
-  a.policy = get_enum(in, HumanPolicy::kReplayReactive, "human policy");
+  a.policy = get_enum(in, HumanPolicy::kReplayUnaware, "human policy");
   return a;
 }
 

@@ -1,6 +1,7 @@
 // Episodes drawn from recorded pedestrians (ETH/UCY): the rule of docs/recorded.md.
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -137,6 +138,7 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     spans.push_back({begin, end});
   }
   WindowCrowd crowd;
+  int64_t nobody_walks = 0, not_clear = 0, few_crossings = 0;  // why draws were rejected
   for (int draw = 0; draw < kMaxDraws; ++draw) {
     const size_t which = rng.below(rs.recordings.size());
     const Recording& rec = *rs.recordings[which];
@@ -156,7 +158,10 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     const double sign = rng.bernoulli(0.5) ? 1.0 : -1.0;
     crowd_in_window(rec, t0, dt, steps, &crowd);
     Vec2 axis, centre;
-    if (!main_axis(crowd, &axis, &centre)) continue;
+    if (!main_axis(crowd, &axis, &centre)) {
+      ++nobody_walks;
+      continue;
+    }
     const Vec2 across = Vec2{-axis.y, axis.x} * sign;
     const Vec2 mid = centre + axis * shift;
     robot.start = mid - across * (0.5 * length);
@@ -177,7 +182,10 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
       }
       crossings += crossed ? 1 : 0;
     }
-    if (!clear || crossings < kMinCrossings) continue;
+    if (!clear || crossings < kMinCrossings) {
+      ++(clear ? few_crossings : not_clear);
+      continue;
+    }
 
     Scene scene;
     scene.agents.push_back(robot);
@@ -203,16 +211,26 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
       const Vec2 d = track.pos.size() > 1 ? track.pos[1] - track.pos[0] : Vec2{};
       h.start_heading = std::atan2(d.y, d.x);
       h.policy = rs.people;
+      // Drawn only when asked for, so that scenes without unaware people keep their stream.
+      if (rs.people == HumanPolicy::kReplayReactive && spec.humans.unaware_share > 0.0 &&
+          rng.bernoulli(spec.humans.unaware_share)) {
+        h.policy = HumanPolicy::kReplayUnaware;
+      }
       scene.agents.push_back(h);
       scene.tracks.push_back(std::move(track));
     }
     scene.time_limit = static_cast<double>(steps) * dt;
     return scene;
   }
-  throw std::runtime_error(spec.name + ": no episode found in " + std::to_string(kMaxDraws) +
-                           " draws (no window with the robot's start and goal clear of everyone "
-                           "and at least " +
-                           std::to_string(kMinCrossings) + " people crossing its path)");
+  std::ostringstream why;
+  why << spec.name << ": no episode found in " << kMaxDraws
+      << " draws (no window with the robot's start and goal clear of everyone and at least "
+      << kMinCrossings << " people crossing its path): in " << nobody_walks
+      << " draws nobody walked 0.5 m in the window, in " << not_clear << " someone passed within "
+      << rs.clearance << " m of the start or goal, in " << few_crossings
+      << " fewer people crossed the path (the path goes through the crowd's centre: a person "
+         "far from the others moves it away from where they walk)";
+  throw std::runtime_error(why.str());
 }
 
 }  // namespace sinav

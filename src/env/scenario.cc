@@ -261,6 +261,31 @@ bool set_scenario_generated_humans(ScenarioSpec& spec, int humans) {
   return c != nullptr || q != nullptr;
 }
 
+ScenePeople scenario_people(const ScenarioSpec& spec, std::string* part) {
+  *part = spec.name;
+  if (const auto* m = std::get_if<ScenarioMixture>(&spec.kind)) {
+    ScenePeople least = ScenePeople::kReplayed;
+    for (const ScenarioSpec& p : m->parts) {
+      std::string name;
+      const ScenePeople people = scenario_people(p, &name);
+      if (static_cast<int>(people) > static_cast<int>(least)) {
+        least = people;
+        *part = name;
+      }
+    }
+    return least;
+  }
+  if (const auto* r = std::get_if<RecordedScene>(&spec.kind)) {
+    return r->people == HumanPolicy::kReplay ? ScenePeople::kReplayed : ScenePeople::kReactive;
+  }
+  return scenario_num_humans(spec) == 0 ? ScenePeople::kNobody : ScenePeople::kSimulated;
+}
+
+double scenario_robot_v_pref(const ScenarioSpec& spec) {
+  if (const auto* f = std::get_if<FileScenario>(&spec.kind)) return f->agents.at(0).v_pref;
+  return spec.robot.v_pref;
+}
+
 Scene make_scene(const ScenarioSpec& spec, uint64_t seed) {
   Rng rng(seed);
   Scene scene = std::visit([&](const auto& kind) { return build(spec, kind, rng); }, spec.kind);

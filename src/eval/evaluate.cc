@@ -30,10 +30,13 @@ void record_step(EpisodeRecord* rec, const World& w, const StepEvents* events, b
   rec->steps.push_back(std::move(s));
 }
 
+bool stopped(const std::atomic<bool>* stop) { return stop != nullptr && stop->load(); }
+
 // Steps the humans with the robot's motion fixed until every human has arrived or the humans'
-// time limit has passed, counting human-human events and arrivals.
+// time limit has passed (or *stop is set), counting human-human events and arrivals.
 void walk_humans_to_goals(const Scene& scene, World& world, const RobotMotion& robot,
-                          ArrivalTracker* arrivals, EpisodeMetrics* m, EpisodeRecord* record) {
+                          ArrivalTracker* arrivals, EpisodeMetrics* m, EpisodeRecord* record,
+                          const std::atomic<bool>* stop = nullptr) {
   SimWorkspace ws;
   StepEvents events;
   const double limit = human_time_limit(scene);
@@ -43,7 +46,7 @@ void walk_humans_to_goals(const Scene& scene, World& world, const RobotMotion& r
     }
     return true;
   };
-  while (!all_arrived() && world.time < limit - 1e-9) {
+  while (!all_arrived() && world.time < limit - 1e-9 && !stopped(stop)) {
     step_world(scene, world, robot, ws);
     compute_events(scene, world, &events);
     m->human_human_collisions += events.human_collisions;
@@ -67,6 +70,12 @@ void human_ratios(const Scene& scene, const World& world, const ArrivalTracker& 
   }
 }
 
+// run_eval_episode, which ends early, returning false, when *stop is set during the episode:
+// checked after every step, so that a stop signal is honoured within one step however long the
+// episode.
+bool run_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
+                 EpisodeRecord* record, const std::atomic<bool>* stop, EpisodeMetrics* out);
+
 }  // namespace
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
@@ -87,7 +96,9 @@ EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& polic
   cfg.scenario = scenario;
   const int humans = scenario_num_humans(scenario);
   cfg.observation = policy.observation;
-  if (cfg.observation.max_humans <= 0) cfg.observation.max_humans = std::max(humans, 1);
+  // (A recorded crowd larger than an observation can be sees its closest kMaxHumans.)
+  if (cfg.observation.max_humans <= 0)
+    cfg.observation.max_humans = std::clamp(humans, 1, kMaxHumans);
   // A recorded crowd varies from step to step: the policy sees its closest max_humans people.
   if (humans > cfg.observation.max_humans && !has_recorded_part(scenario)) {
     throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +
@@ -108,6 +119,15 @@ double human_time_limit(const Scene& scene) {
 
 EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
                                 EpisodeRecord* record) {
+  EpisodeMetrics m;
+  run_episode(config, policy, seed, record, nullptr, &m);
+  return m;
+}
+
+namespace {
+
+bool run_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t seed,
+                 EpisodeRecord* record, const std::atomic<bool>* stop, EpisodeMetrics* out) {
   if (policy.check_fits) policy.check_fits(config);
   Env env(config);
   std::vector<float> obs(env.obs_size()), mask(env.max_humans());
@@ -122,9 +142,10 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
   record_step(record, env.world(), nullptr, true);
 
   // The robot's episode.
-  EpisodeMetrics m;
+  EpisodeMetrics& m = *out;
   float action[2];
   while (!env.done()) {
+    if (stopped(stop)) return false;
     policy.act(env, obs.data(), mask.data(), action);
     env.step(action, obs.data(), mask.data());
     arrivals.update(env.world());
@@ -153,12 +174,15 @@ EpisodeMetrics run_eval_episode(const EnvConfig& config, const RobotPolicy& poli
   World world = env.world();
   if (ep.end == EpisodeEnd::kSuccess && scene.tracks.empty()) {
     walk_humans_to_goals(scene, world, RobotMotion{Vec2{}, world.robot_heading}, &arrivals, &m,
-                         record);
+                         record, stop);
+    if (stopped(stop)) return false;
   }
   human_ratios(scene, world, arrivals, &m);
   if (record != nullptr) record->end = ep.end;
-  return m;
+  return true;
 }
+
+}  // namespace
 
 EpisodeMetrics run_humans_only_episode(const EnvConfig& config, uint64_t seed) {
   Scene scene = make_scene(config.scenario, seed);
@@ -187,8 +211,13 @@ EvalResult evaluate(const EnvConfig& config, const RobotPolicy& policy, const Ev
     }
     EpisodeRecord rec;
     const bool keep = e < options.record_episodes;
-    result.episodes.push_back(run_eval_episode(
-        config, policy, mix_seed(options.seed, static_cast<uint64_t>(e)), keep ? &rec : nullptr));
+    EpisodeMetrics m;
+    if (!run_episode(config, policy, mix_seed(options.seed, static_cast<uint64_t>(e)),
+                     keep ? &rec : nullptr, options.stop, &m)) {
+      result.interrupted = true;  // the unfinished episode is not counted
+      break;
+    }
+    result.episodes.push_back(std::move(m));
     if (keep) result.records.push_back(std::move(rec));
     if (options.on_episode) options.on_episode(e + 1);
   }

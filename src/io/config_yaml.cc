@@ -74,7 +74,7 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
   } else if (is_mixture_name(name)) {
     try {
       *spec = mixture_scenario(name);
-    } catch (const std::exception& e) {
+    } catch (const std::invalid_argument& e) {
       m.fail(name_node, "name", e.what());
     }
     if (humans_given && !set_scenario_generated_humans(*spec, humans)) {
@@ -87,11 +87,9 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
              "does not apply to a recorded scene (scenario.name is '" + name +
                  "'): the recording decides its people");
     }
-    try {
-      *spec = recorded_scenario(name);
-    } catch (const std::exception& e) {
-      m.fail(name_node, "name", std::string("cannot read the recording: ") + e.what());
-    }
+    // A recording that cannot be read is the file's fault, not the config's: its
+    // std::runtime_error names the file (and line) and passes.
+    *spec = recorded_scenario(name);
   } else {
     bool known = false;
     for (const std::string& n : scenario_names()) known = known || n == name;
@@ -127,6 +125,18 @@ void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) 
       why = "applies only to " + k.kinds + for_what;
     }
     m.fail(m.node(k.key), k.key, why);
+  }
+  // Likewise a key of the human distribution that does not act on recorded people.
+  if (m.has("humans_distribution")) {
+    StrictMap h = m.child("humans_distribution");
+    TopLevelKeys acting;
+    HumanDistribution probe;
+    for_each_field(probe, acting, human_keys_of(*spec));
+    for (const HumanKeyReason& r : human_key_reasons()) {
+      if (!acting.contains(r.key) && h.has(r.key)) {
+        h.fail(h.node(r.key), r.key, "does not apply to recorded people" + for_what + ": " + r.why);
+      }
+    }
   }
   io::YamlFieldReader reader(m);
   for_each_field(*spec, reader);
@@ -378,8 +388,9 @@ ExperimentConfig parse_config_tree(const std::string& text, const std::string& s
     StrictMap m = top.child("scenario");
     read_scenario(m, source_name, &cfg.env.scenario);
   }
-  // observation.max_humans defaults to the scenario's number of humans.
-  cfg.env.observation.max_humans = std::max(1, scenario_num_humans(cfg.env.scenario));
+  // observation.max_humans defaults to the scenario's number of humans (a recorded crowd larger
+  // than an observation can be: its closest kMaxHumans).
+  cfg.env.observation.max_humans = std::clamp(scenario_num_humans(cfg.env.scenario), 1, kMaxHumans);
   io::YamlFieldReader reader(top);
   for_each_field(cfg, reader);
   top.finish();

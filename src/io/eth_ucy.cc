@@ -1,8 +1,11 @@
 #include "sinav/io/eth_ucy.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <iomanip>
 #include <map>
 #include <mutex>
 #include <sstream>
@@ -14,6 +17,7 @@
 
 #include "sinav/base/convex_hull.h"
 #include "sinav/base/files.h"
+#include "yaml_strict.h"
 
 namespace sinav {
 namespace {
@@ -32,12 +36,69 @@ double seconds_per_frame_of(const std::string& name) {
   throw std::invalid_argument(source + ":" + std::to_string(line) + ": " + what);
 }
 
+// At most this much of a bad line is quoted in an error, its control and non-ASCII bytes escaped.
+constexpr size_t kQuotedBytes = 60;
+
+std::string quoted_excerpt(const std::string& raw) {
+  std::string out = "'";
+  for (size_t k = 0; k < raw.size() && k < kQuotedBytes; ++k) {
+    const unsigned char c = static_cast<unsigned char>(raw[k]);
+    if (c == '\t') {
+      out += "\\t";
+    } else if (c < 0x20 || c >= 0x7f) {
+      char hex[5];
+      std::snprintf(hex, sizeof hex, "\\x%02x", c);
+      out += hex;
+    } else {
+      out += static_cast<char>(c);
+    }
+  }
+  out += "'";
+  if (raw.size() > kQuotedBytes) out += "... (" + std::to_string(raw.size()) + " bytes)";
+  return out;
+}
+
+// Whether `t` is a number as the files write them (and as the scene files' YAML reads them): an
+// optional sign, digits with an optional decimal point, an optional exponent. Not hex
+// (`0x10`, which strtod reads as 16), not `inf`.
+bool is_decimal(const std::string& t) {
+  size_t k = t[0] == '+' || t[0] == '-' ? 1 : 0;
+  size_t digits = 0;
+  for (; k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); ++k) ++digits;
+  if (k < t.size() && t[k] == '.') {
+    for (++k; k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); ++k) ++digits;
+  }
+  if (digits == 0) return false;
+  if (k < t.size() && (t[k] == 'e' || t[k] == 'E')) {
+    ++k;
+    if (k < t.size() && (t[k] == '+' || t[k] == '-')) ++k;
+    const size_t first = k;
+    for (; k < t.size() && std::isdigit(static_cast<unsigned char>(t[k])); ++k) {
+    }
+    if (k == first) return false;
+  }
+  return k == t.size();
+}
+
+// `nan`, `inf`, `infinity`, signed, in any case: read as a number that is then refused by name.
+bool is_non_finite_word(std::string t) {
+  if (!t.empty() && (t[0] == '+' || t[0] == '-')) t.erase(0, 1);
+  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return t == "nan" || t == "inf" || t == "infinity";
+}
+
 // An integer written as a number ("780" or "780.0"), refused when fractional or huge.
 int64_t whole(double v, const std::string& source, int64_t line, const char* what) {
   if (!std::isfinite(v) || v != std::floor(v) || std::fabs(v) > 1e15) {
     fail(source, line, std::string(what) + " must be a whole number");
   }
   return static_cast<int64_t>(v);
+}
+
+std::string shortest(double v) {
+  std::ostringstream s;
+  s << std::setprecision(6) << v;
+  return s.str();
 }
 
 struct OpenTrack {
@@ -63,23 +124,32 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
   while (std::getline(in, raw)) {
     ++line;
     if (raw.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
-    // Four numbers (strtod, so that "nan" is read as one and refused by name below).
+    // Four decimal numbers ("nan" and "inf" are read as numbers, to be refused by name below).
     std::istringstream fields(raw);
     std::vector<std::string> tokens;
-    for (std::string t; fields >> t;) tokens.push_back(t);
+    for (std::string t; tokens.size() <= 4 && fields >> t;) tokens.push_back(t);
     double values[4] = {0, 0, 0, 0};
     bool numbers = tokens.size() == 4;
     for (size_t k = 0; numbers && k < 4; ++k) {
-      char* end = nullptr;
-      values[k] = std::strtod(tokens[k].c_str(), &end);
-      numbers = end != tokens[k].c_str() && *end == '\0';
+      numbers = is_decimal(tokens[k]) || is_non_finite_word(tokens[k]);
+      if (numbers) values[k] = std::strtod(tokens[k].c_str(), nullptr);
     }
-    if (!numbers) fail(source, line, "expected four numbers 'frame id x y', got '" + raw + "'");
+    if (!numbers) {
+      fail(source, line, "expected four numbers 'frame id x y', got " + quoted_excerpt(raw));
+    }
     const double f = values[0], id_value = values[1], x = values[2], y = values[3];
     const int64_t frame = whole(f, source, line, "the frame");
     const int64_t id = whole(id_value, source, line, "the pedestrian id");
     if (frame < 0) fail(source, line, "the frame is negative");
-    if (!std::isfinite(x) || !std::isfinite(y)) fail(source, line, "x and y must be finite");
+    if (!std::isfinite(x) || !std::isfinite(y)) {
+      fail(source, line, "pedestrian " + std::to_string(id) + ": x and y must be finite numbers");
+    }
+    if (std::fabs(x) > io::kMaxCoordinate || std::fabs(y) > io::kMaxCoordinate) {
+      fail(source, line,
+           "pedestrian " + std::to_string(id) + " at (" + shortest(x) + ", " + shortest(y) +
+               "): coordinates must lie within ±" + std::to_string(int(io::kMaxCoordinate)) +
+               " m (the scene files' limit)");
+    }
     if (frame < frame_before) {
       fail(source, line,
            "frame " + std::to_string(frame) + " comes after frame " + std::to_string(frame_before) +
@@ -90,7 +160,12 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
       people_in_frame = 0;
     }
     frame_before = frame;
-    rec.max_people_in_frame = std::max<int>(rec.max_people_in_frame, ++people_in_frame);
+    if (++people_in_frame > kMaxHumans) {
+      fail(source, line,
+           "frame " + std::to_string(frame) + " holds more than " + std::to_string(kMaxHumans) +
+               " people, the most a scene may hold");
+    }
+    rec.max_people_in_frame = std::max<int>(rec.max_people_in_frame, people_in_frame);
     auto it = by_id.find(id);
     if (it == by_id.end()) {
       by_id[id] = {rec.people.size(), frame, line};
@@ -114,7 +189,12 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
     t.last_line = line;
     rec.people[t.person].points.push_back({x, y});
   }
-  if (rec.people.empty()) fail(source, line, "no pedestrians");
+  if (rec.people.empty()) {
+    throw std::invalid_argument(
+        source + ": no pedestrians (" +
+        (line == 0 ? std::string("the file is empty") : std::to_string(line) + " blank lines") +
+        ")");
+  }
   sort_people(&rec.people);
   std::vector<Vec2> all;
   for (const RecordedPerson& p : rec.people) {
@@ -124,7 +204,21 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
   return rec;
 }
 
-Recording read_eth_ucy(const std::string& path) { return parse_eth_ucy(read_file(path), path); }
+Recording read_eth_ucy(const std::string& path) {
+  std::string text;
+  try {
+    text = read_file(path, kMaxRecordingBytes);
+  } catch (const std::runtime_error& e) {
+    // Nothing unbounded is read: a link to /dev/zero ends here, named.
+    throw std::runtime_error(std::string(e.what()) + " (an ETH/UCY recording is at most " +
+                             std::to_string(kMaxRecordingBytes >> 20) + " MiB)");
+  }
+  try {
+    return parse_eth_ucy(text, path);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(e.what());  // the file's contents, not what was typed (exit 1)
+  }
+}
 
 std::string eth_ucy_dir() {
   const char* env = std::getenv("SINAV_DATA_DIR");
@@ -162,21 +256,21 @@ std::string base_name(const std::string& name, bool* reactive) {
 // view, hotel: up to 4 m).
 constexpr double kViewEdgeBand = 1.0;  // m inside the area's edge: a person appearing there entered
 
-// A scene's recording, read once, with walks beyond the camera's view of `walk_seconds`.
+// A scene's recording with walks beyond the camera's view of `walk_seconds`, read once while any
+// scenario holds it (a file changed after that is read again).
 std::shared_ptr<const Recording> cached_recording(const std::string& file, double walk_seconds) {
   static std::mutex mutex;
-  static std::map<std::pair<std::string, double>, std::shared_ptr<const Recording>> cache;
+  static std::map<std::pair<std::string, double>, std::weak_ptr<const Recording>> cache;
   const std::string path = eth_ucy_dir() + "/" + file + ".txt";
   std::lock_guard<std::mutex> lock(mutex);
-  auto it = cache.find({path, walk_seconds});
-  if (it == cache.end()) {
-    it = cache
-             .emplace(std::pair{path, walk_seconds},
-                      std::make_shared<const Recording>(
-                          with_walks_beyond_view(read_eth_ucy(path), walk_seconds, kViewEdgeBand)))
-             .first;
+  std::weak_ptr<const Recording>& entry = cache[{path, walk_seconds}];
+  std::shared_ptr<const Recording> recording = entry.lock();
+  if (recording == nullptr) {
+    recording = std::make_shared<const Recording>(
+        with_walks_beyond_view(read_eth_ucy(path), walk_seconds, kViewEdgeBand));
+    entry = recording;
   }
-  return it->second;
+  return recording;
 }
 
 // The scene's recordings with walks of rs->walks_beyond_view, and their most people at once.

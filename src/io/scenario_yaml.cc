@@ -151,8 +151,10 @@ ScenarioSpec mixture_scenario(const std::string& name) {
     ScenarioSpec spec;
     try {
       spec = resolve_scenario(part);
-    } catch (const std::exception& e) {
+    } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(where + e.what());
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(where + e.what());  // a recording's contents: the file's fault
     }
     if (std::holds_alternative<CircleCrossing>(spec.kind) ||
         std::holds_alternative<SquareCrossing>(spec.kind)) {
@@ -164,6 +166,14 @@ ScenarioSpec mixture_scenario(const std::string& name) {
     }
     mix.parts.push_back(std::move(spec));
     mix.weights.push_back(weight);
+  }
+  // Each weight is finite; their sum must be too, or the draw (u * sum) picks the last part.
+  double total = 0.0;
+  for (double w : mix.weights) total += w;
+  if (!std::isfinite(total)) {
+    throw std::invalid_argument("mixture '" + name +
+                                "': the weights add up to more than the largest number (about "
+                                "1.8e308); give them smaller, in the same ratio");
   }
   ScenarioSpec spec;
   spec.name = name;

@@ -84,6 +84,7 @@ ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& 
   spec.sim = trained.sim;
   spec.humans = trained.humans;
   spec.robot = trained.robot;
+  if (std::holds_alternative<RecordedScene>(spec.kind)) spec.humans.unaware_share = 0.0;
   auto* circle = std::get_if<CircleCrossing>(&spec.kind);
   const auto* trained_circle = find_kind<CircleCrossing>(trained);
   if (circle != nullptr && trained_circle != nullptr) {

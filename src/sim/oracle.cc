@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -75,9 +76,12 @@ void clear_cells(uint64_t* row, int u0, int u1) {
   }
 }
 
-// The cells nobody is too close to at `step`.
-Layer free_cells(const Scene& scene, const Grid& g, int64_t step, const PersonAt& person_at) {
+// The cells nobody is too close to at `step`; adds the words written and the people placed to
+// *work.
+Layer free_cells(const Scene& scene, const Grid& g, int64_t step, const PersonAt& person_at,
+                 int64_t* work) {
   Layer free(static_cast<size_t>(g.height) * g.words, ~uint64_t{0});
+  *work += static_cast<int64_t>(free.size()) + scene.num_agents();
   const double robot_radius = scene.agents[0].radius;
   for (int i = 1; i < scene.num_agents(); ++i) {
     Vec2 at;
@@ -89,12 +93,16 @@ Layer free_cells(const Scene& scene, const Grid& g, int64_t step, const PersonAt
     const double reach = (robot_radius + scene.agents[i].radius + clearance) / kOracleCell;
     const int w0 = std::max(0, static_cast<int>(std::ceil(pw - reach)));
     const int w1 = std::min(g.height - 1, static_cast<int>(std::floor(pw + reach)));
+    *work += std::max(0, w1 - w0 + 1);
     for (int w = w0; w <= w1; ++w) {
       const double dw = static_cast<double>(w) - pw;
       const double half = std::sqrt(std::max(0.0, reach * reach - dw * dw));
       const int u0 = std::max(0, static_cast<int>(std::ceil(pu - half)));
       const int u1 = std::min(g.width - 1, static_cast<int>(std::floor(pu + half)));
-      if (u0 <= u1) clear_cells(&free[g.index(0, w)], u0, u1);
+      if (u0 <= u1) {
+        clear_cells(&free[g.index(0, w)], u0, u1);
+        *work += u1 / 64 - u0 / 64 + 1;
+      }
     }
   }
   return free;
@@ -110,39 +118,26 @@ struct Cell {
   int u, w;
 };
 
-// The oracle plans once and follows its plan without replanning: only the holonomic robot can
-// follow its sharp turns exactly.
-void check_oracle_kinematics(const Scene& scene) {
-  if (scene.config.kinematics != Kinematics::kHolonomic) {
-    throw std::invalid_argument(
-        "the oracle robots (oracle, oracle_seen) move holonomically: evaluate them with "
-        "sim.kinematics=holonomic (e.g. --set sim.kinematics=holonomic)");
-  }
-}
-
 // The earliest collision-free arrival from `from` at from_step, people where person_at says.
 // After `known_until` nobody is where person_at could say (the predictive robot's horizon): the
 // search stops there and the plan goes on in a straight line from the reachable cell that reaches
 // the goal first.
+//
+// The band ends where the robot can get to in the steps searched (at most reach cells a step), so
+// a search to a horizon costs the same whether the goal is 10 m or 100 km away; the reachable
+// cells, and so the plan, are those of the whole band.
 OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
                          const PersonAt& person_at, int64_t known_until) {
   const AgentParams& robot = scene.agents[0];
   const double dt = scene.config.dt;
+  check_planner_step(robot.v_pref, dt);
   const double length = norm(robot.goal - from);
-  Grid g;
-  g.origin = from;
-  g.along = length > 0.0 ? (robot.goal - from) / length : Vec2{1.0, 0.0};
-  g.across = {-g.along.y, g.along.x};
-  g.start_u = static_cast<int>(std::ceil(kOracleBehind / kOracleCell));
-  g.start_w = static_cast<int>(std::ceil(kOracleHalfWidth / kOracleCell));
-  g.width = g.start_u + static_cast<int>(std::ceil((length + kOracleBeyond) / kOracleCell)) + 1;
-  g.height = 2 * g.start_w + 1;
-  g.words = (g.width + 63) / 64;
+  const int64_t last_step = static_cast<int64_t>(std::floor(scene.time_limit / dt + 1e-9));
+  const int64_t searched = std::max<int64_t>(0, std::min(last_step, known_until) - from_step);
 
   // Every move of at most v_pref dt (in cells), the stay first.
   const double step_cells = robot.v_pref * dt / kOracleCell;
   const int reach = static_cast<int>(std::floor(step_cells + 1e-9));
-  if (reach >= 64) throw std::invalid_argument("the planning robot's step spans 64 cells or more");
   std::vector<Offset> moves = {{0, 0}};
   for (int dw = -reach; dw <= reach; ++dw) {
     for (int du = -reach; du <= reach; ++du) {
@@ -151,6 +146,17 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
       }
     }
   }
+
+  Grid g;
+  g.origin = from;
+  g.along = length > 0.0 ? (robot.goal - from) / length : Vec2{1.0, 0.0};
+  g.across = {-g.along.y, g.along.x};
+  g.start_u = static_cast<int>(std::ceil(kOracleBehind / kOracleCell));
+  g.start_w = static_cast<int>(std::ceil(kOracleHalfWidth / kOracleCell));
+  const int64_t band = static_cast<int64_t>(std::ceil((length + kOracleBeyond) / kOracleCell));
+  g.width = g.start_u + static_cast<int>(std::min(band, searched * reach)) + 1;
+  g.height = 2 * g.start_w + 1;
+  g.words = (g.width + 63) / 64;
 
   // The goal's cells: within the tolerance (a little inside it, for float drift), searched in
   // the box around the goal (at u = start_u + length / cell, w = start_w).
@@ -165,7 +171,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
     }
   }
 
-  const int64_t last_step = static_cast<int64_t>(std::floor(scene.time_limit / dt + 1e-9));
+  OraclePlan plan;
   std::vector<Layer> reached;  // reached[k]: the cells reachable at step from_step + k
   reached.emplace_back(static_cast<size_t>(g.height) * g.words, 0);
   reached[0][g.index(g.start_u, g.start_w)] |= uint64_t{1} << (g.start_u % 64);
@@ -181,7 +187,9 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
         or_shifted_row(&before[g.index(0, w - m.dw)], &next[g.index(0, w)], g.words, m.du);
       }
     }
-    const Layer free = free_cells(scene, g, step, person_at);
+    plan.work += static_cast<int64_t>(moves.size()) * static_cast<int64_t>(next.size()) +
+                 static_cast<int64_t>(next.size() + goal_cells.size());
+    const Layer free = free_cells(scene, g, step, person_at, &plan.work);
     bool any = false;
     for (size_t x = 0; x < next.size(); ++x) {
       next[x] &= free[x];
@@ -205,10 +213,13 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   const double step_len = robot.v_pref * dt;
   const double within = scene.config.goal_tolerance - 1e-3;
   int64_t straight_steps = 0;
+  const int64_t layer_words = static_cast<int64_t>(reached.back().size());
   if (!arrived && end_step == known_until && reached.size() > 1) {
+    plan.work += layer_words;
     double best_d = std::numeric_limits<double>::infinity();
     int64_t best_n = std::numeric_limits<int64_t>::max();
     for_each_cell(g, reached.back(), [&](int u, int w) {
+      ++plan.work;
       const double d = norm(g.position(u, w) - robot.goal);
       const auto n = static_cast<int64_t>(std::ceil(std::max(0.0, d - within) / step_len - 1e-9));
       if (n < best_n || (n == best_n && d < best_d)) {
@@ -224,8 +235,10 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   }
   // No arrival: the reachable cell of the last step reached that is closest to the goal.
   if (!arrived) {
+    plan.work += layer_words;
     double best = std::numeric_limits<double>::infinity();
     for_each_cell(g, reached.back(), [&](int u, int w) {
+      ++plan.work;
       const double d = norm(g.position(u, w) - robot.goal);
       if (d < best) {
         best = d;
@@ -237,6 +250,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   // Back to the start: any move whose origin was reached one step earlier (the stay first).
   std::vector<Cell> cells(reached.size());
   cells.back() = end;
+  plan.work += static_cast<int64_t>(reached.size() * moves.size());
   for (size_t k = reached.size() - 1; k > 0; --k) {
     const Cell c = cells[k];
     for (const Offset& m : moves) {
@@ -248,7 +262,6 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
       }
     }
   }
-  OraclePlan plan;
   plan.first_step = from_step;
   plan.positions.push_back(from);
   for (size_t k = 1; k < cells.size(); ++k) {
@@ -261,6 +274,7 @@ OraclePlan plan_crossing(const Scene& scene, Vec2 from, int64_t from_step,
                              (robot.goal - last) *
                                  (std::min(static_cast<double>(k) * step_len, to_goal) / to_goal));
   }
+  plan.work += static_cast<int64_t>(plan.positions.size());
   plan.arrives = arrived;
   return plan;
 }
@@ -272,19 +286,18 @@ PersonAt predicted_people(const Scene& scene, const World& world, double growth)
   };
 }
 
-// The oracles plan among replayed people with the holonomic robot.
+// Who a scene's people are, for the oracles' check.
+ScenePeople people_of(const Scene& scene) {
+  if (scene.num_humans() == 0) return ScenePeople::kNobody;
+  if (scene.tracks.empty()) return ScenePeople::kSimulated;
+  for (int i = 1; i < scene.num_agents(); ++i) {
+    if (scene.agents[i].policy != HumanPolicy::kReplay) return ScenePeople::kReactive;
+  }
+  return ScenePeople::kReplayed;
+}
+
 void check_oracle_scene(const Scene& scene) {
-  check_oracle_kinematics(scene);
-  bool replay = !scene.tracks.empty();
-  for (int i = 1; i < scene.num_agents() && replay; ++i) {
-    replay = scene.agents[i].policy == HumanPolicy::kReplay;
-  }
-  if (!replay) {
-    throw std::invalid_argument(
-        "the oracle robots (oracle, oracle_seen) plan among recorded people who replay their "
-        "tracks (eth, hotel, univ, zara1, zara2); in scene '" +
-        scene.name + "' the people react to the robot");
-  }
+  check_oracle_applies(scene.config.kinematics, people_of(scene), "scene '" + scene.name + "'");
 }
 
 // Where recorded person i is at `step`, if it is present then, with the oracles' clearance.
@@ -297,6 +310,37 @@ bool recorded_person_at(const Scene& scene, int i, int64_t step, Vec2* at, doubl
 }
 
 }  // namespace
+
+void check_oracle_applies(Kinematics kinematics, ScenePeople people, const std::string& where) {
+  // The oracle plans once and follows its plan without replanning: only the holonomic robot can
+  // follow its sharp turns exactly.
+  if (kinematics != Kinematics::kHolonomic) {
+    throw std::invalid_argument(
+        "the oracle robots (oracle, oracle_seen) move holonomically: evaluate them with "
+        "sim.kinematics=holonomic (e.g. --set sim.kinematics=holonomic)");
+  }
+  if (people == ScenePeople::kReplayed) return;
+  const char* why = people == ScenePeople::kNobody ? " has nobody in it"
+                    : people == ScenePeople::kSimulated
+                        ? " holds simulated people, not recorded ones"
+                        : " holds people who react to the robot";
+  throw std::invalid_argument(
+      "the oracle robots (oracle, oracle_seen) plan among recorded people who replay their "
+      "tracks (eth, hotel, univ, zara1, zara2); " +
+      where + why);
+}
+
+void check_planner_step(double v_pref, double dt) {
+  const double step = v_pref * dt;
+  if (std::floor(step / kOracleCell + 1e-9) >= kMaxPlannerStepCells) {
+    std::ostringstream s;
+    s << "the planning robots (oracle, oracle_seen, predictive and the shield's plan) move less "
+         "than "
+      << kMaxPlannerStepCells * kOracleCell << " m a step; the robot's v_pref * sim.dt is " << step
+      << " m (lower scenario.robot.v_pref or sim.dt)";
+    throw std::invalid_argument(s.str());
+  }
+}
 
 OraclePlan plan_oracle(const Scene& scene) {
   check_oracle_scene(scene);
@@ -339,13 +383,19 @@ OraclePlan plan_predictive(const Scene& scene, const World& world) {
   OraclePlan plan = plan_with(kPredictClearanceGrowth);
   if (!plan.arrives) {
     OraclePlan narrow = plan_with(0.0);
-    if (narrow.arrives || narrow.positions.size() > plan.positions.size()) plan = std::move(narrow);
+    narrow.work += plan.work;
+    if (narrow.arrives || narrow.positions.size() > plan.positions.size()) {
+      plan = std::move(narrow);
+    } else {
+      plan.work = narrow.work;
+    }
   }
   if (plan.positions.size() > 1) return plan;
   // Hemmed in even so: the move that keeps farthest from everyone predicted at the next step.
   const double step_len = scene.agents[0].v_pref * dt;
   Vec2 best = world.pos[0];
   double best_gap = -std::numeric_limits<double>::infinity();
+  plan.work += static_cast<int64_t>(kEscapeDirections + 1) * scene.num_agents();
   for (int k = 0; k <= kEscapeDirections; ++k) {
     const double angle = 2.0 * kPi * k / kEscapeDirections;
     const Vec2 to = k == kEscapeDirections

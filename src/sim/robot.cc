@@ -72,11 +72,11 @@ Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
   if (policy_ == BaselinePolicy::kOracle) {
     if (world.step == 0) {
       plan_ = plan_oracle(scene);
-      ++plans_made_;
+      count_plan();
     }
   } else if (policy_ == BaselinePolicy::kPredictive) {
     plan_ = plan_predictive(scene, world);
-    ++plans_made_;
+    count_plan();
   } else if (policy_ == BaselinePolicy::kOracleSeen) {
     // Its knowledge changes only when someone appears: the plan made then stays the best, unless
     // it ended hemmed in short of the goal (from a later step a way may open).
@@ -84,7 +84,7 @@ Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
                                              static_cast<int64_t>(plan_.positions.size());
     if (world.step == 0 || someone_appeared(scene, plan_.first_step, world.step) || stuck) {
       plan_ = plan_oracle_seen(scene, world);
-      ++plans_made_;
+      count_plan();
     }
   } else {
     return baseline_desired_velocity(policy_, scene, world, scratch_);

@@ -28,7 +28,7 @@ struct Prediction {
   std::vector<std::vector<double>> keep;  // m
 };
 
-Prediction predict(const Scene& scene, const World& world) {
+Prediction predict(const Scene& scene, const World& world, int64_t* work) {
   Prediction p;
   p.steps = static_cast<int>(std::lround(kShieldTestHorizon / scene.config.dt));
   p.at.resize(p.steps);
@@ -45,6 +45,7 @@ Prediction predict(const Scene& scene, const World& world) {
       p.keep[k - 1].push_back(scene.agents[0].radius + scene.agents[i].radius + clearance);
     }
   }
+  *work += static_cast<int64_t>(p.steps) * scene.num_agents();
   return p;
 }
 
@@ -67,11 +68,15 @@ int clear_steps(const Scene& scene, const World& world, const Prediction& p, int
 }
 
 // The most steps the robot stays clear holding `first` for `hold` steps and then the best
-// continuation of the fan (p.steps: clear for the whole horizon).
+// continuation of the fan (p.steps: clear for the whole horizon). Adds the predicted positions
+// it may test to *work.
 int most_clear_steps(const Scene& scene, const World& world, const Prediction& p,
-                     const std::vector<Vec2>& fan, Vec2 first, int hold) {
+                     const std::vector<Vec2>& fan, Vec2 first, int hold, int64_t* work) {
+  int64_t predicted = 0;
+  for (const std::vector<Vec2>& at : p.at) predicted += static_cast<int64_t>(at.size()) + 1;
   int most = 0;
   for (const Vec2& then : fan) {
+    *work += predicted;
     most = std::max(most, clear_steps(scene, world, p, hold, first, then));
     if (most == p.steps) break;
   }
@@ -90,32 +95,36 @@ const std::vector<Vec2>& fan() {
 }  // namespace
 
 int shield_clear_steps(const Scene& scene, const World& world, Vec2 first, double hold_seconds) {
-  return most_clear_steps(scene, world, predict(scene, world), fan(), first,
-                          hold_steps(scene, hold_seconds));
+  int64_t work = 0;
+  return most_clear_steps(scene, world, predict(scene, world, &work), fan(), first,
+                          hold_steps(scene, hold_seconds), &work);
 }
 
 bool shield_veto(const Scene& scene, const World& world, Vec2 wanted, double policy_hold_seconds,
-                 Vec2* replacement) {
-  const Prediction p = predict(scene, world);
-  if (most_clear_steps(scene, world, p, fan(), wanted, hold_steps(scene, policy_hold_seconds)) ==
-      p.steps) {
+                 Vec2* replacement, int64_t* work) {
+  int64_t unused = 0;
+  if (work == nullptr) work = &unused;
+  const Prediction p = predict(scene, world, work);
+  if (most_clear_steps(scene, world, p, fan(), wanted, hold_steps(scene, policy_hold_seconds),
+                       work) == p.steps) {
     return false;
   }
   // Vetoed: the predictive robot's next move, a way to the goal through the predicted people
   // (the fan's safe action closest to the policy's was tried first: more collisions and
   // timeouts, docs/recorded.md).
   const OraclePlan plan = plan_predictive(scene, world);
+  *work += plan.work;
   *replacement = action_toward(scene, world, plan_desired_velocity(plan, scene, world));
   // The plan is holonomic: a unicycle may not be able to follow its move clear of the prediction
   // (it cannot step sideways or back). Then the fan's action that stays clear longest, if longer
   // than the plan's move, closest to that move among equals (chosen on evaluation seeds 7 and 8:
   // collisions on the five recorded scenes 18.8 / 22.2 -> 12.8 / 16.2, the circle crossing's
   // entries unchanged).
-  int most = most_clear_steps(scene, world, p, fan(), *replacement, 1);
+  int most = most_clear_steps(scene, world, p, fan(), *replacement, 1, work);
   if (most == p.steps) return true;
   const Vec2 planned = *replacement;
   for (const Vec2& a : fan()) {
-    const int steps = most_clear_steps(scene, world, p, fan(), a, 1);
+    const int steps = most_clear_steps(scene, world, p, fan(), a, 1, work);
     if (steps > most || (steps == most && norm(a - planned) < norm(*replacement - planned))) {
       most = steps;
       *replacement = a;

@@ -79,7 +79,10 @@ Vec2 orca_agent_velocity(const Scene& scene, const World& world, int i, const Ne
   for (size_t k = 0; k < count; ++k) {
     const int j = scratch.neighbor_ids[k];
     if (!agent_present(scene, world.step, j)) continue;  // a recorded person not (yet) there
-    if (j == 0 && agent.policy == HumanPolicy::kOrcaUnaware) continue;
+    if (j == 0 && (agent.policy == HumanPolicy::kOrcaUnaware ||
+                   agent.policy == HumanPolicy::kReplayUnaware)) {
+      continue;
+    }
     scratch.neighbors[used++] = {world.pos[j], world.vel[j],
                                  base + scene.agents[j].radius + personal_space(scene, i, j),
                                  orca_time_horizon(scene, i, j)};

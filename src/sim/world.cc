@@ -31,7 +31,8 @@ const std::vector<std::string>& kinematics_names() {
 }
 
 const std::vector<std::string>& human_policy_names() {
-  static const std::vector<std::string> names = {"orca", "static", "orca_unaware", "replay", "replay_reactive"};
+  static const std::vector<std::string> names = {"orca",   "static",          "orca_unaware",
+                                                 "replay", "replay_reactive", "replay_unaware"};
   return names;
 }
 

@@ -99,5 +99,29 @@ TEST(Files, ASecondWriterOfARunDirectoryIsRefusedNamingTheFirst) {
   EXPECT_NO_THROW(RunDirLock again(dir));  // released with its owner
 }
 
+// An output file has one writer too (two `eval --out` into one directory lost A's 300 episodes);
+// its lock beside it is removed when released, and one left by a killed writer is taken.
+TEST(Files, ASecondWriterOfAnOutputFileIsRefusedAndNoLockIsLeft) {
+  const std::string dir = fresh_dir("files_output_lock");
+  fs::create_directories(dir);
+  const std::string out = dir + "/t.csv";
+  {
+    OutputFileLock first(out);
+    try {
+      OutputFileLock second(out);
+      FAIL() << "a second lock was granted";
+    } catch (const OutputInUse& e) {
+      EXPECT_EQ(std::string(e.what()), out + " is in use by another sinav process (PID " +
+                                           std::to_string(::getpid()) +
+                                           "); wait for it to finish or stop it first");
+    }
+  }
+  EXPECT_FALSE(fs::exists(out + ".lock"));
+  std::ofstream(out + ".lock") << "12345\n";  // a writer killed with -9 left it
+  EXPECT_NO_THROW(OutputFileLock again(out));
+  EXPECT_FALSE(fs::exists(out + ".lock"));
+  EXPECT_THROW(OutputFileLock nowhere(dir + "/missing/t.csv"), std::runtime_error);
+}
+
 }  // namespace
 }  // namespace sinav

@@ -153,15 +153,15 @@ run "eval --set" 0 eval --policy straight --scenario passing_prox --episodes 1 \
   --set sim.human_robot_space=0.5 && expect_in "eval --set" "$TMP/out" passing_prox
 
 # The planning robots and the shield (docs/recorded.md): the oracle needs the holonomic robot and
-# says so; with it, it crosses; any policy takes --shield.
-run "oracle on the unicycle" 1 eval --policy oracle --scenario zara1 --episodes 1 &&
+# says so (a usage error); with it, it crosses; any policy takes --shield.
+run "oracle on the unicycle" 2 eval --policy oracle --scenario zara1 --episodes 1 &&
   expect_in "oracle on the unicycle" "$TMP/err" "sim.kinematics=holonomic"
 run "oracle" 0 eval --policy oracle --scenario zara1 --episodes 2 --json \
   --set sim.kinematics=holonomic && expect_in "oracle" "$TMP/out" '"collisions": 0'
 run "oracle_seen" 0 eval --policy oracle_seen --scenario zara1 --episodes 2 --json \
   --set sim.kinematics=holonomic &&
   expect_in "oracle_seen" "$TMP/out" '"policy": "oracle_seen"' '"timeouts": 0'
-run "oracle_seen among reactive people" 1 eval --policy oracle_seen --scenario zara1_reactive \
+run "oracle_seen among reactive people" 2 eval --policy oracle_seen --scenario zara1_reactive \
   --episodes 1 --set sim.kinematics=holonomic &&
   expect_in "oracle_seen among reactive people" "$TMP/err" "react to the robot"
 run "eval --shield" 0 eval --policy straight --shield --scenario zara1 --episodes 2 --json &&

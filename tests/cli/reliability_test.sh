@@ -26,7 +26,7 @@ check() {
 code() {
   local name="$1" want="$2"
   shift 2
-  timeout 120 "$SINAV" "$@" >"$TMP/out" 2>"$TMP/err"
+  timeout -k 10 120 "$SINAV" "$@" >"$TMP/out" 2>"$TMP/err"
   local got=$?
   if [ "$got" -eq "$want" ]; then ok "$name"; else bad "$name" "exit $got, expected $want: $(head -c 300 "$TMP/err")"; fi
 }
@@ -95,6 +95,164 @@ import json, sys
 d = json.load(open('$TMP/ev.json'))
 sys.exit(0 if len(d) == 1 and 0 < d[0]['episodes'] < 1000000 else 1)"
 has "$TMP/ev.err" "stopped" && ok "eval SIGINT says so" || bad "eval SIGINT says so" "$(tail -2 "$TMP/ev.err")"
+
+# --- Third pass (2026-12-19): recordings, mixtures, planners, the shield. -------------------------
+
+# Planning costs what the robot can reach, not the distance to its goal: predictive on a 100 km
+# scene of 50 steps (428 s and 827 MB before), and a signal ends an episode within a step.
+cat >"$TMP/far.yaml" <<'YAML'
+robot: {start: [-50000, 0], goal: [50000, 0]}
+humans:
+  - {start: [-49995, 0.2], goal: [-50005, 0.2]}
+time_limit: 10
+YAML
+sed 's/time_limit: 10/time_limit: 20000/' "$TMP/far.yaml" >"$TMP/far_long.yaml"
+code "predictive on a 100 km scene" 0 eval --policy predictive --scenario "$TMP/far.yaml" --episodes 1 --json
+code "predictive, holonomic, on a 100 km scene" 0 eval --policy predictive --scenario "$TMP/far.yaml" --episodes 1 --set sim.kinematics=holonomic
+code "straight --shield on a 100 km scene" 0 eval --policy straight --shield --scenario "$TMP/far.yaml" --episodes 1
+# signal_within NAME SIGNAL WANT ARGS...: eval ARGS (a 100,000-step episode) stopped by SIGNAL
+# after 2 s exits WANT within 10 s of the signal.
+signal_within() {
+  local name="$1" sig="$2" want="$3"
+  shift 3
+  "$SINAV" eval "$@" --json >"$TMP/sig.out" 2>"$TMP/sig.err" &
+  local pid=$! waited=0
+  sleep 2
+  kill "-$sig" "$pid"
+  while kill -0 "$pid" 2>/dev/null && [ "$waited" -lt 100 ]; do sleep 0.1; waited=$((waited + 1)); done
+  if kill -0 "$pid" 2>/dev/null; then
+    kill -9 "$pid"
+    wait "$pid" 2>/dev/null
+    bad "$name" "still running 10 s after SIG$sig"
+    return
+  fi
+  wait "$pid"
+  local got=$?
+  if [ "$got" -eq "$want" ]; then ok "$name"; else bad "$name" "exit $got, expected $want: $(tail -c 300 "$TMP/sig.err")"; fi
+}
+signal_within "SIGTERM inside a long predictive episode" TERM 143 --policy predictive --scenario "$TMP/far_long.yaml" --episodes 1
+signal_within "SIGINT inside a long shielded episode" INT 130 --policy predictive --shield --scenario "$TMP/far_long.yaml" --episodes 3 --set sim.kinematics=holonomic
+has "$TMP/sig.err" "stopped" && ok "a stopped episode says so" || bad "a stopped episode says so" "$(tail -2 "$TMP/sig.err")"
+
+# Recordings through SINAV_DATA_DIR: bad contents are exit 1 naming the file (and line), cut and
+# escaped; the reader reads at most 64 MiB; coordinates and crowds within the scene files' limits.
+# recording NAME WANT TEXT-FILE: `eval --scenario hotel` with biwi_hotel.txt replaced by TEXT-FILE.
+recording() {
+  local name="$1" want="$2" file="$3"
+  rm -rf "$TMP/data" && mkdir -p "$TMP/data/eth_ucy"
+  [ -n "$file" ] && cp "$file" "$TMP/data/eth_ucy/biwi_hotel.txt"
+  SINAV_DATA_DIR="$TMP/data" code "$name" "$want" eval --policy still --scenario hotel --episodes 1
+}
+hotel="$SRC/data/eth_ucy/biwi_hotel.txt"
+awk 'NR == 5 { $4 = "nan" } { print }' OFS='\t' "$hotel" >"$TMP/r_nan.txt"
+recording "recording: a NaN coordinate" 1 "$TMP/r_nan.txt"
+has "$TMP/err" "biwi_hotel.txt:5:" && ok "recording: the NaN's line" || bad "recording: the NaN's line" "$(cat "$TMP/err")"
+{ head -20 "$hotel"; head -3 "$hotel"; } >"$TMP/r_back.txt"
+recording "recording: frames going backwards" 1 "$TMP/r_back.txt"
+{ cat "$hotel"; tail -1 "$hotel"; } >"$TMP/r_dup.txt"
+recording "recording: the last line twice" 1 "$TMP/r_dup.txt"
+: >"$TMP/r_empty.txt"
+recording "recording: an empty file" 1 "$TMP/r_empty.txt"
+if has "$TMP/err" "no pedestrians" && ! has "$TMP/err" ":0:"; then ok "recording: empty names no line 0"
+else bad "recording: empty names no line 0" "$(cat "$TMP/err")"; fi
+head -c 3000 /dev/urandom >"$TMP/r_garbage.txt"
+printf '0\t1\t\001\002\033[31m\377\n' >>"$TMP/r_garbage.txt"
+recording "recording: binary garbage" 1 "$TMP/r_garbage.txt"
+if LC_ALL=C grep -q '[[:cntrl:]]' <(tr -d '\n' <"$TMP/err"); then bad "recording: no control bytes echoed" "$(cat -v "$TMP/err" | head -c 300)"
+else ok "recording: no control bytes echoed"; fi
+{ printf '0\t1\t'; head -c 400 /dev/zero | tr '\0' '7'; printf '\t2\n'; } >"$TMP/r_digits.txt"
+recording "recording: a 400-digit number" 1 "$TMP/r_digits.txt"
+{ printf '0\t1\t1\t2\t'; head -c 20000000 /dev/zero | tr '\0' 'x'; printf '\n'; } >"$TMP/r_long.txt"
+recording "recording: a 20 MB line" 1 "$TMP/r_long.txt"
+check "recording: the 20 MB line is cut" test "$(wc -c <"$TMP/err")" -lt 400
+recording "recording: a missing file" 1 ""
+rm -rf "$TMP/data" && mkdir -p "$TMP/data/eth_ucy" && ln -s /dev/zero "$TMP/data/eth_ucy/biwi_hotel.txt"
+(ulimit -v 3000000; SINAV_DATA_DIR="$TMP/data" timeout -k 5 60 "$SINAV" eval --policy still --scenario hotel --episodes 1 >"$TMP/out" 2>"$TMP/err")
+got=$?
+if [ "$got" -eq 1 ] && has "$TMP/err" "biwi_hotel.txt" && has "$TMP/err" "larger than"; then ok "recording: a link to /dev/zero"
+else bad "recording: a link to /dev/zero" "exit $got: $(head -c 300 "$TMP/err")"; fi
+awk 'NR == 5 { $3 = $3 + 1e12 } { print }' OFS='\t' "$hotel" >"$TMP/r_far.txt"
+recording "recording: an offset of 1e12 m" 1 "$TMP/r_far.txt"
+awk 'NR == 5 { $4 = "1e300" } { print }' OFS='\t' "$hotel" >"$TMP/r_1e300.txt"
+recording "recording: y = 1e300" 1 "$TMP/r_1e300.txt"
+has "$TMP/err" "within ±100000 m" && ok "recording: the bound is named" || bad "recording: the bound is named" "$(cat "$TMP/err")"
+awk 'NR == 5 { $3 = "0x10" } { print }' OFS='\t' "$hotel" >"$TMP/r_hex.txt"
+recording "recording: a hex number" 1 "$TMP/r_hex.txt"
+{ cat "$hotel"; printf '18060\t9999\t0\t1e8\n'; } >"$TMP/r_standing.txt"
+recording "recording: one person at y = 1e8" 1 "$TMP/r_standing.txt"
+if has "$TMP/err" "pedestrian 9999" && has "$TMP/err" ":$(($(wc -l <"$hotel") + 1)):"; then ok "recording: the person and line are named"
+else bad "recording: the person and line are named" "$(cat "$TMP/err")"; fi
+awk 'BEGIN { for (i = 0; i < 5000; i++) printf "0\t%d\t%d\t0\n", i, i }' >"$TMP/r_crowd.txt"
+recording "recording: 5,000 people in one frame" 1 "$TMP/r_crowd.txt"
+if has "$TMP/err" "biwi_hotel.txt" && has "$TMP/err" "more than 4096 people" && ! has "$TMP/err" "max_humans"; then
+  ok "recording: the crowd is named"
+else bad "recording: the crowd is named" "$(cat "$TMP/err")"; fi
+rm -rf "$TMP/data" && mkdir -p "$TMP/data/eth_ucy" && cp "$TMP/r_nan.txt" "$TMP/data/eth_ucy/biwi_hotel.txt"
+SINAV_DATA_DIR="$TMP/data" code "recording in a mixture, --set" 1 eval --policy still --scenario "hotel+circle_crossing" --episodes 1 --set sim.dt=0.2
+SINAV_DATA_DIR="$TMP/data" code "recording in a config" 1 config check default --set scenario.name=hotel
+
+# Mixture weights whose sum overflows are refused (they gave the last part every episode).
+code "mixture weights that overflow" 2 eval --policy still --scenario 'hotel*1e308+circle_crossing*1e308+passing_prox' --episodes 1
+has "$TMP/err" "weights add up" && ok "mixture overflow message" || bad "mixture overflow message" "$(cat "$TMP/err")"
+
+# Keys of the human distribution act on recorded people or are refused: unaware_share makes
+# _reactive people unaware of the robot; speeds and, for replayed people, cooperation and
+# unaware_share do not apply.
+"$SINAV" eval --policy straight --scenario hotel_reactive --episodes 30 --json >"$TMP/aware.json" 2>/dev/null
+"$SINAV" eval --policy straight --scenario hotel_reactive --episodes 30 --json \
+  --set scenario.humans_distribution.unaware_share=1 >"$TMP/unaware.json" 2>/dev/null
+check "unaware_share acts on hotel_reactive" python3 -c "
+import json, sys
+a, u = json.load(open('$TMP/aware.json'))[0], json.load(open('$TMP/unaware.json'))[0]
+sys.exit(0 if u['collisions'] > a['collisions'] else 1)"
+code "v_pref on a recorded scene" 2 eval --policy straight --scenario hotel_reactive --episodes 1 --set "scenario.humans_distribution.v_pref=[5,10]"
+has "$TMP/err" "recorded speeds" && ok "v_pref message" || bad "v_pref message" "$(cat "$TMP/err")"
+code "unaware_share on replayed people" 2 eval --policy straight --scenario hotel --episodes 1 --set scenario.humans_distribution.unaware_share=1
+code "cooperation on replayed people" 2 eval --policy straight --scenario hotel --episodes 1 --set "scenario.humans_distribution.cooperation=[1,1]"
+code "v_pref on a mixture with the circle" 0 eval --policy straight --scenario hotel+circle_crossing --episodes 1 --set "scenario.humans_distribution.v_pref=[0.5,0.6]"
+
+# The oracles with what they cannot plan for: a typed combination is a usage error.
+code "oracle on the unicycle" 2 eval --policy oracle --scenario zara1 --episodes 1
+for scene in circle_crossing passing_prox "$TMP/far.yaml" hotel+circle_crossing hotel_reactive; do
+  code "oracle on $(basename "$scene")" 2 eval --policy oracle --scenario "$scene" --episodes 1 --set sim.kinematics=holonomic
+done
+code "oracle_seen on circle_crossing" 2 eval --policy oracle_seen --scenario circle_crossing --episodes 1 --set sim.kinematics=holonomic
+code "simulate --robot oracle on the unicycle" 2 simulate --robot oracle --scenario hotel --episodes 1
+code "render --policy oracle on circle_crossing" 2 render --policy oracle --scenario circle_crossing --set sim.kinematics=holonomic --out "$TMP/o.png"
+printf 'robot: {start: [0, 0], goal: [5, 0]}\n' >"$TMP/nobody.yaml"
+code "oracle on a scene with nobody" 2 eval --policy oracle --scenario "$TMP/nobody.yaml" --episodes 1 --set sim.kinematics=holonomic
+if has "$TMP/err" "nobody in it" && ! has "$TMP/err" "react"; then ok "oracle: nobody is said"
+else bad "oracle: nobody is said" "$(cat "$TMP/err")"; fi
+code "predictive with a step too long" 2 eval --policy predictive --scenario hotel --episodes 1 --set scenario.robot.v_pref=10 --set sim.dt=0.4
+
+# One writer per output: a second writer of the same directory or file is refused, naming the
+# first; the first's output is whole.
+# second_writer NAME LOCKFILE FIRST-ARGS -- SECOND-ARGS: the second is refused while the first runs.
+second_writer() {
+  local name="$1" lock="$2"
+  shift 2
+  local first=()
+  while [ "$1" != "--" ]; do first+=("$1"); shift; done
+  shift
+  "$SINAV" "${first[@]}" >"$TMP/first.out" 2>"$TMP/first.err" &
+  local pid=$!
+  for _ in $(seq 100); do grep -qs "^$pid$" "$lock" && break; sleep 0.1; done
+  code "$name: the second is refused" 1 "$@"
+  has "$TMP/err" "in use by another sinav process (PID $pid)" && ok "$name: the holder is named" || bad "$name: the holder is named" "$(cat "$TMP/err")"
+  kill -TERM "$pid" 2>/dev/null
+  wait "$pid"
+}
+second_writer "two eval --out" "$TMP/ev/.lock" eval --policy straight --scenario hotel --episodes 100000 --quiet --out "$TMP/ev" -- \
+  eval --policy orca --scenario hotel --episodes 2 --seed 1 --out "$TMP/ev"
+check "two eval --out: the first's episodes are kept" test "$(wc -l <"$TMP/ev/episodes_hotel.csv")" -gt 3
+second_writer "two simulate --trajectories" "$TMP/t.csv.lock" simulate --episodes 1000000 --trajectories "$TMP/t.csv" -- \
+  simulate --episodes 2 --trajectories "$TMP/t.csv"
+second_writer "two render --out" "$TMP/r.png.lock" render --policy predictive --scenario "$TMP/far_long.yaml" --out "$TMP/r.png" -- \
+  render --policy straight --scenario passing_prox --out "$TMP/r.png"
+second_writer "two calibrate --out" "$TMP/c.md.lock" calibrate "$SRC/configs/calibration.yaml" --episodes 100000 --quiet --out "$TMP/c.md" -- \
+  calibrate "$SRC/configs/calibration.yaml" --episodes 1 --out "$TMP/c.md"
+code "a writer after the first ends" 0 render --policy straight --scenario passing_prox --out "$TMP/r.png"
+check "no lock file is left beside a file" test ! -e "$TMP/r.png.lock"
 
 # The rest trains; only with libtorch.
 if ! "$SINAV" train default --out "$TMP/probe" --steps 2048 --quiet >/dev/null 2>&1; then

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <memory>
+#include <vector>
 
 #include "fixtures.h"
 #include "sinav/base/rng.h"
+#include "sinav/eval/shield.h"
 #include "sinav/io/eth_ucy.h"
 
 namespace sinav {
@@ -145,6 +148,50 @@ TEST(Evaluate, TellsCollisionsWithPeopleWhoJustAppeared) {
   EXPECT_GT(on_appearance, 0);
   EXPECT_GE(newcomers, on_appearance);
   EXPECT_LT(newcomers, collisions);
+}
+
+// A stop signal is honoured within one step, whatever the policy (the planners, the shield) and
+// however long the episode: a policy that sets the stop flag while acting is not asked to act
+// again, and the unfinished episode is left out (it waited for the episode's end: 228 s for a
+// predictive episode on a 100 km scene).
+TEST(Evaluate, AStopIsHonouredWithinOneStep) {
+  struct Case {
+    RobotPolicy policy;
+    ScenarioSpec spec;
+  };
+  ScenarioSpec zara1 = recorded_scenario("zara1");
+  zara1.sim.kinematics = Kinematics::kHolonomic;
+  const ScenarioSpec circle = scenario_by_name("circle_crossing_ho");
+  const std::vector<Case> cases = {
+      {baseline_robot_policy(BaselinePolicy::kPredictive), circle},
+      {baseline_robot_policy(BaselinePolicy::kPredictive), zara1},
+      {shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight)), zara1},
+      {baseline_robot_policy(BaselinePolicy::kOracle), zara1},
+      {baseline_robot_policy(BaselinePolicy::kOracleSeen), zara1},
+      {baseline_robot_policy(BaselinePolicy::kOrca), circle}};
+  for (const Case& c : cases) {
+    const EnvConfig cfg = eval_env_config(c.spec, c.policy);
+    EvalOptions all;
+    all.episodes = 2;
+    all.seed = 3;
+    const int first_steps = evaluate(cfg, c.policy, all).episodes.at(0).steps;
+    ASSERT_GT(first_steps, 4);
+    for (const int stop_at : {3, first_steps + 2}) {
+      std::atomic<bool> stop{false};
+      int calls = 0;
+      RobotPolicy stopping = c.policy;
+      stopping.act = [&](const Env& env, const float* obs, const float* mask, float* action) {
+        c.policy.act(env, obs, mask, action);
+        if (++calls == stop_at) stop = true;  // a signal arrives during this step
+      };
+      EvalOptions opt = all;
+      opt.stop = &stop;
+      const EvalResult r = evaluate(cfg, stopping, opt);
+      EXPECT_TRUE(r.interrupted) << c.policy.name;
+      EXPECT_EQ(calls, stop_at) << c.policy.name << " " << c.spec.name;
+      EXPECT_EQ(r.episodes.size(), stop_at < first_steps ? 0u : 1u) << c.policy.name;
+    }
+  }
 }
 
 }  // namespace

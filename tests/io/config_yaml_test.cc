@@ -521,6 +521,51 @@ TEST(ConfigRoundTrip, EveryScenarioKindAndTheShippedConfigs) {
   }
 }
 
+// A key of the human distribution that does not act on recorded people is refused as other keys
+// that do not apply are (v_pref = [5, 10] on hotel_reactive was accepted and ignored), and the
+// written config of a recorded scene leaves it out, so that it reads back.
+TEST(ConfigRecordedScenes, KeysThatDoNotActOnRecordedPeopleAreRefused) {
+  auto err = [](const std::string& name, const std::string& set) {
+    return error_of([&] { parse_experiment_config("", "--set", {"scenario.name=" + name, set}); });
+  };
+  EXPECT_NE(
+      err("hotel_reactive", "scenario.humans_distribution.v_pref=[5,10]")
+          .find("key 'scenario.humans_distribution.v_pref': does not apply to recorded people "
+                "(scenario.name is 'hotel_reactive'): recorded people walk at their recorded "
+                "speeds"),
+      std::string::npos)
+      << err("hotel_reactive", "scenario.humans_distribution.v_pref=[5,10]");
+  EXPECT_NE(err("hotel", "scenario.humans_distribution.unaware_share=1").find("_reactive"),
+            std::string::npos);
+  EXPECT_NE(
+      err("hotel+eth", "scenario.humans_distribution.cooperation=[1,1]").find("does not apply"),
+      std::string::npos);
+  EXPECT_THROW(
+      parse_experiment_config(
+          "", "--set", {"scenario.name=hotel", "scenario.humans_distribution.v_pref=[5,10]"}),
+      OverrideError);
+  // What acts: r_prox and radius everywhere, cooperation and unaware_share on reactive people,
+  // everything with generated humans in the mixture.
+  for (const auto& [name, set] : std::vector<std::pair<std::string, std::string>>{
+           {"hotel", "scenario.humans_distribution.r_prox=[0.2,0.4]"},
+           {"hotel", "scenario.humans_distribution.radius=0.25"},
+           {"hotel_reactive", "scenario.humans_distribution.unaware_share=0.5"},
+           {"hotel+eth_reactive", "scenario.humans_distribution.cooperation=[1,1]"},
+           {"hotel+circle_crossing", "scenario.humans_distribution.v_pref=[0.5,0.6]"}}) {
+    EXPECT_EQ(err(name, set), "") << name << " " << set;
+  }
+  for (const char* name : {"hotel", "hotel_reactive", "hotel+eth", "circle_crossing+hotel"}) {
+    const ExperimentConfig a =
+        parse_experiment_config(std::string("scenario: {name: \"") + name + "\"}", "c.yaml");
+    const std::string yaml = experiment_config_to_yaml(a);
+    EXPECT_EQ(yaml.find("v_pref: [") == std::string::npos,
+              std::string(name).find("circle") == std::string::npos)
+        << yaml;
+    const ExperimentConfig b = parse_experiment_config(yaml, "<show>");
+    EXPECT_EQ(experiment_config_fingerprint(a, {}), experiment_config_fingerprint(b, {})) << yaml;
+  }
+}
+
 class SceneFileConfig : public ::testing::Test {
  protected:
   void SetUp() override {

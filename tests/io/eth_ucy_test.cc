@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +16,7 @@
 #include "error_of.h"
 #include "fixtures.h"
 #include "sinav/base/convex_hull.h"
+#include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/env.h"
 #include "sinav/io/config_yaml.h"
@@ -82,7 +85,7 @@ std::string error_of(const std::string& text) {
 
 TEST(EthUcyReader, ErrorsNameTheLine) {
   EXPECT_NE(error_of("0\t1\t1.0\t2.0\n10\t1\t1.5\n").find("bad.txt:2:"), std::string::npos);
-  EXPECT_NE(error_of("0\t1\t1.0\tnan\n").find("bad.txt:1: x and y must be finite"),
+  EXPECT_NE(error_of("0\t1\t1.0\tnan\n").find("bad.txt:1: pedestrian 1: x and y must be finite"),
             std::string::npos);
   EXPECT_NE(
       error_of("0\t1\t1\t2\n10\t2\t1\t2\n0\t3\t1\t2\n").find("bad.txt:3: frame 0 comes after"),
@@ -96,8 +99,71 @@ TEST(EthUcyReader, ErrorsNameTheLine) {
             std::string::npos);
   EXPECT_NE(error_of("0\t1\t1\t2\t7\n").find("bad.txt:1: expected four numbers"),
             std::string::npos);
-  EXPECT_NE(error_of("").find("no pedestrians"), std::string::npos);
+  EXPECT_EQ(error_of(""), "bad.txt: no pedestrians (the file is empty)");  // no line 0
+  EXPECT_EQ(error_of("\n \n"), "bad.txt: no pedestrians (2 blank lines)");
   EXPECT_EQ(error_of("0\t1\t1\t2\n\n10\t1\t1.4\t2\n"), "");  // blank lines are skipped
+}
+
+// Numbers as the scene files read them (decimal, no hex, no words but nan/inf refused by name),
+// coordinates within their ±100 km, naming the person and the line.
+TEST(EthUcyReader, NumbersAndCoordinatesFollowTheSceneFiles) {
+  EXPECT_EQ(error_of("0\t1\t1.5e0\t-.5\n+10\t1\t1.\t2E-1\n"), "");
+  for (const char* hex : {"0x10", "0x1p3", "1e", "e5", "--1", "1.2.3", "infinite", "1,5"}) {
+    EXPECT_NE(
+        error_of(std::string("0\t1\t") + hex + "\t2\n").find("bad.txt:1: expected four numbers"),
+        std::string::npos)
+        << hex;
+  }
+  EXPECT_NE(error_of("0\t1\t-INF\t2\n").find("pedestrian 1: x and y must be finite"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1\t2\n0\t7\t3\t1e300\n")
+                .find("bad.txt:2: pedestrian 7 at (3, 1e+300): coordinates must lie within "
+                      "±100000 m"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t1000000000001\t2\n").find("bad.txt:1: pedestrian 1 at"),
+            std::string::npos);
+  EXPECT_NE(error_of("0\t1\t" + std::string(400, '7') + "\t2\n").find("bad.txt:1: pedestrian 1"),
+            std::string::npos);
+  EXPECT_EQ(error_of("0\t1\t-100000\t100000\n"), "");
+}
+
+// A bad line is quoted cut to an excerpt, its control and other bytes escaped (a 20 MB line gave
+// a 20 MB message).
+TEST(EthUcyReader, ABadLineIsQuotedShortAndEscaped) {
+  const std::string huge = "0\t1\t" + std::string(20'000'000, 'x') + "\n";
+  const std::string e = error_of(huge);
+  EXPECT_LT(e.size(), 200u);
+  EXPECT_NE(e.find("'0\\t1\\txxxx"), std::string::npos) << e;
+  EXPECT_NE(e.find("... (20000004 bytes)"), std::string::npos) << e;
+  const std::string binary = error_of(std::string("0\t1\t\x01\x1b[31m\xff\0z\n", 13));
+  EXPECT_NE(binary.find("\\x01\\x1b[31m\\xff\\x00z"), std::string::npos) << binary;
+  for (const char c : binary) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << static_cast<int>(c);
+}
+
+// A frame holds at most as many people as a scene may (it blamed observation.max_humans).
+TEST(EthUcyReader, AFrameHoldsAtMostASceneOfPeople) {
+  std::string text;
+  for (int i = 0; i <= kMaxHumans; ++i)
+    text += "0\t" + std::to_string(i) + "\t" + std::to_string(i) + "\t0\n";
+  EXPECT_NE(error_of(text).find("bad.txt:4097: frame 0 holds more than 4096 people"),
+            std::string::npos);
+  text.resize(text.rfind("0\t4096"));
+  EXPECT_EQ(error_of(text), "");
+}
+
+// A file's errors are std::runtime_error naming it (its contents: exit 1, not a usage error), and
+// nothing unbounded is read.
+TEST(EthUcyReader, AFileIsReadBoundedAndItsErrorsAreRuntimeErrors) {
+  const std::string dir = ::testing::TempDir() + "/eth_ucy_reader";
+  std::filesystem::create_directories(dir);
+  write_file_atomic(dir + "/nan.txt", "0\t1\tnan\t0\n");
+  EXPECT_EQ(test::error_of<std::runtime_error>([&] { read_eth_ucy(dir + "/nan.txt"); }),
+            dir + "/nan.txt:1: pedestrian 1: x and y must be finite numbers");
+  EXPECT_NE(
+      test::error_of<std::runtime_error>([&] { read_eth_ucy("/dev/zero"); }).find("/dev/zero: larger than"),
+      std::string::npos);
+  EXPECT_NE(test::error_of<std::runtime_error>([&] { read_eth_ucy(dir + "/missing.txt"); }).find("missing.txt"),
+            std::string::npos);
 }
 
 TEST(EthUcyReader, LinearBetweenFrames) {
@@ -209,7 +275,8 @@ TEST(RecordedScenes, WalksBeyondTheViewAreAKey) {
   EXPECT_EQ(std::get<RecordedScene>(plain.kind).walks_beyond_view, 3.0);
   EXPECT_GT(scenario_num_humans(plain), raw.max_people_in_frame);
   const Recording two = with_walks_beyond_view(raw, 2.0, 1.0);
-  const Recording& two_read = *std::get<RecordedScene>(config("hotel", "2").kind).recordings[0];
+  const ScenarioSpec two_spec = config("hotel", "2");
+  const Recording& two_read = *std::get<RecordedScene>(two_spec.kind).recordings[0];
   ASSERT_EQ(two_read.people.size(), two.people.size());
   for (size_t i = 0; i < two.people.size(); ++i) {
     EXPECT_EQ(two_read.people[i].walk_in, two.people[i].walk_in) << i;
@@ -370,6 +437,59 @@ TEST(RecordedScenes, ReactivePeopleLeaveTheirTracksOnlyForOthers) {
   };
   EXPECT_LT(max_deviation(scene_with_robot_at({0.0, 20.0})), 1e-9);
   EXPECT_GT(max_deviation(scene_with_robot_at({0.0, 0.0})), 0.3);
+  // replay_unaware: it follows its track by ORCA but never sees the robot, so it walks on.
+  Scene unaware = scene_with_robot_at({0.0, 0.0});
+  unaware.agents[1].policy = HumanPolicy::kReplayUnaware;
+  EXPECT_LT(max_deviation(unaware), 1e-9);
+}
+
+// scenario.humans_distribution.unaware_share acts on the _reactive scenes' people (it was
+// accepted and ignored); drawn only when set, so that every other episode stays as it was.
+TEST(RecordedScenes, UnawareShareMakesReactivePeopleUnaware) {
+  ScenarioSpec spec = recorded_scenario("hotel_reactive");
+  const Scene before = make_scene(spec, 7);
+  auto count = [&](double share, HumanPolicy policy) {
+    spec.humans.unaware_share = share;
+    int n = 0, all = 0;
+    for (uint64_t seed = 0; seed < 20; ++seed) {
+      for (const AgentParams& a : make_scene(spec, seed).agents) {
+        n += a.policy == policy ? 1 : 0;
+        ++all;
+      }
+    }
+    return std::pair{n, all - 20};
+  };
+  EXPECT_EQ(count(0.0, HumanPolicy::kReplayUnaware).first, 0);
+  const auto [everyone, people] = count(1.0, HumanPolicy::kReplayUnaware);
+  EXPECT_EQ(everyone, people);
+  const auto [half, of] = count(0.5, HumanPolicy::kReplayUnaware);
+  EXPECT_GT(half, of / 3);
+  EXPECT_LT(half, 2 * of / 3);
+  spec.humans.unaware_share = 0.0;
+  EXPECT_TRUE(test::same_scene(before, make_scene(spec, 7)));
+}
+
+// A recording with no episode says why the draws failed (a person standing far away moved the
+// path off the crowd: "no episode found", naming no cause).
+TEST(RecordedScenes, NoEpisodeSaysWhyTheDrawsFailed) {
+  std::string text;
+  for (int k = 0; k < 30; ++k) {
+    text += std::to_string(10 * k) + "\t1\t" + std::to_string(0.4 * k) + "\t0\n";
+    text += std::to_string(10 * k) + "\t2\t" + std::to_string(0.4 * k) + "\t3\n";
+    text += std::to_string(10 * k) + "\t3\t90000\t90000\n";
+  }
+  RecordedScene rs;
+  rs.recordings.push_back(std::make_shared<const Recording>(parse_eth_ucy(text, "far.txt")));
+  ScenarioSpec spec;
+  spec.name = "far";
+  spec.kind = rs;
+  try {
+    make_scene(spec, 0);
+    FAIL() << "an episode was found";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("fewer people crossed the path"), std::string::npos)
+        << e.what();
+  }
 }
 
 // A recorded person who walks into a standing robot is a collision, as in the simulated scenes;

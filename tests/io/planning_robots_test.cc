@@ -106,7 +106,13 @@ TEST(OracleRobot, RefusesWhatItCannotPlanFor) {
   EXPECT_NE(error_of(holonomic_scene("eth_reactive", 0)).find("react"), std::string::npos);
   ScenarioSpec circle = scenario_by_name("circle_crossing");
   circle.sim.kinematics = Kinematics::kHolonomic;
-  EXPECT_NE(error_of(make_scene(circle, 0)).find("react"), std::string::npos);
+  EXPECT_NE(error_of(make_scene(circle, 0)).find("scene 'circle_crossing' holds simulated people"),
+            std::string::npos);
+  // Nobody at all was "the people react to the robot".
+  Scene nobody = test::scene_of({test::agent({0, 0}, {5, 0})});
+  nobody.config.kinematics = Kinematics::kHolonomic;
+  EXPECT_NE(error_of(nobody).find("scene 'test' has nobody in it"), std::string::npos)
+      << error_of(nobody);
 }
 
 // Straight is hit; the predictive robot (and the oracle) step aside and arrive. The unicycle

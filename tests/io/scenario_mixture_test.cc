@@ -76,6 +76,30 @@ TEST(ScenarioMixture, ErrorsNameThePart) {
   EXPECT_EQ(scenario_generated_humans(resolve_scenario("circle_crossing+eth", 11)), 11);
 }
 
+// Weights that are each finite but sum beyond the largest double gave the last part every
+// episode (hotel*1e308+circle_crossing*1e308+passing_prox: passing_prox in 100 of 100).
+TEST(ScenarioMixture, WeightsWhoseSumOverflowsAreRefused) {
+  auto err = [](const std::string& name) { return error_of([&] { resolve_scenario(name); }); };
+  EXPECT_NE(err("hotel*1e308+circle_crossing*1e308+passing_prox").find("weights add up"),
+            std::string::npos);
+  EXPECT_NE(err("circle_crossing*1e308+hotel*1e308").find("weights add up"), std::string::npos);
+  const ScenarioSpec big = resolve_scenario("circle_crossing*1e308+passing_prox");
+  int circles = 0;
+  for (uint64_t seed = 0; seed < 50; ++seed) circles += make_scene(big, seed).num_humans() == 7;
+  EXPECT_EQ(circles, 50);
+}
+
+// Who the people are, for the oracles: a mixture's least replayed part, named.
+TEST(ScenarioMixture, ThePeopleOfAMixtureAreItsLeastReplayedParts) {
+  std::string part;
+  EXPECT_EQ(scenario_people(resolve_scenario("hotel+eth"), &part), ScenePeople::kReplayed);
+  EXPECT_EQ(scenario_people(resolve_scenario("hotel+eth_reactive"), &part), ScenePeople::kReactive);
+  EXPECT_EQ(part, "eth_reactive");
+  EXPECT_EQ(scenario_people(resolve_scenario("hotel+circle_crossing+eth_reactive"), &part),
+            ScenePeople::kSimulated);
+  EXPECT_EQ(part, "circle_crossing");
+}
+
 TEST(ScenarioMixture, ConfigReadsBackAsWritten) {
   const ExperimentConfig c = parse_experiment_config(
       "scenario: {name: 'circle_crossing*4+hotel+univ', humans: 5, goals: antipodal}\n"

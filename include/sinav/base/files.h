@@ -40,16 +40,19 @@ void write_file_atomic(const std::string& path, const std::string& bytes);
 std::string read_file(const std::string& path,
                       size_t max_bytes = std::numeric_limits<size_t>::max());
 
-// Thrown when another process holds a run directory's lock.
-class RunDirInUse : public std::runtime_error {
+// Thrown when another process holds an output's lock (a run directory's or an output file's).
+class OutputInUse : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
 
-// Exclusive use of a run directory while it lives: flock on DIR/.lock, which holds the owner's
-// PID. A second writer (another `sinav train`, `reproduce` or sweep cell on the same directory)
-// is refused with RunDirInUse naming that PID. The kernel drops the lock when its
-// process dies, so a killed run leaves no stale lock.
+// One writer per output (docs/reliability.md): a command holds the lock of the directory or file
+// it writes for as long as it runs, and a second writer of the same output is refused with
+// OutputInUse naming the holder's PID, before it does any work. The lock is flock on a file that
+// holds the owner's PID; the kernel drops it when its process dies, so a killed run leaves no
+// stale lock.
+
+// A directory's: DIR/.lock (`train`, `reproduce`, a sweep cell, `eval --out`).
 class RunDirLock {
  public:
   explicit RunDirLock(const std::string& dir);  // creates dir if needed
@@ -58,6 +61,20 @@ class RunDirLock {
   RunDirLock& operator=(const RunDirLock&) = delete;
 
  private:
+  int fd_ = -1;
+};
+
+// A file's: PATH.lock beside it, removed when released (`simulate --trajectories`, `render
+// --out`, `calibrate --out`). The file's directory must exist.
+class OutputFileLock {
+ public:
+  explicit OutputFileLock(const std::string& path);
+  ~OutputFileLock();
+  OutputFileLock(const OutputFileLock&) = delete;
+  OutputFileLock& operator=(const OutputFileLock&) = delete;
+
+ private:
+  std::string lock_path_;
   int fd_ = -1;
 };
 

@@ -22,7 +22,19 @@ const std::vector<std::string>& circle_goals_names();       // antipodal, unifor
 const std::vector<std::string>& social_weighting_names();   // uniform, inverse_distance
 const std::vector<std::string>& invalid_action_names();     // reject, zero
 
-void for_each_field(HumanDistribution& h, FieldVisitor& v);
+// The keys of the human distribution that act on a scenario's people: all of them for generated
+// humans; r_prox and radius only for recorded people who replay their tracks; cooperation and
+// unaware_share too for recorded people who react (`_reactive`). A mixture: its parts' union.
+struct HumanKeys {
+  bool v_pref = true, cooperation = true, unaware_share = true;
+};
+HumanKeys human_keys_of(const ScenarioSpec& spec);
+void for_each_field(HumanDistribution& h, FieldVisitor& v, HumanKeys keys = {});
+// Why each key of the human distribution that may not apply does not act on recorded people.
+struct HumanKeyReason {
+  std::string key, why;
+};
+const std::vector<HumanKeyReason>& human_key_reasons();
 void for_each_field(RobotSpec& r, FieldVisitor& v);
 void for_each_field(CircleCrossing& c, FieldVisitor& v);  // the keys of circle_crossing*
 void for_each_field(SquareCrossing& s, FieldVisitor& v);  // the keys of square_crossing

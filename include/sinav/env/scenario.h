@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sinav/env/recording.h"
+#include "sinav/sim/oracle.h"
 #include "sinav/sim/world.h"
 
 namespace sinav {
@@ -153,6 +154,13 @@ ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
 
 // The number of humans the scenario makes (a recorded scene: the most people at once).
 int scenario_num_humans(const ScenarioSpec& spec);
+
+// Who the scenario's people are, for the oracles (sim/oracle.h): of a mixture the least replayed
+// part's (replayed, then reactive, then simulated), whose name goes to *part.
+ScenePeople scenario_people(const ScenarioSpec& spec, std::string* part);
+
+// The robot's preferred speed (m/s): a scene file's robot, or scenario.robot.v_pref.
+double scenario_robot_v_pref(const ScenarioSpec& spec);
 
 // Draws one scene. Every random draw comes from `seed`.
 // The largest crowd of a scenario or a scene file.

@@ -39,8 +39,8 @@ struct EvalOptions {
   int episodes = 100;
   uint64_t seed = 0;       // episode e uses mix_seed(seed, e)
   int record_episodes = 0; // keep an EpisodeRecord of the first this many episodes
-  // Checked after every episode: once set, the evaluation ends with the episodes finished so far
-  // (a stop signal).
+  // Checked after every step: once set, the evaluation ends with the episodes finished so far
+  // (a stop signal), the one it was in left out.
   const std::atomic<bool>* stop = nullptr;
   std::function<void(int done)> on_episode;  // after every episode (a progress line)
 };

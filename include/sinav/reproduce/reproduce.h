@@ -67,7 +67,8 @@ std::vector<ReproduceRun> plan_reproduction(const ReproduceOptions& options);
 
 // A named scenario in the world a run was trained in: the config's simulator settings, human
 // distribution and robot, and for the circle crossings its circle (goals, radius, spacing); the
-// scenario keeps its own proxemics (HO or HE).
+// scenario keeps its own proxemics (HO or HE), and a recorded scene its people as its name says
+// (a run trained with unaware humans meets `_reactive` people who all see the robot).
 ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& config);
 
 // One line on the world of a run (docs/calibration.md).

@@ -9,15 +9,18 @@
 // shield (eval/shield.h) takes its plan's next move when it vetoes a policy's action.
 //
 // The search is a reachability sweep over space-time: the robot's positions are the cells of a
-// grid (kOracleCell) aligned with the line from where it plans to its goal, in a band around it;
-// each step it moves to any cell within v_pref * dt (holonomic), never to a cell closer than the
-// robot's and a person's radii plus kOracleClearance to that person at that step. The first step
-// at which a cell within the goal tolerance is reachable is the arrival; the path back is the
-// plan. No arrival within the time limit: the path to the cell closest to the goal at the last
-// step anything is reachable (the oracle: its start, which the episode rule keeps clear).
+// grid (kOracleCell) aligned with the line from where it plans to its goal, in a band around it
+// (cut where the robot cannot get to in the steps searched, so a search to the predictive robot's
+// horizon costs the same for a goal 10 m or 100 km away); each step it moves to any cell within
+// v_pref * dt (holonomic), never to a cell closer than the robot's and a person's radii plus
+// kOracleClearance to that person at that step. The first step at which a cell within the goal
+// tolerance is reachable is the arrival; the path back is the plan. No arrival within the time
+// limit: the path to the cell closest to the goal at the last step anything is reachable (the
+// oracle: its start, which the episode rule keeps clear).
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "sinav/base/math.h"
@@ -54,10 +57,33 @@ struct OraclePlan {
   int64_t first_step = 0;       // the step positions[0] belongs to
   std::vector<Vec2> positions;  // m, per step from first_step (where the robot planned from)
   bool arrives = false;         // whether the last position is at the goal
+  // What the search cost, counted in operations: 64-cell words combined or scanned, people and
+  // rows placed, cells and positions visited (the planners' property test bounds it per step).
+  int64_t work = 0;
 };
 
-// Throws std::invalid_argument when the scene's people do not all replay recorded tracks (their
-// future would depend on the robot) or the robot is not holonomic (the plan's sharp turns).
+// The planners' grid moves the robot fewer than this many cells a step (v_pref * dt < 3.2 m).
+constexpr int kMaxPlannerStepCells = 64;
+// Throws std::invalid_argument naming the keys when a robot of v_pref (m/s) moves
+// kMaxPlannerStepCells cells or more in a step of dt.
+void check_planner_step(double v_pref, double dt);
+
+// Who a scene's people are, for the oracles, which plan among people replaying recorded tracks
+// (in order, the oracles' own scene first).
+enum class ScenePeople {
+  kReplayed,   // every person replays a recorded track
+  kReactive,   // recorded people who move by ORCA (they react to the robot or to each other)
+  kSimulated,  // generated or scene-file humans
+  kNobody,     // no humans
+};
+// Throws std::invalid_argument unless the oracles can plan: a holonomic robot (an oracle follows
+// its plan's sharp turns without looking again) among replayed people (whose future does not
+// depend on the robot). `where` names the scene ("scene 'hotel'") in the message.
+void check_oracle_applies(Kinematics kinematics, ScenePeople people, const std::string& where);
+
+// Throws std::invalid_argument as check_oracle_applies, for the scene's kinematics and people.
+// Its one plan covers the whole episode: the search costs at most the bounded work of one
+// window per step of the episode (kMaxEpisodeSteps at most), all at step 0.
 OraclePlan plan_oracle(const Scene& scene);
 
 // The oracle that knows only the people it has seen (`oracle_seen`): from the robot's position
@@ -74,7 +100,8 @@ bool someone_appeared(const Scene& scene, int64_t after, int64_t until);
 // The predictive robot's plan from the robot's position now: searched to the prediction's horizon
 // (nobody is predicted beyond it), then a straight line to the goal. The plan is holonomic; a
 // unicycle follows it by turning toward its next position (action_toward), and replanning every
-// step corrects what it could not follow.
+// step corrects what it could not follow. The search covers what the robot can reach within the
+// horizon, so its cost does not grow with the distance to the goal.
 OraclePlan plan_predictive(const Scene& scene, const World& world);
 
 // Person i as the predictive robot and the safety shield (eval/shield.h) foresee it `ahead`

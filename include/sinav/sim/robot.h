@@ -48,14 +48,22 @@ class BaselineDriver {
  public:
   explicit BaselineDriver(BaselinePolicy policy) : policy_(policy) {}
   Vec2 desired_velocity(const Scene& scene, const World& world);
-  // Plans made since construction (the planning robots; 0 for the others).
+  // Plans made since construction (the planning robots; 0 for the others), and their work
+  // (OraclePlan::work) summed.
   int64_t plans_made() const { return plans_made_; }
+  int64_t plan_work() const { return plan_work_; }
 
  private:
+  void count_plan() {
+    ++plans_made_;
+    plan_work_ += plan_.work;
+  }
+
   BaselinePolicy policy_;
   AgentScratch scratch_;
   OraclePlan plan_;
   int64_t plans_made_ = 0;
+  int64_t plan_work_ = 0;
 };
 
 }  // namespace sinav

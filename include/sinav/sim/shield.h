@@ -9,6 +9,8 @@
 // (env.shield).
 #pragma once
 
+#include <cstdint>
+
 #include "sinav/sim/world.h"
 
 namespace sinav {
@@ -27,9 +29,11 @@ constexpr double kShieldPolicyHoldSeconds = 0.6;
 constexpr double kShieldTestHorizon = 2.0;
 
 // Whether the shield vetoes the action `wanted` (the env's action box) in this world; if it does,
-// *replacement is the action it takes instead.
+// *replacement is the action it takes instead. Adds what it cost, counted in operations
+// (predicted positions tested, the plan's OraclePlan::work), to *work when given: bounded by the
+// crowd's size and the planner's window, not by the scene's distances.
 bool shield_veto(const Scene& scene, const World& world, Vec2 wanted, double policy_hold_seconds,
-                 Vec2* replacement);
+                 Vec2* replacement, int64_t* work = nullptr);
 
 // The shield's measure of an action: for how many steps of the test's horizon
 // (kShieldTestHorizon) the robot stays clear of the people predicted at constant velocity,

@@ -20,15 +20,16 @@ inline const char* kinematics_name(Kinematics k) {
 
 // How a human (or the robot, for the non-learning robot policies) chooses its velocity.
 enum class HumanPolicy {
-  kOrca,    // ORCA with personal space and cooperation (SPEC §2)
-  kStatic,  // stands still; others avoid it
+  kOrca,         // ORCA with personal space and cooperation (SPEC §2)
+  kStatic,       // stands still; others avoid it
   kOrcaUnaware,  // ORCA against the other humans only: does not see the robot (nor avoid it)
   // Recorded people (ETH/UCY; Scene::tracks holds where they walked):
   kReplay,          // walks its recorded track exactly and sees nobody; others avoid it
   kReplayReactive,  // walks toward its track's next point as its preferred velocity, running
                     // ORCA (personal space, cooperation) against everyone it sees
+  kReplayUnaware,   // as kReplayReactive against the other humans only: never sees the robot
 };
-// orca, static, orca_unaware, replay, replay_reactive (by enum value)
+// orca, static, orca_unaware, replay, replay_reactive, replay_unaware (by enum value)
 const std::vector<std::string>& human_policy_names();
 
 // Constant per-agent parameters for one episode (the hidden state s^h plus the radius).
