@@ -60,8 +60,8 @@ int run_eval(const EvalArgs& args) {
   std::optional<RunDirLock> lock;
   if (!args.out.empty()) lock.emplace(args.out);
 
-  // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
-  // and written, and the exit code says it was stopped.
+  // SIGINT / SIGTERM end the evaluation within a step: the episodes finished are printed and
+  // written (not the one it was in), and the exit code says it was stopped.
   EvalOptions opt;
   opt.episodes = args.episodes;
   opt.seed = args.seed;

@@ -2,8 +2,9 @@
 # The test command: installs dependencies, builds, runs every test (CTest), then builds the core
 # without libtorch and Python, with AddressSanitizer + UndefinedBehaviorSanitizer, and runs those
 # tests again (SINAV_SKIP_SANITIZE=1 skips that part), then fuzzes the config, scene, --set,
-# calibration-plan, sweep-plan, model-seal, ETH/UCY and checkpoint readers for SINAV_FUZZ_SECONDS
-# (default 10) each with clang's libFuzzer (SINAV_FUZZ_SECONDS=0 skips it; docs/reliability.md).
+# calibration-plan, sweep-plan, model-seal, ETH/UCY and checkpoint readers, recordings through
+# SINAV_DATA_DIR, scenario names and the planners' inputs for SINAV_FUZZ_SECONDS (default 10) each
+# with clang's libFuzzer (SINAV_FUZZ_SECONDS=0 skips it; docs/reliability.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/build.sh

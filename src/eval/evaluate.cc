@@ -97,8 +97,9 @@ EnvConfig eval_env_config(const ScenarioSpec& scenario, const RobotPolicy& polic
   const int humans = scenario_num_humans(scenario);
   cfg.observation = policy.observation;
   // (A recorded crowd larger than an observation can be sees its closest kMaxHumans.)
-  if (cfg.observation.max_humans <= 0)
+  if (cfg.observation.max_humans <= 0) {
     cfg.observation.max_humans = std::clamp(humans, 1, kMaxHumans);
+  }
   // A recorded crowd varies from step to step: the policy sees its closest max_humans people.
   if (humans > cfg.observation.max_humans && !has_recorded_part(scenario)) {
     throw std::invalid_argument("scenario " + scenario.name + " has " + std::to_string(humans) +

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <memory>
 #include <vector>
 
@@ -191,6 +193,51 @@ TEST(Evaluate, AStopIsHonouredWithinOneStep) {
       EXPECT_EQ(calls, stop_at) << c.policy.name << " " << c.spec.name;
       EXPECT_EQ(r.episodes.size(), stop_at < first_steps ? 0u : 1u) << c.policy.name;
     }
+  }
+}
+
+// The same for random scenes within the limits (positions within ±100 km, goals up to 100 km
+// away, up to 40 people, time limits up to 1e6 s) and a signal at a random step.
+TEST(Evaluate, AStopIsHonouredWithinOneStepInRandomScenes) {
+  Rng rng(37);
+  const std::vector<RobotPolicy> policies = {
+      baseline_robot_policy(BaselinePolicy::kPredictive),
+      shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight)),
+      shielded_policy(baseline_robot_policy(BaselinePolicy::kPredictive))};
+  for (int trial = 0; trial < 12; ++trial) {
+    const Vec2 start{rng.uniform(-1e5, 1e5), rng.uniform(-1e5, 1e5)};
+    const double distance = std::pow(10.0, rng.uniform(1.0, 5.0));
+    const double heading = rng.uniform(0.0, 2.0 * kPi);
+    Vec2 goal = start + Vec2{std::cos(heading), std::sin(heading)} * distance;
+    goal = {std::clamp(goal.x, -1e5, 1e5), std::clamp(goal.y, -1e5, 1e5)};
+    std::vector<AgentParams> agents = {agent(start, goal)};
+    const int people = static_cast<int>(rng.below(41));
+    for (int i = 0; i < people; ++i) {
+      const Vec2 at = start + Vec2{rng.uniform(-10.0, 10.0), rng.uniform(-10.0, 10.0)};
+      if (norm(at - start) < 1.0) continue;
+      agents.push_back(agent(at, start + (start - at)));
+    }
+    ScenarioSpec spec = fixed_scene(agents);
+    std::get<FileScenario>(spec.kind).time_limit = std::pow(10.0, rng.uniform(1.5, 6.0));
+    if (rng.bernoulli(0.5)) spec.sim.kinematics = Kinematics::kHolonomic;
+    const RobotPolicy& inner = policies[trial % policies.size()];
+    const int stop_at = 1 + static_cast<int>(rng.below(30));
+    std::atomic<bool> stop{false};
+    int calls = 0;
+    RobotPolicy stopping = inner;
+    stopping.act = [&](const Env& env, const float* obs, const float* mask, float* action) {
+      inner.act(env, obs, mask, action);
+      if (++calls == stop_at) stop = true;
+    };
+    EvalOptions opt;
+    opt.episodes = 1'000'000;
+    opt.stop = &stop;
+    const EvalResult r = evaluate(eval_env_config(spec, stopping), stopping, opt);
+    EXPECT_TRUE(r.interrupted) << "trial " << trial;
+    EXPECT_EQ(calls, stop_at) << "trial " << trial << ", " << inner.name;
+    int64_t finished_steps = 0;
+    for (const EpisodeMetrics& m : r.episodes) finished_steps += m.steps;
+    EXPECT_LE(finished_steps, stop_at) << "trial " << trial;
   }
 }
 
