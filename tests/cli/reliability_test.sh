@@ -236,7 +236,7 @@ second_writer() {
   shift
   "$SINAV" "${first[@]}" >"$TMP/first.out" 2>"$TMP/first.err" &
   local pid=$!
-  for _ in $(seq 100); do grep -qs "^$pid$" "$lock" && break; sleep 0.1; done
+  for _ in $(seq 300); do grep -qs "^$pid$" "$lock" && break; sleep 0.1; done
   code "$name: the second is refused" 1 "$@"
   has "$TMP/err" "in use by another sinav process (PID $pid)" && ok "$name: the holder is named" || bad "$name: the holder is named" "$(cat "$TMP/err")"
   kill -TERM "$pid" 2>/dev/null
