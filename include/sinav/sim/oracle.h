@@ -82,8 +82,8 @@ enum class ScenePeople {
 void check_oracle_applies(Kinematics kinematics, ScenePeople people, const std::string& where);
 
 // Throws std::invalid_argument as check_oracle_applies, for the scene's kinematics and people.
-// Its one plan covers the whole episode: the search costs at most the bounded work of one
-// window per step of the episode (kMaxEpisodeSteps at most), all at step 0.
+// Its one plan covers the whole episode: the search costs one band (the path plus 4 m, 8 m wide;
+// the recorded scenes' paths are 6-12 m) per step of the episode, all at step 0.
 OraclePlan plan_oracle(const Scene& scene);
 
 // The oracle that knows only the people it has seen (`oracle_seen`): from the robot's position
