@@ -4,11 +4,13 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "commands.h"
 #include "policy_arg.h"
 #include "scenario_arg.h"
+#include "sinav/base/files.h"
 #include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
@@ -53,8 +55,12 @@ int run_adaptation(const EvalArgs& args) {
   if (args.humans != -1) throw UsageError("--adaptation runs its own scenes: drop --humans");
   const std::vector<AdaptationFamily> families = adaptation_families(
       [&](const std::string& name) { return scenario_arg(name, -1, args.sets); });
+  for (const AdaptationFamily& f : families) {
+    check_planners_apply("--policy", args.policy.policy, args.policy.shield, f.scenario);
+  }
   const RobotPolicy policy = load_robot_policy(args.policy);
-  if (!args.out.empty()) std::filesystem::create_directories(args.out);
+  std::optional<RunDirLock> lock;  // one writer per output directory, as below
+  if (!args.out.empty()) lock.emplace(args.out);
   AdaptationOptions opt;
   opt.episodes = args.episodes;
   opt.seed = args.seed;
@@ -80,12 +86,17 @@ int run_eval(const EvalArgs& args) {
   const std::vector<std::string> names = split_commas(args.scenarios);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
-  for (const std::string& n : names) specs.push_back(scenario_arg(n, args.humans, args.sets));
+  for (const std::string& n : names) {
+    specs.push_back(scenario_arg(n, args.humans, args.sets));
+    check_planners_apply("--policy", args.policy.policy, args.policy.shield, specs.back());
+  }
   const RobotPolicy policy = load_robot_policy(args.policy);
-  if (!args.out.empty()) std::filesystem::create_directories(args.out);
+  // One writer per output directory: a second `eval --out` (or `train`) into it is refused.
+  std::optional<RunDirLock> lock;
+  if (!args.out.empty()) lock.emplace(args.out);
 
-  // SIGINT / SIGTERM end the evaluation after the running episode: what is finished is printed
-  // and written, and the exit code says it was stopped.
+  // SIGINT / SIGTERM end the evaluation within a step: the episodes finished are printed and
+  // written (not the one it was in), and the exit code says it was stopped.
   EvalOptions opt;
   opt.episodes = args.episodes;
   opt.seed = args.seed;
