@@ -47,16 +47,24 @@ target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp nlohma
 set_source_files_properties(src/io/eth_ucy.cc PROPERTIES
   COMPILE_DEFINITIONS SINAV_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 
-# The actor-critic and its PPO update with hand-written gradients on OpenBLAS (no libtorch).
+# The actor-critic and its PPO update with hand-written gradients (no libtorch). Matrix products
+# on oneDNN's sgemm (libdnnl-dev; docs/ppo.md says why), which libtorch loads too; OpenMP only to
+# keep oneDNN on the calling thread.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OPENBLAS REQUIRED IMPORTED_TARGET openblas)
+find_package(OpenMP REQUIRED)
+find_path(DNNL_INCLUDE_DIR oneapi/dnnl/dnnl.h REQUIRED)
+find_library(DNNL_LIBRARY dnnl REQUIRED)
 file(GLOB SINAV_NN_SOURCES CONFIGURE_DEPENDS src/nn/*.cc)
 add_library(sinav_nn ${SINAV_NN_SOURCES})
-target_include_directories(sinav_nn PUBLIC include PRIVATE src)
-target_link_libraries(sinav_nn PUBLIC sinav_core PRIVATE PkgConfig::OPENBLAS)
+target_include_directories(sinav_nn PUBLIC include PRIVATE src ${DNNL_INCLUDE_DIR})
+target_link_libraries(sinav_nn PUBLIC sinav_core PRIVATE ${DNNL_LIBRARY} OpenMP::OpenMP_CXX)
 # -fno-trapping-math and -fno-math-errno let the element-wise loops (selects in exp, sqrt in
 # Adam) vectorise; they change no result (sinav reads neither the FP exception flags nor errno).
 target_compile_options(sinav_nn PRIVATE -O3 -fno-trapping-math -fno-math-errno)
+# The element-wise kernels once per instruction set (nn/isa.h picks one at run time).
+set_source_files_properties(src/nn/kernels_avx512.cc PROPERTIES
+  COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512dq;-mavx512vl;-mavx2;-mfma")
+set_source_files_properties(src/nn/kernels_avx2.cc PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
 
 # Learning: the policy network, PPO, the trainer, checkpoints. The only part that sees libtorch.
 if(SINAV_WITH_TORCH)

@@ -114,14 +114,15 @@ int run_bench_train(const BenchTrainArgs& a) {
   quit = true;
   if (spinner.joinable()) spinner.join();
   if (a.json) {
-    std::cout
-        << nlohmann::json{{"case", "train"},
-                          {"blas", blas.library},
-                          {"openblas_coretype",
-                           std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : ""},
-                          {"results", results}}
-               .dump(2)
-        << "\n";
+    std::cout << nlohmann::json{{"case", "train"},
+                                {"blas", blas.library},
+                                {"kernels", blas.kernels},
+                                {"openblas_coretype", std::getenv("OPENBLAS_CORETYPE")
+                                                          ? std::getenv("OPENBLAS_CORETYPE")
+                                                          : ""},
+                                {"results", results}}
+                     .dump(2)
+              << "\n";
   }
   return 0;
 #endif

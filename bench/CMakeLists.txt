@@ -24,3 +24,27 @@ if(TARGET sinav_rl)
   target_include_directories(sinav_bench_inference PRIVATE ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(sinav_bench_inference PRIVATE sinav_rl ${TORCH_LIBRARIES} benchmark::benchmark)
 endif()
+
+# The sgemm libraries side by side on one minibatch's products (docs/ppo.md, "The kernels"):
+# OpenBLAS and oneDNN always, BLIS (libblis-dev) and libxsmm (libxsmm-dev) when installed.
+pkg_check_modules(BENCH_OPENBLAS IMPORTED_TARGET openblas)
+if(BENCH_OPENBLAS_FOUND)
+  add_executable(sinav_bench_gemm gemm_candidates_bench.cc)
+  target_include_directories(sinav_bench_gemm PRIVATE ${DNNL_INCLUDE_DIR})
+  target_link_libraries(sinav_bench_gemm PRIVATE PkgConfig::BENCH_OPENBLAS ${DNNL_LIBRARY}
+                        OpenMP::OpenMP_CXX benchmark::benchmark)
+  find_path(BLIS_INCLUDE_DIR blis.h PATH_SUFFIXES x86_64-linux-gnu/blis-openmp
+            x86_64-linux-gnu/blis-pthread x86_64-linux-gnu/blis-serial)
+  find_library(BLIS_LIBRARY blis PATH_SUFFIXES blis-openmp blis-pthread blis-serial)
+  if(BLIS_INCLUDE_DIR AND BLIS_LIBRARY)
+    add_library(sinav_bench_blis STATIC blis_gemm.cc)
+    target_include_directories(sinav_bench_blis PRIVATE ${BLIS_INCLUDE_DIR})
+    target_link_libraries(sinav_bench_gemm PRIVATE sinav_bench_blis ${BLIS_LIBRARY})
+    target_compile_definitions(sinav_bench_gemm PRIVATE SINAV_BENCH_BLIS=1)
+  endif()
+  pkg_check_modules(BENCH_XSMM IMPORTED_TARGET libxsmm)
+  if(BENCH_XSMM_FOUND)
+    target_link_libraries(sinav_bench_gemm PRIVATE PkgConfig::BENCH_XSMM)
+    target_compile_definitions(sinav_bench_gemm PRIVATE SINAV_BENCH_XSMM=1)
+  endif()
+endif()

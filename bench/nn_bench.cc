@@ -1,12 +1,16 @@
 // The fused actor-critic (src/nn) on the paper's network (LSTM 64 over 7 rows of 88, two
 // [256, 256] heads): inference at the rollout's batch (16 envs), one PPO minibatch (64 samples)
-// forward + backward on 1 and 2 threads, and the Adam step. docs/ppo.md has the table.
+// forward + backward on 1 and 2 threads, the Adam step, and a large sgemm on the same kernels as
+// the machine's reference rate (GFLOP/s counters). SINAV_NN_ISA=avx2 or baseline runs the
+// narrower paths. docs/ppo.md has the table.
 #include <benchmark/benchmark.h>
 
 #include <numeric>
 #include <vector>
 
 #include "nn/actor_critic.h"
+#include "nn/gemm.h"
+#include "nn/isa.h"
 #include "nn/ppo_update.h"
 #include "sinav/base/rng.h"
 
@@ -44,6 +48,33 @@ struct Fixture {
   RolloutView view;
 };
 
+// Multiply-adds x 2 of one sample's forward pass (with the value head) and of its backward
+// (the products of the deltas and of the weight gradients; the input rows get no gradient).
+double forward_flops(const NetShape& s) {
+  double f = 2.0 * s.rows * 4 * s.hidden * (s.row_size + s.hidden);
+  for (const std::vector<int>* head : {&s.policy_layers, &s.value_layers}) {
+    int in = s.features();
+    for (int w : *head) {
+      f += 2.0 * in * w;
+      in = w;
+    }
+    f += 2.0 * in * (head == &s.policy_layers ? kActionSize : 1);
+  }
+  return f;
+}
+double backward_flops(const NetShape& s) {
+  const double lstm_input = 2.0 * s.rows * 4 * s.hidden * s.row_size;
+  // Every product twice (delta and weight gradient) but the input projection's delta, and the
+  // first step's recurrent delta, which is not needed.
+  return 2.0 * forward_flops(s) - lstm_input - 2.0 * 4 * s.hidden * s.hidden;
+}
+
+void flops_counter(benchmark::State& state, double flops_per_iteration) {
+  state.counters["GFLOP/s"] =
+      benchmark::Counter(flops_per_iteration * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+  state.SetLabel(describe_kernels());
+}
+
 void BM_Inference(benchmark::State& state) {
   const int batch = static_cast<int>(state.range(0));
   Fixture f(batch);
@@ -52,6 +83,7 @@ void BM_Inference(benchmark::State& state) {
     f.net.forward(f.params.data(), f.obs.data(), f.mask.data(), batch, &ws);
     benchmark::DoNotOptimize(ws.mean.data());
   }
+  flops_counter(state, batch * forward_flops(f.net.shape()));
 }
 BENCHMARK(BM_Inference)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
 
@@ -68,6 +100,7 @@ void BM_MinibatchGradient64(benchmark::State& state) {
     update.minibatch_gradient(f.view, index.data(), 64, f.params.data(), grad.data());
     benchmark::DoNotOptimize(grad.data());
   }
+  flops_counter(state, 64 * (forward_flops(f.net.shape()) + backward_flops(f.net.shape())));
 }
 BENCHMARK(BM_MinibatchGradient64)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 
@@ -86,6 +119,19 @@ void BM_ClipAndAdamStep(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_ClipAndAdamStep)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
+
+// The reference: a product large enough for the kernels' peak (2048 x 256 x 256).
+void BM_Sgemm2048x256x256(benchmark::State& state) {
+  const int m = 2048, n = 256, k = 256;
+  std::vector<float> a(static_cast<size_t>(m) * k, 0.5f), b(static_cast<size_t>(k) * n, 0.25f);
+  std::vector<float> c(static_cast<size_t>(m) * n);
+  for (auto _ : state) {
+    gemm(false, state.range(0) != 0, m, n, k, 1.0f, a.data(), k, b.data(), n, 0.0f, c.data(), n);
+    benchmark::DoNotOptimize(c.data());
+  }
+  flops_counter(state, 2.0 * m * n * k);
+}
+BENCHMARK(BM_Sgemm2048x256x256)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace sinav::nn

@@ -22,6 +22,11 @@ add_executable(sinav_nn_tests ${SINAV_NN_TEST_SOURCES})
 target_include_directories(sinav_nn_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(sinav_nn_tests PRIVATE sinav_nn GTest::gtest_main)
 gtest_discover_tests(sinav_nn_tests DISCOVERY_TIMEOUT 60)
+# The finite-difference checks and the kernels' tests on each narrower path (nn/isa.h).
+foreach(isa avx2 baseline)
+  add_test(NAME nn_tests_${isa} COMMAND sinav_nn_tests)
+  set_tests_properties(nn_tests_${isa} PROPERTIES ENVIRONMENT SINAV_NN_ISA=${isa})
+endforeach()
 
 # The CLI, run as a user would.
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
@@ -38,6 +43,12 @@ if(SINAV_WITH_TORCH)
     target_link_libraries(sinav_rl_tests PRIVATE sinav_rl sinav_reproduce ${TORCH_LIBRARIES} GTest::gtest_main)
     target_compile_definitions(sinav_rl_tests PRIVATE SINAV_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gtest_discover_tests(sinav_rl_tests DISCOVERY_TIMEOUT 120)
+    # The gradients against libtorch autograd once more on each narrower kernel path of src/nn
+    # (SINAV_NN_ISA, nn/isa.h; a path wider than the CPU's runs its widest).
+    foreach(isa avx2 baseline)
+      add_test(NAME fused_vs_torch_${isa} COMMAND sinav_rl_tests --gtest_filter=FusedVsTorch.*)
+      set_tests_properties(fused_vs_torch_${isa} PROPERTIES ENVIRONMENT SINAV_NN_ISA=${isa})
+    endforeach()
   endif()
 endif()
 

@@ -1,5 +1,6 @@
 #include "sinav/base/thread_pool.h"
 
+#include <chrono>
 #include <stdexcept>
 
 namespace sinav {
@@ -34,6 +35,7 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int, int)>& f
     std::lock_guard<std::mutex> lock(mutex_);
     task_ = &fn;
     task_n_ = n;
+    items_ = nullptr;
     pending_ = static_cast<int>(workers_.size());
     ++generation_;
   }
@@ -44,14 +46,79 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int, int)>& f
   task_ = nullptr;
 }
 
+bool ShareSite::solo_next() const {
+  const bool unknown = mean_s_[0] < 0.0 || mean_s_[1] < 0.0;
+  if (unknown) return mean_s_[0] >= 0.0;  // shared first, then solo once
+  const bool faster_solo = mean_s_[1] < mean_s_[0];
+  return calls_ % kProbeEvery == kProbeEvery - 1 ? !faster_solo : faster_solo;
+}
+
+void ShareSite::record(bool solo, double seconds) {
+  double& mean = mean_s_[solo ? 1 : 0];
+  mean = mean < 0.0 ? seconds : 0.8 * mean + 0.2 * seconds;
+  ++calls_;
+}
+
+void ThreadPool::share(int n, const std::function<void(int)>& fn, ShareSite* site) {
+  if (workers_.empty() || n <= 1) {
+    for (int i = 0; i < n; ++i) fn(i);
+    return;
+  }
+  const bool solo = site != nullptr && site->solo_next();
+  const auto t0 = std::chrono::steady_clock::now();
+  if (solo) {
+    for (int i = 0; i < n; ++i) fn(i);
+  } else {
+    share_items(n, fn);
+  }
+  if (site != nullptr) {
+    site->record(solo,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  }
+}
+
+void ThreadPool::share_items(int n, const std::function<void(int)>& fn) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    task_ = nullptr;
+    items_ = &fn;
+    items_n_ = n;
+    items_next_ = items_done_ = 0;
+    ++generation_;
+  }
+  start_cv_.notify_all();
+  take_items();
+  std::unique_lock<std::mutex> lock(mutex_);
+  done_cv_.wait(lock, [this] { return items_done_ == items_n_; });
+  items_ = nullptr;  // a worker waking later finds nothing to take
+}
+
+void ThreadPool::take_items() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  while (items_ != nullptr && items_next_ < items_n_) {
+    const int item = items_next_++;
+    const std::function<void(int)>* fn = items_;
+    lock.unlock();
+    (*fn)(item);
+    lock.lock();
+    if (++items_done_ == items_n_) done_cv_.notify_one();
+  }
+}
+
 void ThreadPool::worker_loop(int worker) {
   uint64_t seen = 0;
   for (;;) {
+    bool slice = false;
     {
       std::unique_lock<std::mutex> lock(mutex_);
       start_cv_.wait(lock, [&] { return stopping_ || generation_ != seen; });
       if (stopping_) return;
       seen = generation_;
+      slice = task_ != nullptr;
+    }
+    if (!slice) {
+      take_items();
+      continue;
     }
     run_slice(worker);
     {

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "nn/gemm.h"
 #include "nn/kernels.h"
 #include "sinav/base/rng.h"
-
-// The element-wise loops are compiled three times and chosen when the program starts.
-#define SINAV_NN_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
 
 namespace sinav::nn {
 namespace {
@@ -40,116 +38,6 @@ void add_mlp(ParamLayout* l, const std::string& prefix, const std::string& out_n
   w->push_back(last(*l));
   add_tensor(l, out_name + ".bias", {out});
   b->push_back(last(*l));
-}
-
-// ---------------------------------------------------------------------------------------------
-// Element-wise kernels.
-
-// Bias added to every row of x (rows, n).
-SINAV_NN_CLONES void add_rows(float* x, const float* bias, int rows, int n) {
-  for (int r = 0; r < rows; ++r) {
-    float* row = x + static_cast<size_t>(r) * n;
-    for (int j = 0; j < n; ++j) row[j] += bias[j];
-  }
-}
-
-// out[j] += sum over rows of x[r, j].
-SINAV_NN_CLONES void add_column_sums(const float* x, int rows, int n, float* out) {
-  for (int r = 0; r < rows; ++r) {
-    const float* row = x + static_cast<size_t>(r) * n;
-    for (int j = 0; j < n; ++j) out[j] += row[j];
-  }
-}
-
-SINAV_NN_CLONES void activate(float* x, size_t n, bool use_tanh) {
-  if (use_tanh) {
-    for (size_t i = 0; i < n; ++i) x[i] = tanh_approx(x[i]);
-  } else {
-    for (size_t i = 0; i < n; ++i) x[i] = x[i] > 0.0f ? x[i] : 0.0f;
-  }
-}
-
-// d (n) *= f'(z) given the activation's output a.
-SINAV_NN_CLONES void activation_grad(float* d, const float* a, size_t n, bool use_tanh) {
-  if (use_tanh) {
-    for (size_t i = 0; i < n; ++i) d[i] = d[i] * (1.0f - a[i] * a[i]);
-  } else {
-    for (size_t i = 0; i < n; ++i) d[i] = a[i] > 0.0f ? d[i] : 0.0f;
-  }
-}
-
-// One LSTM step for a batch: g (B, 4H) holds the pre-activations and gets the activated gates.
-// A row with keep 0 carries (h, c) over unchanged.
-SINAV_NN_CLONES void cell_forward(float* __restrict g, const float* __restrict c,
-                                  const float* __restrict h, const float* keep, int batch,
-                                  int hidden, float* __restrict c_out, float* __restrict h_out,
-                                  float* __restrict tanh_c) {
-  const int H = hidden;
-  for (int b = 0; b < batch; ++b) {
-    float* __restrict gi = g + static_cast<size_t>(b) * 4 * H;
-    float* __restrict gf = gi + H;
-    float* __restrict gg = gi + 2 * H;
-    float* __restrict go = gi + 3 * H;
-    const size_t row = static_cast<size_t>(b) * H;
-    const float* __restrict cb = c + row;
-    const float* __restrict hb = h + row;
-    float* __restrict co = c_out + row;
-    float* __restrict ho = h_out + row;
-    float* __restrict tc = tanh_c + row;
-    for (int j = 0; j < H; ++j) {
-      gi[j] = sigmoid(gi[j]);
-      gf[j] = sigmoid(gf[j]);
-      gg[j] = tanh_approx(gg[j]);
-      go[j] = sigmoid(go[j]);
-      const float c_new = gf[j] * cb[j] + gi[j] * gg[j];
-      tc[j] = tanh_approx(c_new);
-      co[j] = c_new;
-      ho[j] = go[j] * tc[j];
-    }
-    if (keep[b] < 0.5f) {  // a padding row: the state passes through
-      std::copy_n(cb, H, co);
-      std::copy_n(hb, H, ho);
-    }
-  }
-}
-
-// The step's backward: dh, dc (B, H) are the gradients of h_out, c_out; writes the gradients of
-// the gate pre-activations to dg (B, 4H) (0 for padding rows) and replaces dc by the gradient of
-// the incoming c. The gradient of the incoming h is dg W_hh (real rows) or dh (padding rows).
-SINAV_NN_CLONES void cell_backward(const float* __restrict g, const float* __restrict c,
-                                   const float* __restrict tanh_c, const float* keep, int batch,
-                                   int hidden, const float* __restrict dh, float* __restrict dc,
-                                   float* __restrict dg) {
-  const int H = hidden;
-  for (int b = 0; b < batch; ++b) {
-    const size_t row = static_cast<size_t>(b) * H;
-    float* __restrict dgi = dg + 4 * row;
-    float* __restrict dgf = dgi + H;
-    float* __restrict dgg = dgi + 2 * H;
-    float* __restrict dgo = dgi + 3 * H;
-    if (keep[b] < 0.5f) {  // a padding row: no gradient into its gates, dc passes through
-      std::fill_n(dgi, 4 * H, 0.0f);
-      continue;
-    }
-    const float* __restrict gi = g + 4 * row;
-    const float* __restrict gf = gi + H;
-    const float* __restrict gg = gi + 2 * H;
-    const float* __restrict go = gi + 3 * H;
-    const float* __restrict cb = c + row;
-    const float* __restrict tc = tanh_c + row;
-    const float* __restrict dhb = dh + row;
-    float* __restrict dcb = dc + row;
-    for (int j = 0; j < H; ++j) {
-      const float t = tc[j];
-      const float d_c = dcb[j] + dhb[j] * go[j] * (1.0f - t * t);
-      const float d_o = dhb[j] * t;
-      dgi[j] = d_c * gg[j] * gi[j] * (1.0f - gi[j]);
-      dgf[j] = d_c * cb[j] * gf[j] * (1.0f - gf[j]);
-      dgg[j] = d_c * gi[j] * (1.0f - gg[j] * gg[j]);
-      dgo[j] = d_o * go[j] * (1.0f - go[j]);
-      dcb[j] = d_c * gf[j];
-    }
-  }
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -233,19 +121,54 @@ void Workspace::resize(const NetShape& s, int b) {
   mean.assign(B * kActionSize, 0.0f);
   value.assign(B, 0.0f);
   aux.assign(s.aux_head ? T * B : 0, 0.0f);
+  auto deltas = [&](const std::vector<int>& widths, int out, std::vector<std::vector<float>>* d) {
+    d->resize(widths.size() + 1);
+    for (size_t i = 0; i < widths.size(); ++i) (*d)[i].assign(B * widths[i], 0.0f);
+    d->back().assign(B * out, 0.0f);
+  };
+  deltas(s.policy_layers, kActionSize, &pi_delta);
+  deltas(s.value_layers, 1, &v_delta);
   d_gates.assign(T * B * G, 0.0f);
+  d_aux.assign(s.aux_head ? T * B : 0, 0.0f);
   dh.assign(B * H, 0.0f);
   dc.assign(B * H, 0.0f);
   dh_next.assign(B * H, 0.0f);
-  size_t width = s.features();
-  for (int w : s.policy_layers) width = std::max<size_t>(width, w);
-  for (int w : s.value_layers) width = std::max<size_t>(width, w);
   d_features.assign(B * s.features(), 0.0f);
-  d_a.assign(B * width, 0.0f);
-  d_b.assign(B * width, 0.0f);
 }
 
-ActorCritic::ActorCritic(NetShape shape) : shape_(std::move(shape)), layout_(param_layout(shape_)) {}
+ActorCritic::ActorCritic(NetShape shape)
+    : shape_(std::move(shape)), layout_(param_layout(shape_)), pieces_(make_pieces()) {}
+
+std::vector<ActorCritic::Piece> ActorCritic::make_pieces() const {
+  const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H;
+  std::vector<Piece> pieces;
+  // Tensors of more rows than this are cut in two, so that two threads share out the largest.
+  constexpr int kSplitRows = 128;
+  auto add = [&](Piece::Kind kind, int layer, int rows, double flops_per_row) {
+    const int parts = rows >= kSplitRows ? 2 : 1;
+    for (int p = 0; p < parts; ++p) {
+      Piece piece{kind, layer, rows * p / parts, rows * (p + 1) / parts, 0.0};
+      piece.flops = (piece.row_end - piece.row_begin) * flops_per_row;
+      pieces.push_back(piece);
+    }
+  };
+  add(Piece::Kind::kLstmInput, 0, G, 2.0 * T * F);
+  add(Piece::Kind::kLstmRecurrent, 0, G, 2.0 * T * H);
+  if (shape_.aux_head) add(Piece::Kind::kAux, 0, 1, 2.0 * T * H);
+  auto add_mlp = [&](Piece::Kind kind, const std::vector<int>& widths, int out) {
+    int in = shape_.features();
+    for (size_t l = 0; l <= widths.size(); ++l) {
+      const int width = l == widths.size() ? out : widths[l];
+      add(kind, static_cast<int>(l), width, 2.0 * in);
+      in = width;
+    }
+  };
+  add_mlp(Piece::Kind::kPolicy, shape_.policy_layers, kActionSize);
+  add_mlp(Piece::Kind::kValue, shape_.value_layers, 1);
+  std::stable_sort(pieces.begin(), pieces.end(),
+                   [](const Piece& a, const Piece& b) { return a.flops > b.flops; });
+  return pieces;
+}
 
 std::vector<float> ActorCritic::initial_params(unsigned long long seed, double log_std_init) const {
   std::vector<float> p(layout_.total, 0.0f);
@@ -272,18 +195,20 @@ std::vector<float> ActorCritic::initial_params(unsigned long long seed, double l
 
 void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
                               const std::vector<int>& b, const std::vector<int>& widths, int out,
-                              int batch, const float* features,
+                              int begin, int end, const Workspace& ws_in,
                               std::vector<std::vector<float>>* act, float* result) const {
-  const float* in = features;
+  const Kernels& k = kernels();
+  const int m = end - begin;
   int in_width = shape_.features();
+  const float* in = ws_in.features.data() + static_cast<size_t>(begin) * in_width;
   for (size_t l = 0; l <= widths.size(); ++l) {
     const bool output = l == widths.size();
     const int width = output ? out : widths[l];
-    float* z = output ? result : (*act)[l].data();
-    gemm(false, true, batch, width, in_width, 1.0f, in, in_width, tensor(params, w[l]), in_width,
-         0.0f, z, width);
-    add_rows(z, tensor(params, b[l]), batch, width);
-    if (!output) activate(z, static_cast<size_t>(batch) * width, shape_.tanh);
+    float* z = (output ? result : (*act)[l].data()) + static_cast<size_t>(begin) * width;
+    gemm(false, true, m, width, in_width, 1.0f, in, in_width, tensor(params, w[l]), in_width, 0.0f,
+         z, width);
+    k.add_rows(z, tensor(params, b[l]), m, width, width);
+    if (!output) k.activate(z, static_cast<size_t>(m) * width, shape_.tanh);
     in = z;
     in_width = width;
   }
@@ -292,9 +217,18 @@ void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
 void ActorCritic::forward(const float* params, const float* obs, const float* mask, int batch,
                           Workspace* ws, bool with_value) const {
   ws->resize(shape_, batch);
-  const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H, B = batch;
+  forward_rows(params, obs, mask, 0, batch, ws, with_value);
+}
+
+void ActorCritic::forward_rows(const float* params, const float* obs, const float* mask, int begin,
+                               int end, Workspace* ws, bool with_value) const {
+  const Kernels& k = kernels();
+  const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H;
+  const int B = ws->batch, m = end - begin;
+  if (m <= 0) return;
+  const bool whole = m == B;  // then each product covers every step at once
   // The rows time-major, so that each step's inputs and states are contiguous.
-  for (int b = 0; b < B; ++b) {
+  for (int b = begin; b < end; ++b) {
     for (int t = 0; t < T; ++t) {
       std::copy_n(obs + (static_cast<size_t>(b) * T + t) * F, F,
                   ws->x.data() + (static_cast<size_t>(t) * B + b) * F);
@@ -302,125 +236,176 @@ void ActorCritic::forward(const float* params, const float* obs, const float* ma
           mask == nullptr || mask[static_cast<size_t>(b) * T + t] > 0.5f ? 1.0f : 0.0f;
     }
   }
-  // Input projections of every row in one product, plus both biases.
+  // Input projections of every row, plus both biases.
   float* gates = ws->gates.data();
-  gemm(false, true, T * B, G, F, 1.0f, ws->x.data(), F, tensor(params, layout_.w_ih), F, 0.0f,
-       gates, G);
-  add_rows(gates, tensor(params, layout_.b_ih), T * B, G);
-  add_rows(gates, tensor(params, layout_.b_hh), T * B, G);
-  const size_t state = static_cast<size_t>(B) * H;
-  std::fill_n(ws->h.data(), state, 0.0f);
-  std::fill_n(ws->c.data(), state, 0.0f);
-  for (int t = 0; t < T; ++t) {
-    float* g = gates + t * B * static_cast<size_t>(G);
-    const float* h = ws->h.data() + t * state;
-    gemm(false, true, B, G, H, 1.0f, h, H, tensor(params, layout_.w_hh), H, 1.0f, g, G);
-    cell_forward(g, ws->c.data() + t * state, h, ws->keep.data() + static_cast<size_t>(t) * B, B,
-                 H, ws->c.data() + (t + 1) * state, ws->h.data() + (t + 1) * state,
-                 ws->tanh_c.data() + t * state);
+  const float* w_ih = tensor(params, layout_.w_ih);
+  for (int t = 0; t < (whole ? 1 : T); ++t) {
+    const size_t row = static_cast<size_t>(t) * B + begin;
+    const int rows = whole ? T * B : m;
+    gemm(false, true, rows, G, F, 1.0f, ws->x.data() + row * F, F, w_ih, F, 0.0f, gates + row * G,
+         G);
+    k.add_rows(gates + row * G, tensor(params, layout_.b_ih), rows, G, G);
+    k.add_rows(gates + row * G, tensor(params, layout_.b_hh), rows, G, G);
   }
-  if (shape_.aux_head) {  // r_prox of each row from the state after it: h[1..T] in one product
-    gemm(false, true, T * B, 1, H, 1.0f, ws->h.data() + state, H, tensor(params, layout_.aux_w),
-         H, 0.0f, ws->aux.data(), 1);
+  const size_t state = static_cast<size_t>(B) * H;
+  const size_t first = static_cast<size_t>(begin) * H;  // the range's rows in a (B, H) block
+  std::fill_n(ws->h.data() + first, static_cast<size_t>(m) * H, 0.0f);
+  std::fill_n(ws->c.data() + first, static_cast<size_t>(m) * H, 0.0f);
+  for (int t = 0; t < T; ++t) {
+    float* g = gates + (static_cast<size_t>(t) * B + begin) * G;
+    const float* h = ws->h.data() + t * state + first;
+    gemm(false, true, m, G, H, 1.0f, h, H, tensor(params, layout_.w_hh), H, 1.0f, g, G);
+    k.cell_forward(g, ws->c.data() + t * state + first, h,
+                   ws->keep.data() + static_cast<size_t>(t) * B + begin, m, H,
+                   ws->c.data() + (t + 1) * state + first, ws->h.data() + (t + 1) * state + first,
+                   ws->tanh_c.data() + t * state + first);
+  }
+  if (shape_.aux_head) {  // r_prox of each row from the state after it
     const float bias = *tensor(params, layout_.aux_b);
-    for (float& a : ws->aux) a += bias;
+    for (int t = 0; t < (whole ? 1 : T); ++t) {
+      const size_t row = static_cast<size_t>(t) * B + begin;
+      const int rows = whole ? T * B : m;
+      gemm(false, true, rows, 1, H, 1.0f, ws->h.data() + state + row * H, H,
+           tensor(params, layout_.aux_w), H, 0.0f, ws->aux.data() + row, 1);
+      for (int r = 0; r < rows; ++r) ws->aux[row + r] += bias;
+    }
   }
   // Features: the last hidden state and o_0 of the last (closest) row.
   const int nf = shape_.features();
-  for (int b = 0; b < B; ++b) {
+  for (int b = begin; b < end; ++b) {
     float* f = ws->features.data() + static_cast<size_t>(b) * nf;
     std::copy_n(ws->h.data() + T * state + static_cast<size_t>(b) * H, H, f);
     std::copy_n(obs + (static_cast<size_t>(b) * T + (T - 1)) * F, kRobotPart, f + H);
   }
-  mlp_forward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, B,
-              ws->features.data(), &ws->pi_act, ws->mean.data());
+  mlp_forward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, begin, end,
+              *ws, &ws->pi_act, ws->mean.data());
   if (!with_value) return;
-  mlp_forward(params, layout_.v_w, layout_.v_b, shape_.value_layers, 1, B, ws->features.data(),
-              &ws->v_act, ws->value.data());
+  mlp_forward(params, layout_.v_w, layout_.v_b, shape_.value_layers, 1, begin, end, *ws, &ws->v_act,
+              ws->value.data());
 }
 
 void ActorCritic::mlp_backward(const float* params, const std::vector<int>& w,
-                               const std::vector<int>& b, const std::vector<int>& widths, int out,
-                               int batch, const std::vector<std::vector<float>>& act,
-                               const float* d_out, Workspace* ws, float* grad,
+                               const std::vector<int>& widths, int out, int begin, int end,
+                               const std::vector<std::vector<float>>& act, const float* d_out,
+                               std::vector<std::vector<float>>* delta, Workspace* ws,
                                float beta_features) const {
-  const int nf = shape_.features();
-  // d: the gradient of the current layer's output (after the activation for hidden layers).
-  const float* d = d_out;
+  const Kernels& k = kernels();
+  const int nf = shape_.features(), m = end - begin;
+  const size_t first = begin;
   int width = out;
-  float* next = ws->d_a.data();
-  float* spare = ws->d_b.data();
-  for (int l = static_cast<int>(widths.size()); l >= 0; --l) {
-    const bool first = l == 0;
-    const float* in = first ? ws->features.data() : act[l - 1].data();
-    const int in_width = first ? nf : widths[l - 1];
-    gemm(true, false, width, in_width, batch, 1.0f, d, width, in, in_width, 1.0f,
-         tensor(grad, w[l]), in_width);
-    add_column_sums(d, batch, width, tensor(grad, b[l]));
-    if (first) {
-      gemm(false, false, batch, nf, width, 1.0f, d, width, tensor(params, w[l]), nf,
-           beta_features, ws->d_features.data(), nf);
-      break;
-    }
-    gemm(false, false, batch, in_width, width, 1.0f, d, width, tensor(params, w[l]), in_width,
-         0.0f, next, in_width);
-    activation_grad(next, act[l - 1].data(), static_cast<size_t>(batch) * in_width, shape_.tanh);
-    d = next;
-    std::swap(next, spare);
+  std::copy_n(d_out + first * out, static_cast<size_t>(m) * out,
+              delta->back().data() + first * out);
+  for (int l = static_cast<int>(widths.size()); l > 0; --l) {
+    const int in_width = widths[l - 1];
+    float* d_in = (*delta)[l - 1].data() + first * in_width;
+    gemm(false, false, m, in_width, width, 1.0f, (*delta)[l].data() + first * width, width,
+         tensor(params, w[l]), in_width, 0.0f, d_in, in_width);
+    k.activation_grad(d_in, act[l - 1].data() + first * in_width, static_cast<size_t>(m) * in_width,
+                      shape_.tanh);
     width = in_width;
   }
+  gemm(false, false, m, nf, width, 1.0f, (*delta)[0].data() + first * width, width,
+       tensor(params, w[0]), nf, beta_features, ws->d_features.data() + first * nf, nf);
 }
 
 void ActorCritic::backward(const float* params, const float* d_mean, const float* d_value,
                            Workspace* ws, float* grad, const float* d_aux) const {
-  const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H, B = ws->batch;
-  mlp_backward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, B,
-               ws->pi_act, d_mean, ws, grad, 0.0f);
-  mlp_backward(params, layout_.v_w, layout_.v_b, shape_.value_layers, 1, B, ws->v_act, d_value,
-               ws, grad, 1.0f);
+  backward_rows(params, d_mean, d_value, d_aux, 0, ws->batch, ws);
+  for (int p = 0; p < weight_pieces(); ++p) weight_gradient(p, *ws, grad, /*accumulate=*/true);
+}
+
+void ActorCritic::backward_rows(const float* params, const float* d_mean, const float* d_value,
+                                const float* d_aux, int begin, int end, Workspace* ws) const {
+  const Kernels& k = kernels();
+  const int T = shape_.rows, H = shape_.hidden, G = 4 * H, B = ws->batch, m = end - begin;
+  if (m <= 0) return;
+  mlp_backward(params, layout_.pi_w, shape_.policy_layers, kActionSize, begin, end, ws->pi_act,
+               d_mean, &ws->pi_delta, ws, 0.0f);
+  mlp_backward(params, layout_.v_w, shape_.value_layers, 1, begin, end, ws->v_act, d_value,
+               &ws->v_delta, ws, 1.0f);
   // Back through the LSTM, last row first.
   const int nf = shape_.features();
-  const size_t state = static_cast<size_t>(B) * H;
-  for (int b = 0; b < B; ++b) {
-    std::copy_n(ws->d_features.data() + static_cast<size_t>(b) * nf, H,
-                ws->dh.data() + static_cast<size_t>(b) * H);
+  const size_t state = static_cast<size_t>(B) * H, first = static_cast<size_t>(begin) * H;
+  float* dh = ws->dh.data() + first;
+  float* dh_next = ws->dh_next.data() + first;
+  float* dc = ws->dc.data() + first;
+  for (int b = 0; b < m; ++b) {
+    std::copy_n(ws->d_features.data() + static_cast<size_t>(begin + b) * nf, H,
+                dh + static_cast<size_t>(b) * H);
   }
-  std::fill(ws->dc.begin(), ws->dc.end(), 0.0f);
+  std::fill_n(dc, static_cast<size_t>(m) * H, 0.0f);
   const float* w_hh = tensor(params, layout_.w_hh);
-  const bool aux = shape_.aux_head && d_aux != nullptr;
+  const bool aux = shape_.aux_head;
   const float* w_aux = aux ? tensor(params, layout_.aux_w) : nullptr;
   for (int t = T - 1; t >= 0; --t) {
-    const float* keep = ws->keep.data() + static_cast<size_t>(t) * B;
+    const size_t row = static_cast<size_t>(t) * B + begin;
+    const float* keep = ws->keep.data() + row;
     if (aux) {  // the aux head read h[t + 1]
-      for (int b = 0; b < B; ++b) {
-        const float d = d_aux[static_cast<size_t>(t) * B + b];
-        float* dh = ws->dh.data() + static_cast<size_t>(b) * H;
-        for (int j = 0; j < H; ++j) dh[j] += d * w_aux[j];
+      for (int b = 0; b < m; ++b) {
+        const float d = d_aux != nullptr ? d_aux[row + b] : 0.0f;
+        ws->d_aux[row + b] = d;
+        for (int j = 0; j < H; ++j) dh[static_cast<size_t>(b) * H + j] += d * w_aux[j];
       }
     }
-    float* dg = ws->d_gates.data() + t * B * static_cast<size_t>(G);
-    cell_backward(ws->gates.data() + t * B * static_cast<size_t>(G), ws->c.data() + t * state,
-                  ws->tanh_c.data() + t * state, keep, B, H, ws->dh.data(), ws->dc.data(), dg);
+    float* dg = ws->d_gates.data() + row * G;
+    k.cell_backward(ws->gates.data() + row * G, ws->c.data() + t * state + first,
+                    ws->tanh_c.data() + t * state + first, keep, m, H, dh, dc, dg);
     if (t == 0) break;  // h[0] is the constant 0
-    gemm(false, false, B, H, G, 1.0f, dg, G, w_hh, H, 0.0f, ws->dh_next.data(), H);
-    for (int b = 0; b < B; ++b) {  // a padding row passed h through unchanged
+    gemm(false, false, m, H, G, 1.0f, dg, G, w_hh, H, 0.0f, dh_next, H);
+    for (int b = 0; b < m; ++b) {  // a padding row passed h through unchanged
       if (keep[b] > 0.5f) continue;
-      std::copy_n(ws->dh.data() + static_cast<size_t>(b) * H, H,
-                  ws->dh_next.data() + static_cast<size_t>(b) * H);
+      std::copy_n(dh + static_cast<size_t>(b) * H, H, dh_next + static_cast<size_t>(b) * H);
     }
-    std::swap(ws->dh, ws->dh_next);
+    std::swap(dh, dh_next);
   }
-  // The weight gradients of every step in one product each.
-  gemm(true, false, G, F, T * B, 1.0f, ws->d_gates.data(), G, ws->x.data(), F, 1.0f,
-       tensor(grad, layout_.w_ih), F);
-  gemm(true, false, G, H, T * B, 1.0f, ws->d_gates.data(), G, ws->h.data(), H, 1.0f,
-       tensor(grad, layout_.w_hh), H);
-  add_column_sums(ws->d_gates.data(), T * B, G, tensor(grad, layout_.b_ih));
-  add_column_sums(ws->d_gates.data(), T * B, G, tensor(grad, layout_.b_hh));
-  if (aux) {
-    gemm(true, false, 1, H, T * B, 1.0f, d_aux, 1, ws->h.data() + state, H, 1.0f,
-         tensor(grad, layout_.aux_w), H);
-    add_column_sums(d_aux, T * B, 1, tensor(grad, layout_.aux_b));
+}
+
+void ActorCritic::weight_gradient(int index, const Workspace& ws, float* grad,
+                                  bool accumulate) const {
+  const Kernels& k = kernels();
+  const Piece& p = pieces_[index];
+  const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H, B = ws.batch;
+  const int rows = p.row_end - p.row_begin;
+  const float beta = accumulate ? 1.0f : 0.0f;
+  // dW[rows] = d[:, rows]^T in over the samples (k of them); the bias's rows the column sums.
+  auto product = [&](const float* d, int ld_d, const float* in, int in_width, int samples,
+                     int w_index, int b_index) {
+    gemm(true, false, rows, in_width, samples, 1.0f, d + p.row_begin, ld_d, in, in_width, beta,
+         tensor(grad, w_index) + static_cast<size_t>(p.row_begin) * in_width, in_width);
+    if (b_index < 0) return;
+    float* bias = tensor(grad, b_index) + p.row_begin;
+    if (!accumulate) std::fill_n(bias, rows, 0.0f);
+    k.add_column_sums(d + p.row_begin, samples, rows, ld_d, bias);
+  };
+  switch (p.kind) {
+    case Piece::Kind::kLstmInput: {
+      product(ws.d_gates.data(), G, ws.x.data(), F, T * B, layout_.w_ih, layout_.b_ih);
+      float* b_hh = tensor(grad, layout_.b_hh) + p.row_begin;  // the same sums as b_ih's
+      if (!accumulate) std::fill_n(b_hh, rows, 0.0f);
+      k.add_column_sums(ws.d_gates.data() + p.row_begin, T * B, rows, G, b_hh);
+      break;
+    }
+    case Piece::Kind::kLstmRecurrent:  // the state before each step: h[0 .. T)
+      product(ws.d_gates.data(), G, ws.h.data(), H, T * B, layout_.w_hh, -1);
+      break;
+    case Piece::Kind::kAux:  // the state after each step: h[1 .. T]
+      product(ws.d_aux.data(), 1, ws.h.data() + static_cast<size_t>(B) * H, H, T * B, layout_.aux_w,
+              layout_.aux_b);
+      break;
+    case Piece::Kind::kPolicy:
+    case Piece::Kind::kValue: {
+      const bool pi = p.kind == Piece::Kind::kPolicy;
+      const std::vector<int>& widths = pi ? shape_.policy_layers : shape_.value_layers;
+      const auto& act = pi ? ws.pi_act : ws.v_act;
+      const auto& delta = pi ? ws.pi_delta : ws.v_delta;
+      const int l = p.layer;
+      const int width = l == static_cast<int>(widths.size()) ? (pi ? kActionSize : 1) : widths[l];
+      const float* in = l == 0 ? ws.features.data() : act[l - 1].data();
+      const int in_width = l == 0 ? shape_.features() : widths[l - 1];
+      product(delta[l].data(), width, in, in_width, B, (pi ? layout_.pi_w : layout_.v_w)[l],
+              (pi ? layout_.pi_b : layout_.v_b)[l]);
+      break;
+    }
   }
 }
 

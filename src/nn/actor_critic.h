@@ -1,8 +1,14 @@
 // The paper's actor-critic (SPEC §7, docs/ppo.md) with hand-written forward and backward passes
 // over contiguous float buffers: an LSTM over the human rows (masked: a padding row leaves the
 // state unchanged), its last hidden state joined with the robot part o_0 of the last row, two
-// MLPs (policy mean, value). Matrix products go to OpenBLAS sgemm, the rest are plain loops; no
-// allocation once a Workspace has seen its batch size. Torch-free.
+// MLPs (policy mean, value). Matrix products go to oneDNN's sgemm (nn/gemm.h), the element-wise
+// loops to the kernels of the CPU's widest vector unit (nn/kernels.h); no allocation once a
+// Workspace has seen its batch size. Torch-free.
+//
+// The passes can be split over threads: forward_rows and backward_rows work on a range of the
+// batch's samples (any ranges, in any order, on any thread), weight_gradient on one piece of the
+// parameters once every sample's backward_rows is done. The pieces' results do not depend on how
+// the samples were split.
 //
 // Parameters are one flat float array in libtorch's registration order (src/rl/policy.cc), so
 // the two back ends exchange them as they are: lstm weight_ih (4H, F), weight_hh (4H, H), bias_ih
@@ -69,10 +75,13 @@ struct Workspace {
   std::vector<std::vector<float>> pi_act, v_act;  // per layer (B, width), after the activation
   std::vector<float> mean, value;                 // (B, 2), (B)
   std::vector<float> aux;                         // (T, B): the aux head's r_prox per row
+  // What backward_rows leaves for weight_gradient.
+  std::vector<std::vector<float>> pi_delta, v_delta;  // per layer and the output (B, width): dL/dz
+  std::vector<float> d_gates;                         // (T, B, 4H): dL/d(gate pre-activations)
+  std::vector<float> d_aux;                           // (T, B): dL/daux (0 without one)
   // Backward scratch.
-  std::vector<float> d_gates;  // (T, B, 4H)
   std::vector<float> dh, dc, dh_next;  // (B, H)
-  std::vector<float> d_features, d_a, d_b;  // (B, max width)
+  std::vector<float> d_features;       // (B, H + 6)
   void resize(const NetShape& shape, int batch);
 };
 
@@ -100,21 +109,52 @@ class ActorCritic {
   void backward(const float* params, const float* d_mean, const float* d_value, Workspace* ws,
                 float* grad, const float* d_aux = nullptr) const;
 
+  // forward for samples [begin, end) of a batch of ws->batch (ws->resize first); obs and mask
+  // are the whole batch's.
+  void forward_rows(const float* params, const float* obs, const float* mask, int begin, int end,
+                    Workspace* ws, bool with_value = true) const;
+
+  // backward's first half for samples [begin, end): the gradients of every layer's output
+  // (Workspace::pi_delta, v_delta, d_gates, d_aux). d_mean, d_value, d_aux: the whole batch's.
+  void backward_rows(const float* params, const float* d_mean, const float* d_value,
+                     const float* d_aux, int begin, int end, Workspace* ws) const;
+
+  // backward's second half: the gradient of the parameters of piece `piece` (< weight_pieces(),
+  // disjoint parts of every tensor but log_std) over all samples, added to `grad` (accumulate)
+  // or written over it. Reads ws only, so the pieces may run at once on several threads.
+  int weight_pieces() const { return static_cast<int>(pieces_.size()); }
+  void weight_gradient(int piece, const Workspace& ws, float* grad, bool accumulate) const;
+
  private:
+  // A block of rows [row_begin, row_end) of one weight tensor and its bias: the LSTM's input or
+  // recurrent weights (with both biases for the input piece), the aux head, or layer `layer` of
+  // the policy or value MLP. Made largest first, so that threads taking them in turn finish
+  // together.
+  struct Piece {
+    enum class Kind { kLstmInput, kLstmRecurrent, kAux, kPolicy, kValue } kind;
+    int layer = 0, row_begin = 0, row_end = 0;
+    double flops = 0.0;  // per sample
+  };
+  std::vector<Piece> make_pieces() const;
+
   const float* tensor(const float* params, int index) const {
     return params + layout_.tensors[index].offset;
   }
   float* tensor(float* params, int index) const { return params + layout_.tensors[index].offset; }
+  // One MLP head on samples [begin, end).
   void mlp_forward(const float* params, const std::vector<int>& w, const std::vector<int>& b,
-                   const std::vector<int>& widths, int out, int batch, const float* features,
-                   std::vector<std::vector<float>>* act, float* result) const;
-  void mlp_backward(const float* params, const std::vector<int>& w, const std::vector<int>& b,
-                    const std::vector<int>& widths, int out, int batch,
-                    const std::vector<std::vector<float>>& act, const float* d_out,
-                    Workspace* ws, float* grad, float beta_features) const;
+                   const std::vector<int>& widths, int out, int begin, int end,
+                   const Workspace& ws_in, std::vector<std::vector<float>>* act,
+                   float* result) const;
+  // Its deltas from d_out (B, out), and dL/dfeatures added (beta_features 1) or written (0).
+  void mlp_backward(const float* params, const std::vector<int>& w, const std::vector<int>& widths,
+                    int out, int begin, int end, const std::vector<std::vector<float>>& act,
+                    const float* d_out, std::vector<std::vector<float>>* delta, Workspace* ws,
+                    float beta_features) const;
 
   NetShape shape_;
   ParamLayout layout_;
+  std::vector<Piece> pieces_;
 };
 
 }  // namespace sinav::nn

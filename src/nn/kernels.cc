@@ -1,21 +1,20 @@
-#include "kernels.h"
-
-#include <cblas.h>
-
-#include <mutex>
-
-extern "C" void openblas_set_num_threads(int num_threads);
+#include "nn/kernels.h"
 
 namespace sinav::nn {
 
-void gemm(bool trans_a, bool trans_b, int m, int n, int k, float alpha, const float* a, int lda,
-          const float* b, int ldb, float beta, float* c, int ldc) {
-  if (m == 0 || n == 0) return;
-  // sinav splits work over its own threads; OpenBLAS's pool would only spin against them.
-  static std::once_flag single_threaded;
-  std::call_once(single_threaded, [] { openblas_set_num_threads(1); });
-  cblas_sgemm(CblasRowMajor, trans_a ? CblasTrans : CblasNoTrans,
-              trans_b ? CblasTrans : CblasNoTrans, m, n, k, alpha, a, lda, b, ldb, beta, c, ldc);
+const Kernels& kernels() {
+  static const Kernels& k = []() -> const Kernels& {
+    switch (active_isa()) {
+      case Isa::kAvx512:
+        return avx512_kernels();
+      case Isa::kAvx2:
+        return avx2_kernels();
+      case Isa::kBaseline:
+        break;
+    }
+    return baseline_kernels();
+  }();
+  return k;
 }
 
 }  // namespace sinav::nn

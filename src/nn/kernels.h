@@ -1,41 +1,49 @@
-// Element-wise kernels of the fused actor-critic: a polynomial exp that vectorises (the loops are
-// compiled for AVX-512, AVX2 and baseline x86-64 and picked at run time), sigmoid and tanh on top
-// of it, and the BLAS product. Private to src/nn.
+// The fused network's element-wise kernels (bias rows, column sums, activations, the LSTM cell
+// forward and backward, the gradient norm and Adam), compiled once per nn::Isa
+// (kernels_{avx512,avx2,baseline}.cc from kernels_impl.h) and picked at run time by
+// nn::active_isa(). Every path gives the same bits: the loops are element-wise IEEE operations
+// in a fixed order without FMA contraction. Private to src/nn.
 #pragma once
 
-#include <cmath>
-#include <cstdint>
+#include <cstddef>
+
+#include "nn/isa.h"
 
 namespace sinav::nn {
 
-// C (m, n) = alpha op(A) op(B) + beta C, row-major, OpenBLAS sgemm.
-void gemm(bool trans_a, bool trans_b, int m, int n, int k, float alpha, const float* a, int lda,
-          const float* b, int ldb, float beta, float* c, int ldc);
+struct Kernels {
+  // x (rows, n; row stride ld) += bias on every row.
+  void (*add_rows)(float* x, const float* bias, int rows, int n, int ld);
+  // out[j] += the sum over rows of x[r, j] (rows, n; row stride ld).
+  void (*add_column_sums)(const float* x, int rows, int n, int ld, float* out);
+  // x (n) = relu(x) or tanh(x).
+  void (*activate)(float* x, size_t n, bool use_tanh);
+  // d (n) *= f'(z) given the activation's output a.
+  void (*activation_grad)(float* d, const float* a, size_t n, bool use_tanh);
+  // One LSTM step for `batch` rows: g (batch, 4H) holds the gate pre-activations and gets the
+  // activated gates i, f, g, o; a row with keep 0 carries (h, c) over unchanged.
+  void (*cell_forward)(float* g, const float* c, const float* h, const float* keep, int batch,
+                       int hidden, float* c_out, float* h_out, float* tanh_c);
+  // The step's backward: dh, dc (batch, H) are the gradients of h_out, c_out; writes the gates'
+  // pre-activation gradients to dg (batch, 4H) (0 for padding rows) and replaces dc by the
+  // gradient of the incoming c.
+  void (*cell_backward)(const float* g, const float* c, const float* tanh_c, const float* keep,
+                        int batch, int hidden, const float* dh, float* dc, float* dg);
+  // out (n) += x (n).
+  void (*add)(float* out, const float* x, size_t n);
+  // The sum of squares of x (n) in double: eight running sums in a fixed order.
+  double (*sum_of_squares)(const float* x, size_t n);
+  // Adam (torch's formulas, betas 0.9 and 0.999) on n elements, the gradient scaled by clip.
+  void (*adam)(const float* grad, float* params, float* m, float* v, size_t n, float clip,
+               float step_size, float bias2_sqrt, float eps);
+};
 
-// exp(x) for float x to ~1 ulp on [-87, 88] (inputs are clamped there): 2^n p(r) with n the
-// nearest integer to x / ln 2 (rounded by adding 1.5 * 2^23), r = x - n ln 2 in two parts, and a
-// degree-7 Taylor polynomial for exp(r) on |r| <= ln 2 / 2.
-inline float exp_approx(float x) {
-  x = x < -87.0f ? -87.0f : x;  // (ternaries, not fmin/fmax, so that the loops vectorise)
-  x = x > 88.0f ? 88.0f : x;
-  const float shifted = x * 1.44269504088896341f + 12582912.0f;
-  const float n = shifted - 12582912.0f;
-  const float r = (x - n * 0.693359375f) - n * -2.12194440e-4f;
-  const float p =
-      1.0f + r * (1.0f + r * (0.5f + r * (0.166666672f +
-                                          r * (0.0416666679f +
-                                               r * (0.00833333377f +
-                                                    r * (0.00138888892f + r * 0.000198412701f))))));
-  const int32_t bits = __builtin_bit_cast(int32_t, shifted);
-  return p * __builtin_bit_cast(float, (bits - 0x4B400000 + 127) << 23);
-}
+// The table of active_isa().
+const Kernels& kernels();
 
-inline float sigmoid(float x) { return 1.0f / (1.0f + exp_approx(-x)); }
-
-// tanh(x) = sign(x) (1 - e) / (1 + e) with e = exp(-2 |x|).
-inline float tanh_approx(float x) {
-  const float e = exp_approx(-2.0f * std::fabs(x));
-  return std::copysign((1.0f - e) / (1.0f + e), x);
-}
+// Each path's table (on a CPU that has the path).
+const Kernels& baseline_kernels();
+const Kernels& avx2_kernels();
+const Kernels& avx512_kernels();
 
 }  // namespace sinav::nn

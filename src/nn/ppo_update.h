@@ -1,8 +1,13 @@
 // PPO's update (SB3's formulas, docs/ppo.md) on the fused actor-critic: per minibatch the clipped
 // surrogate, the value loss and the entropy term with their gradients written by hand, the
-// global gradient-norm clip and Adam as libtorch computes them. Each minibatch may be split over
-// a ThreadPool's threads; the parts' gradients are summed in a fixed order, so a run is
-// bit-for-bit the same for a given thread count. Torch-free.
+// global gradient-norm clip and Adam as libtorch computes them. Torch-free.
+//
+// With a ThreadPool of T threads every minibatch runs in three rounds of items that the threads
+// take as they come free (ThreadPool::share): the forward and the layers' deltas on T ranges of
+// samples, the weight gradients on the network's pieces (ActorCritic::weight_gradient), and Adam
+// on fixed slices of the parameters. The items and the order their results are added in depend
+// on T only, so a run is bit-for-bit the same for a given thread count however the items fell
+// to the threads, and a thread kept off its core by another job delays no one but itself.
 #pragma once
 
 #include <cstdint>
@@ -54,14 +59,18 @@ struct AdamState {
 
 // One optimizer step after libtorch's clip_grad_norm_ (the gradient scaled by
 // max_grad_norm / (norm + 1e-6) when that is < 1), then Adam with eps. Returns the gradient norm
-// before clipping. The elements are split over `pool` (may be null); the norm's partial sums are
-// added in a fixed order, so the result depends on the thread count only.
+// before clipping. The elements are cut into fixed slices shared over `pool` (may be null); the
+// norm's partial sums are added in slice order, so the result is the same on any thread count.
+// clip_and_adam_step's two rounds as call sites of ThreadPool::share (null: always shared).
+struct AdamSites {
+  ShareSite norm, step;
+};
 double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad, float* params,
-                          AdamState* state, ThreadPool* pool);
+                          AdamState* state, ThreadPool* pool, AdamSites* sites = nullptr);
 
 class PpoUpdate {
  public:
-  // pool: null or a pool whose threads split every minibatch (deterministic per thread count).
+  // pool: null or a pool whose threads share every minibatch (deterministic per thread count).
   PpoUpdate(const ActorCritic& net, const PpoConfig& config, ThreadPool* pool);
   ~PpoUpdate();
 
@@ -80,17 +89,26 @@ class PpoUpdate {
                                  const float* params, float* grad);
 
  private:
-  struct Part;
+  // One range of the minibatch's samples: its share of the losses and of log_std's gradient.
+  struct Part {
+    double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0, aux_loss = 0;
+    double d_log_std[kActionSize] = {};
+  };
+  // Forward, losses and deltas of samples [begin, end) of the minibatch of `len`.
   void run_part(const RolloutView& r, const int64_t* index, int begin, int end, int len,
                 const float* params, Part* part);
-  // The aux head's loss and its gradient dL/daux (rows, m) on the part's samples [begin, begin + m).
-  void aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int m,
-                         Part* part) const;
+  // The aux head's loss and its gradient dL/daux (rows, len) on samples [begin, end).
+  void aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int end, int len,
+                         Part* part);
 
   const ActorCritic& net_;
   PpoConfig config_;
   ThreadPool* pool_;
-  std::vector<std::unique_ptr<Part>> parts_;
+  std::vector<Part> parts_;
+  ShareSite rows_site_, weights_site_;  // the minibatch's first two rounds (ThreadPool::share)
+  AdamSites adam_sites_;
+  Workspace ws_;                                              // the whole minibatch's
+  std::vector<float> obs_, mask_, d_mean_, d_value_, d_aux_;  // the minibatch's, gathered
   std::vector<float> normalized_adv_;
   int64_t aux_real_rows_ = 0;  // real rows of the minibatch: the aux loss's mean is over them
   std::vector<float> grad_;

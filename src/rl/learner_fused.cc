@@ -1,4 +1,5 @@
 // The fused back end (train.backend: fused): nn::ActorCritic and nn::PpoUpdate on a flat array.
+#include <algorithm>
 #include <stdexcept>
 
 #include "rl/learner.h"
@@ -15,32 +16,27 @@ class FusedLearner : public Learner {
     params_.resize(net_.num_params(), 0.0f);  // the aux head's tensors (if any) start at 0
     const nn::ParamLayout& l = net_.layout();
     log_std_offset_ = l.tensors[l.log_std].offset;
-    ws_.resize(pool_ != nullptr ? pool_->num_threads() : 1);
   }
 
-  // The batch is split over the pool's threads (each env's outputs come from one slice; the
-  // split depends on the thread count only, so the results do too).
+  // The batch is cut into one range of samples per thread, which the threads take as they come
+  // free (or the calling thread alone, when that has lately been faster: ShareSite). Each env's
+  // outputs come from one range; the ranges depend on the thread count only, so the results do
+  // too.
   void act(const float* obs, const float* mask, int batch, float* mean, float* value) override {
-    const int slices = batch >= kMinSliceBatch * static_cast<int>(ws_.size())
-                           ? static_cast<int>(ws_.size())
-                           : 1;
-    const size_t obs_n = static_cast<size_t>(net_.shape().rows) * net_.shape().row_size;
+    const int threads = pool_ != nullptr ? pool_->num_threads() : 1;
+    const int ranges = batch >= kMinRange * threads ? threads : 1;
+    ws_.resize(net_.shape(), batch);
     auto run = [&](int s) {
-      const int begin = batch * s / slices, end = batch * (s + 1) / slices;
-      nn::Workspace& ws = ws_[s];
-      net_.forward(params_.data(), obs + begin * obs_n,
-                   mask + static_cast<size_t>(begin) * net_.shape().rows, end - begin, &ws);
-      std::copy_n(ws.mean.data(), static_cast<size_t>(end - begin) * nn::kActionSize,
-                  mean + static_cast<size_t>(begin) * nn::kActionSize);
-      std::copy_n(ws.value.data(), end - begin, value + begin);
+      net_.forward_rows(params_.data(), obs, mask, batch * s / ranges, batch * (s + 1) / ranges,
+                        &ws_);
     };
-    if (slices == 1) {
+    if (ranges == 1) {
       run(0);
     } else {
-      pool_->parallel_for(slices, [&](int b, int e, int) {
-        for (int s = b; s < e; ++s) run(s);
-      });
+      pool_->share(ranges, run, &act_site_);
     }
+    std::copy_n(ws_.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, mean);
+    std::copy_n(ws_.value.data(), batch, value);
   }
 
   std::array<float, 2> log_std() const override {
@@ -66,12 +62,13 @@ class FusedLearner : public Learner {
   }
 
  private:
-  static constexpr int kMinSliceBatch = 8;  // smaller slices lose more than they gain
+  static constexpr int kMinRange = 8;  // smaller ranges lose more than they gain
 
   nn::ActorCritic net_;
   nn::PpoUpdate update_;
   ThreadPool* pool_;
-  std::vector<nn::Workspace> ws_;  // one per thread
+  nn::Workspace ws_;
+  ShareSite act_site_;  // act's calls (ThreadPool::share)
   std::vector<float> params_;
   nn::AdamState adam_;
   size_t log_std_offset_ = 0;

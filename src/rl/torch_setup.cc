@@ -6,6 +6,8 @@
 #include <fstream>
 #include <mutex>
 
+#include "nn/isa.h"
+
 namespace sinav::rl {
 
 void configure_torch_threads(int torch_threads) {
@@ -25,8 +27,9 @@ void configure_torch_threads(int torch_threads) {
 }
 
 std::string BlasInfo::describe() const {
-  if (library.empty()) return "BLAS: no separate BLAS library mapped (libtorch's own kernels)";
-  std::string s = "BLAS: " + library;
+  std::string s = kernels.empty() ? "" : kernels + "; ";
+  if (library.empty()) return s + "BLAS: no separate BLAS library mapped (libtorch's own kernels)";
+  s += "libtorch's BLAS: " + library;
   if (openblas) s += " (OpenBLAS)";
   if (reference) s += " (REFERENCE BLAS)";
   return s;
@@ -39,6 +42,7 @@ BlasInfo detect_blas() {
     (void)torch::mm(a, a).sum().item<float>();
   }
   BlasInfo info;
+  info.kernels = nn::describe_kernels();
   std::ifstream maps("/proc/self/maps");
   std::string line;
   while (std::getline(maps, line)) {

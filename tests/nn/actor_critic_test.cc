@@ -131,5 +131,52 @@ TEST(FusedActorCritic, PaddingRowsWithGarbageChangeNothing) {
   for (int i = 0; i < 2; ++i) EXPECT_FLOAT_EQ(a.value[i], b.value[i]);
 }
 
+// The split that the threads share: forward_rows and backward_rows on ranges of samples taken in
+// any order, then the weight-gradient pieces in any order, give forward's and backward's results.
+TEST(FusedActorCritic, RangesAndPiecesInAnyOrderGiveTheWholeBatchsPasses) {
+  NetShape shape = small_shape(true);
+  shape.aux_head = true;
+  const ActorCritic net(shape);
+  Rng rng(6);
+  const int batch = 7;
+  const std::vector<float> p = random_vector(rng, net.num_params(), 0.3);
+  const std::vector<float> obs = random_vector(rng, batch * 3 * 10, 1.0);
+  std::vector<float> mask(batch * 3, 1.0f);
+  mask[3] = mask[3 * 5] = mask[3 * 5 + 1] = 0.0f;  // padding in front of samples 1 and 5
+  const std::vector<float> dm = random_vector(rng, batch * 2, 1.0);
+  const std::vector<float> dv = random_vector(rng, batch, 1.0);
+  const std::vector<float> da = random_vector(rng, batch * 3, 1.0);
+  Workspace whole;
+  net.forward(p.data(), obs.data(), mask.data(), batch, &whole);
+  std::vector<float> expected(net.num_params(), 0.0f);
+  net.backward(p.data(), dm.data(), dv.data(), &whole, expected.data(), da.data());
+
+  Workspace split;
+  split.resize(shape, batch);
+  const int ranges[][2] = {{5, 7}, {0, 2}, {2, 5}};
+  for (const auto& r : ranges)
+    net.forward_rows(p.data(), obs.data(), mask.data(), r[0], r[1], &split);
+  for (int i = 0; i < batch * 2; ++i) EXPECT_NEAR(split.mean[i], whole.mean[i], 1e-6) << i;
+  for (int i = 0; i < batch; ++i) EXPECT_NEAR(split.value[i], whole.value[i], 1e-6) << i;
+  for (int i = 0; i < batch * 3; ++i) EXPECT_NEAR(split.aux[i], whole.aux[i], 1e-6) << i;
+  for (const auto& r : ranges) {
+    net.backward_rows(p.data(), dm.data(), dv.data(), da.data(), r[0], r[1], &split);
+  }
+  std::vector<float> grad(net.num_params(), std::nanf(""));  // every piece writes over it
+  ASSERT_GT(net.weight_pieces(), 1);
+  for (int piece = net.weight_pieces() - 1; piece >= 0; --piece) {
+    net.weight_gradient(piece, split, grad.data(), /*accumulate=*/false);
+  }
+  const ParamLayout& layout = net.layout();
+  for (const ParamTensor& t : layout.tensors) {
+    if (t.name == "log_std") continue;  // the caller's
+    for (size_t i = 0; i < t.size; ++i) {
+      ASSERT_NEAR(grad[t.offset + i], expected[t.offset + i],
+                  1e-5 * (1.0 + std::fabs(expected[t.offset + i])))
+          << t.name << " " << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sinav::nn

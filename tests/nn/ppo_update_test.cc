@@ -39,7 +39,9 @@ TEST(FusedPpo, TwoThreadsGiveTheSameGradientUpToRoundingAndAreDeterministic) {
   serial.minibatch_gradient(v, index.data(), n, p.data(), g1.data());
   parallel.minibatch_gradient(v, index.data(), n, p.data(), g2.data());
   parallel.minibatch_gradient(v, index.data(), n, p.data(), g3.data());
-  EXPECT_EQ(g2, g3);  // bit for bit for a given thread count
+  // Bit for bit for a given thread count: the first call shares its items between the threads,
+  // the second runs them all on the calling thread (ThreadPool::share's site times both ways).
+  EXPECT_EQ(g2, g3);
   double diff = 0.0, norm = 0.0;
   for (size_t i = 0; i < g1.size(); ++i) {
     diff += (double(g1[i]) - g2[i]) * (double(g1[i]) - g2[i]);

@@ -1,13 +1,17 @@
 // The fused actor-critic and PPO gradient (src/nn) against libtorch autograd on the same
 // parameters and random batches: outputs to 1e-5, every parameter tensor's gradient to a relative
-// error of 1e-4 (issue: fused back end verified against libtorch).
+// error of 1e-4 (issue: fused back end verified against libtorch), with one thread and with the
+// minibatch shared by two. ctest runs it once more on each narrower kernel path (SINAV_NN_ISA).
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numeric>
+#include <string>
 
 #include "nn/actor_critic.h"
+#include "nn/isa.h"
 #include "nn/ppo_update.h"
 #include "rl/policy.h"
 #include "rl/ppo.h"
@@ -164,13 +168,27 @@ void compare(const PolicyConfig& pc, bool padded, uint64_t seed) {
   EXPECT_GT(s.clip_fraction, 0.0);  // the case of clipped samples is covered
   EXPECT_LT(s.clip_fraction, 1.0);
 
+  // The same gradient with the minibatch shared by two threads (its samples in two ranges, the
+  // weight gradients in pieces).
+  ThreadPool two(2);
+  nn::PpoUpdate shared(net, cfg, &two);
+  std::vector<float> grad2(net.num_params());
+  shared.minibatch_gradient(batch.view(), index.data(), batch.n, params.data(), grad2.data());
+
+  const std::string kernels = nn::describe_kernels();
   auto named = model->named_parameters();
+  double worst = 0.0;
   for (const nn::ParamTensor& pt : net.layout().tensors) {
     const torch::Tensor g = named[pt.name].grad().contiguous();
     ASSERT_TRUE(g.defined()) << pt.name;
-    const double err = relative_error(grad.data() + pt.offset, g.data_ptr<float>(), pt.size);
-    EXPECT_LT(err, 1e-4) << pt.name << (padded ? " (padded)" : "");
+    for (const std::vector<float>* fused : {&grad, &grad2}) {
+      const double err = relative_error(fused->data() + pt.offset, g.data_ptr<float>(), pt.size);
+      EXPECT_LT(err, 1e-4) << pt.name << (padded ? " (padded)" : "")
+                           << (fused == &grad2 ? ", two threads" : "") << ", " << kernels;
+      worst = std::max(worst, err);
+    }
   }
+  std::printf("%s: worst relative gradient error %.2g\n", kernels.c_str(), worst);
 }
 
 TEST(FusedVsTorch, PaperNetworkGradientsMatch) { compare(PolicyConfig{}, false, 11); }

@@ -11,6 +11,7 @@
 
 #include "rl/rl_fixtures.h"
 #include "sinav/env/policy_runner.h"
+#include "sinav/rl/torch_setup.h"
 
 namespace sinav::rl {
 namespace {
@@ -100,6 +101,28 @@ TEST(Trainer, TwoUpdateThreadsAreDeterministicAndResumeExactly) {
   double worst = 0;
   for (size_t i = 0; i < p1.size(); ++i) worst = std::max(worst, double(std::abs(p1[i] - p2[i])));
   EXPECT_LT(worst, 1e-4);
+}
+
+// One seed, one model, bit for bit, on each thread count: the threads take the minibatches'
+// items in whatever order they come free (and the calling thread takes them all while that is
+// faster), which must never show in the parameters. The kernels that ran are printed: across
+// CPUs and paths (nn/isa.h) the bits differ.
+TEST(Trainer, OneSeedGivesOneModelBitForBitOnEachThreadCount) {
+  std::printf("%s\n", detect_blas().describe().c_str());
+  for (int threads : {1, 2}) {
+    ExperimentConfig c = tiny_config();
+    c.train.threads = threads;
+    Trainer a(c), b(c);
+    for (int i = 0; i < 3; ++i) {
+      a.iterate();
+      b.iterate();
+    }
+    EXPECT_EQ(a.flat_parameters(), b.flat_parameters()) << threads << " threads";
+    c.train.seed += 1;
+    Trainer other(c);
+    other.iterate();
+    EXPECT_NE(other.flat_parameters(), a.flat_parameters());
+  }
 }
 
 TEST(Trainer, NanIsReportedWithTheUpdateNumber) {

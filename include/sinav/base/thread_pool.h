@@ -12,6 +12,21 @@
 
 namespace sinav {
 
+// One call site of ThreadPool::share() that runs again and again (a training loop's): it times
+// its calls both ways and runs them on the calling thread alone while that has lately been the
+// faster way, as it is when other processes keep the workers off their cores. Which way a call
+// went never changes its results: the items and what they write are the same.
+class ShareSite {
+ public:
+  bool solo_next() const;  // how the next call runs
+  void record(bool solo, double seconds);
+
+ private:
+  static constexpr int kProbeEvery = 16;  // calls between runs of the way that was slower
+  double mean_s_[2] = {-1.0, -1.0};       // per call, shared [0] and solo [1]; -1: not yet timed
+  int64_t calls_ = 0;
+};
+
 class ThreadPool {
  public:
   explicit ThreadPool(int num_threads);
@@ -25,9 +40,19 @@ class ThreadPool {
   // [0, num_threads()). Returns when every slice is done. Not reentrant.
   void parallel_for(int n, const std::function<void(int, int, int)>& fn);
 
+  // Calls fn(item) once for every item of [0, n), each taken by whichever thread is free next:
+  // the calling thread and the workers that wake in time. Returns when every item is done; it
+  // never waits for a worker that has not taken one, so a worker kept off its core by another
+  // process delays nothing but the item it holds. fn must give the same result on any thread
+  // (write per item, not per thread). With a site, the calls may run on the calling thread alone
+  // (ShareSite). Not reentrant.
+  void share(int n, const std::function<void(int)>& fn, ShareSite* site = nullptr);
+
  private:
   void worker_loop(int worker);
   void run_slice(int worker);
+  void share_items(int n, const std::function<void(int)>& fn);
+  void take_items();
 
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -35,6 +60,9 @@ class ThreadPool {
   std::condition_variable done_cv_;
   const std::function<void(int, int, int)>* task_ = nullptr;
   int task_n_ = 0;
+  // share()'s items: the next one to take and how many are done (under mutex_).
+  const std::function<void(int)>* items_ = nullptr;
+  int items_n_ = 0, items_next_ = 0, items_done_ = 0;
   uint64_t generation_ = 0;
   int pending_ = 0;
   bool stopping_ = false;

@@ -14,10 +14,12 @@ struct BlasInfo {
   std::string library;     // path of the BLAS shared library mapped into the process ("" if none)
   bool reference = false;  // the slow reference BLAS (Debian's /usr/lib/.../blas/libblas.so.3)
   bool openblas = false;
-  std::string describe() const;  // one line for the log
+  std::string kernels;  // what the fused back end runs on (nn::describe_kernels(), nn/isa.h)
+  std::string describe() const;  // one line for the log and the report's Machine line
 };
 
-// Runs a small matmul (so libtorch loads its BLAS) and reads /proc/self/maps.
+// Runs a small matmul (so libtorch loads its BLAS), reads /proc/self/maps and asks src/nn which
+// kernels it runs.
 BlasInfo detect_blas();
 
 }  // namespace sinav::rl
