@@ -37,9 +37,11 @@ if(BENCH_OPENBLAS_FOUND)
             x86_64-linux-gnu/blis-pthread x86_64-linux-gnu/blis-serial)
   find_library(BLIS_LIBRARY blis PATH_SUFFIXES blis-openmp blis-pthread blis-serial)
   if(BLIS_INCLUDE_DIR AND BLIS_LIBRARY)
-    add_library(sinav_bench_blis STATIC blis_gemm.cc)
-    target_include_directories(sinav_bench_blis PRIVATE ${BLIS_INCLUDE_DIR})
-    target_link_libraries(sinav_bench_gemm PRIVATE sinav_bench_blis ${BLIS_LIBRARY})
+    target_sources(sinav_bench_gemm PRIVATE blis_gemm.cc)  # opened at run time, not linked
+    set_source_files_properties(blis_gemm.cc PROPERTIES
+      INCLUDE_DIRECTORIES ${BLIS_INCLUDE_DIR}
+      COMPILE_DEFINITIONS SINAV_BENCH_BLIS_LIBRARY="${BLIS_LIBRARY}")
+    target_link_libraries(sinav_bench_gemm PRIVATE ${CMAKE_DL_LIBS})
     target_compile_definitions(sinav_bench_gemm PRIVATE SINAV_BENCH_BLIS=1)
   endif()
   pkg_check_modules(BENCH_XSMM IMPORTED_TARGET libxsmm)

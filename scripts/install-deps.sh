@@ -6,6 +6,8 @@ packages=(
   libgtest-dev libbenchmark-dev librapidcheck-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libtorch-dev libopenblas0-pthread libopenblas-pthread-dev libgloo-dev
+  # The fused learner's matrix products (src/nn/gemm.cc: oneDNN's sgemm, which libtorch loads too)
+  libdnnl-dev
   libcairo2-dev chromium
   clang libclang-rt-14-dev parallel
   python3 python3-dev pybind11-dev python3-numpy python3-pytest python3-torch python3-yaml

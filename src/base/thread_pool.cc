@@ -1,5 +1,6 @@
 #include "sinav/base/thread_pool.h"
 
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
@@ -50,12 +51,19 @@ bool ShareSite::solo_next() const {
   const bool unknown = mean_s_[0] < 0.0 || mean_s_[1] < 0.0;
   if (unknown) return mean_s_[0] >= 0.0;  // shared first, then solo once
   const bool faster_solo = mean_s_[1] < mean_s_[0];
-  return calls_ % kProbeEvery == kProbeEvery - 1 ? !faster_solo : faster_solo;
+  return calls_ == next_probe_ ? !faster_solo : faster_solo;
 }
 
 void ShareSite::record(bool solo, double seconds) {
+  const bool probe = calls_ == next_probe_;
+  const bool was_solo_faster = mean_s_[1] >= 0.0 && mean_s_[1] < mean_s_[0];
   double& mean = mean_s_[solo ? 1 : 0];
   mean = mean < 0.0 ? seconds : 0.8 * mean + 0.2 * seconds;
+  if (probe) {
+    const bool still_slower = (mean_s_[1] < mean_s_[0]) == was_solo_faster;
+    probe_every_ = still_slower ? std::min(2 * probe_every_, kLastProbe) : kFirstProbe;
+    next_probe_ = calls_ + probe_every_;
+  }
   ++calls_;
 }
 

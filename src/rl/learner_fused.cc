@@ -62,7 +62,10 @@ class FusedLearner : public Learner {
   }
 
  private:
-  static constexpr int kMinRange = 8;  // smaller ranges lose more than they gain
+  // Rows per range at the least: a forward of 8 rows costs 0.64 of one of 16 (sinav_bench_nn), so
+  // 16 envs cut in two ran 1.3x slower than uncut whenever the second thread could not help (a
+  // busy machine), and lost the two threads' lead over one.
+  static constexpr int kMinRange = 16;
 
   nn::ActorCritic net_;
   nn::PpoUpdate update_;

@@ -14,17 +14,19 @@ namespace sinav {
 
 // One call site of ThreadPool::share() that runs again and again (a training loop's): it times
 // its calls both ways and runs them on the calling thread alone while that has lately been the
-// faster way, as it is when other processes keep the workers off their cores. Which way a call
-// went never changes its results: the items and what they write are the same.
+// faster way, as it is when other processes keep the workers off their cores. The slower way is
+// tried again now and then, less often each time it is still slower (a shared call on a busy
+// machine can stall for a scheduler slice). Which way a call went never changes its results: the
+// items and what they write are the same.
 class ShareSite {
  public:
   bool solo_next() const;  // how the next call runs
   void record(bool solo, double seconds);
 
  private:
-  static constexpr int kProbeEvery = 16;  // calls between runs of the way that was slower
-  double mean_s_[2] = {-1.0, -1.0};       // per call, shared [0] and solo [1]; -1: not yet timed
-  int64_t calls_ = 0;
+  static constexpr int64_t kFirstProbe = 16, kLastProbe = 1024;  // calls between probes
+  double mean_s_[2] = {-1.0, -1.0};  // per call, shared [0] and solo [1]; -1: not yet timed
+  int64_t next_probe_ = kFirstProbe, probe_every_ = kFirstProbe, calls_ = 0;
 };
 
 class ThreadPool {
