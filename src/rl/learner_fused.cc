@@ -63,8 +63,7 @@ class FusedLearner : public Learner {
 
  private:
   // Rows per range at the least: a forward of 8 rows costs 0.64 of one of 16 (sinav_bench_nn), so
-  // 16 envs cut in two ran 1.3x slower than uncut whenever the second thread could not help (a
-  // busy machine), and lost the two threads' lead over one.
+  // 16 envs cut in two pay only while the second thread is free, and cost 1.3x when it is not.
   static constexpr int kMinRange = 16;
 
   nn::ActorCritic net_;
