@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """What can be known of a human's hidden personal space from what the robot observes.
 
-A supervised probe (docs/adaptation.md, "What can be known"): episodes of the circle crossing
-(the training mix of HO and HE crowds) are driven by several robot behaviours in each world
+A supervised probe (docs/adaptation.md, "What can be known"): episodes of a scenario (the circle
+crossing's training mix of HO and HE crowds by default) are driven by several robot behaviours in each world
 (`sim.human_robot_space`); at every step, every human within r_SI = 3 m of the robot is a sample
 whose target is its r_prox. Predictors read exactly what the robot observes — its own row with
 k = 0 ... 15 steps of history, or all rows of the step — optionally with candidate cues the
@@ -44,10 +44,9 @@ def robot_action(behaviour, obs, mask, rng):
     return behaviour.act(obs[None], mask[None])[0]
 
 
-def collect(world_space, behaviour, episodes, seed, rng):
+def collect(scenario, world_space, behaviour, episodes, seed, rng):
     """Samples of one world and behaviour: features per (step, human) and the step's rows."""
-    env = sinav.make("circle_crossing", history=HISTORY,
-                     overrides=[f"sim.human_robot_space={world_space}"])
+    env = sinav.make(scenario, history=HISTORY, overrides=[f"sim.human_robot_space={world_space}"])
     samples = {"row": [], "v0": [], "nn": [], "r_prox": [], "episode": [], "homogeneous": [],
                "step_index": [], "row_index": []}
     steps_obs, steps_mask = [], []
@@ -245,6 +244,8 @@ def probe(data, name, k, cues, model, seed, epochs):
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--worlds", default="1,0.5,0", help="sim.human_robot_space values")
+    ap.add_argument("--scenario", default="circle_crossing",
+                    help="where the samples come from (any scenario name sinav.make takes)")
     ap.add_argument("--behaviour", action="append", default=[],
                     help="NAME=MODEL.pt (a trained robot), besides straight and random")
     ap.add_argument("--episodes", type=int, default=150, help="per world and behaviour")
@@ -272,7 +273,7 @@ def main():
         parts = []
         t0 = time.time()
         for b, (bname, behaviour) in enumerate(behaviours):
-            d = collect(space, behaviour, args.episodes, args.seed + 1000 * b, rng)
+            d = collect(args.scenario, space, behaviour, args.episodes, args.seed + 1000 * b, rng)
             d["episode"] = d["episode"] + 100000 * b  # distinct episodes across behaviours
             d["step_index"] = d["step_index"] + sum(len(p["steps_obs"]) for p in parts)
             parts.append(d)
