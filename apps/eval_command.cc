@@ -65,8 +65,14 @@ int run_adaptation(const EvalArgs& args) {
   opt.episodes = args.episodes;
   opt.seed = args.seed;
   opt.stop = install_stop_signals();
+  StatusLine status(args.quiet, 10.0);
+  opt.on_episode = [&](const std::string& family, int done, int total) {
+    status.show("eval --adaptation: " + family + " " + std::to_string(done) + "/" +
+                std::to_string(total) + " episodes");
+  };
   const AdaptationResult r = evaluate_adaptation(families, policy, opt);
   restore_stop_signals();
+  status.finish();
   if (args.json) {
     std::cout << adaptation_json(r) << "\n";
   } else {

@@ -169,6 +169,37 @@ class SetModel(torch.nn.Module):
         return self.head(torch.cat([own, context], dim=1)).squeeze(1)
 
 
+class PairModel(torch.nn.Module):
+    """All rows of the step read in pairs: the target row with each other real row, and the
+    difference of their relative positions (the two humans' offset, in the rows' frame) with its
+    length, history included — how two humans space themselves, from the robot's rows alone."""
+
+    def __init__(self, width, k):
+        super().__init__()
+        self.k = k
+        pair = 2 * width + 3 * (k + 1)
+        self.encode = torch.nn.Sequential(torch.nn.Linear(pair, 128), torch.nn.ReLU(),
+                                          torch.nn.Linear(128, 64), torch.nn.ReLU())
+        self.head = torch.nn.Sequential(torch.nn.Linear(64 + width, 128), torch.nn.ReLU(),
+                                        torch.nn.Dropout(0.1), torch.nn.Linear(128, 1))
+
+    def forward(self, rows, mask, target):
+        b, h, w = rows.shape
+        own = rows[torch.arange(b), target]                          # (B, W)
+        # dp of every history slot: after the constant part, 5 values a slot, dp at 1..2.
+        slots = rows[:, :, CONSTANT:].reshape(b, h, self.k + 1, TEMPORAL)[..., 1:3]
+        offset = slots - slots[torch.arange(b), target].unsqueeze(1)  # (B, H, k + 1, 2)
+        gap = offset.norm(dim=-1)                                     # (B, H, k + 1)
+        pairs = torch.cat([own.unsqueeze(1).expand(b, h, w), rows,
+                           offset.reshape(b, h, -1), gap], dim=2)
+        code = self.encode(pairs)                                     # (B, H, 64)
+        others = mask.clone()
+        others[torch.arange(b), target] = 0.0
+        m = others.unsqueeze(-1)
+        pooled = (code * m).sum(1) / m.sum(1).clamp(min=1.0)
+        return self.head(torch.cat([pooled, own], dim=1)).squeeze(1)
+
+
 def mlp(width):
     return torch.nn.Sequential(torch.nn.Linear(width, 128), torch.nn.ReLU(), torch.nn.Dropout(0.1),
                                torch.nn.Linear(128, 128), torch.nn.ReLU(), torch.nn.Dropout(0.1),
@@ -209,7 +240,7 @@ def fit_torch(model, inputs, y, train, val, test, epochs, seed):
 def probe(data, name, k, cues, model, seed, epochs):
     y = data["r_prox"].astype(np.float64)
     train, val, test = split(data["episode"], seed)
-    if model == "set":
+    if model in ("set", "pairs"):
         obs = torch.from_numpy(cut_history(data["steps_obs"], k)[:, :, ROBOT:].copy())
         rows = obs[torch.from_numpy(data["step_index"])]
         mask = torch.from_numpy(data["steps_mask"])[torch.from_numpy(data["step_index"])]
@@ -224,8 +255,8 @@ def probe(data, name, k, cues, model, seed, epochs):
             pad = torch.zeros(rows.shape[0], rows.shape[1], extra[0].shape[1])
             pad[torch.arange(len(target)), target] = extra[0]
             rows = torch.cat([rows, pad], dim=2)
-        pred = fit_torch(SetModel(rows.shape[2]), [rows, mask, target], y, train, val, test,
-                         epochs, seed)
+        net = SetModel(rows.shape[2]) if model == "set" else PairModel(rows.shape[2], k)
+        pred = fit_torch(net, [rows, mask, target], y, train, val, test, epochs, seed)
     else:
         x = features(data, k, cues)
         if model == "ridge":
@@ -252,6 +283,8 @@ def main():
     ap.add_argument("--epochs", type=int, default=25)
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--out", help="write the table here (Markdown) too")
+    ap.add_argument("--probes", help="only the probes whose names contain one of these "
+                    "comma-separated words (default: all)")
     args = ap.parse_args()
     torch.set_num_threads(1)
     behaviours = [("straight", "straight"), ("random", "random")]
@@ -264,7 +297,11 @@ def main():
               ("own row + robot velocity, k=15", 15, ("v0",), "mlp"),
               ("own row + nearest-human gap, k=15", 15, ("nn",), "mlp"),
               ("all rows, k=0", 0, (), "set"), ("all rows, k=15", 15, (), "set"),
-              ("all rows + both cues, k=15", 15, ("v0", "nn"), "set")]
+              ("all rows + both cues, k=15", 15, ("v0", "nn"), "set"),
+              ("pairs of rows, k=3", 3, (), "pairs"), ("pairs of rows, k=15", 15, (), "pairs")]
+    if args.probes:
+        words = args.probes.split(",")
+        probes = [p for p in probes if any(w in p[0] for w in words)]
     lines = ["| world (`sim.human_robot_space`) | robots driving | samples | " +
              " | ".join(p[0] for p in probes) + " |",
              "|---|---|---|" + "---|" * len(probes)]

@@ -190,21 +190,19 @@ AdaptationResult evaluate_adaptation(const std::vector<AdaptationFamily>& famili
     fr.name = family.name;
     fr.measure = family.measure;
     EpisodeRecord record;
-    if (family.sweep) {
-      for (double a : options.grid) {
-        for (double b : options.grid) {
-          if (stopped()) break;
-          const EnvConfig cfg = eval_env_config(with_spaces(family, a, b), policy);
-          run_eval_episode(cfg, policy, options.seed, &record);
-          add_adaptation_episode(family, record, options, &fr);
-        }
+    const int n = static_cast<int>(options.grid.size());
+    const int total = family.sweep ? n * n : options.episodes;
+    for (int e = 0; e < total && !stopped(); ++e) {
+      if (family.sweep) {  // every pair (a, b) of the grid, a the first human's
+        const EnvConfig cfg = eval_env_config(
+            with_spaces(family, options.grid[e / n], options.grid[e % n]), policy);
+        run_eval_episode(cfg, policy, options.seed, &record);
+      } else {
+        run_eval_episode(eval_env_config(family.scenario, policy), policy,
+                         mix_seed(options.seed, static_cast<uint64_t>(e)), &record);
       }
-    } else {
-      const EnvConfig cfg = eval_env_config(family.scenario, policy);
-      for (int e = 0; e < options.episodes && !stopped(); ++e) {
-        run_eval_episode(cfg, policy, mix_seed(options.seed, static_cast<uint64_t>(e)), &record);
-        add_adaptation_episode(family, record, options, &fr);
-      }
+      add_adaptation_episode(family, record, options, &fr);
+      if (options.on_episode) options.on_episode(family.name, e + 1, total);
     }
     finish_adaptation_family(options, &fr);
     result.families.push_back(std::move(fr));

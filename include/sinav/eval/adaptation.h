@@ -79,6 +79,8 @@ struct AdaptationOptions {
   uint64_t seed = 0;   // its episode e uses mix_seed(seed, e)
   double near = 1.5;   // m, PassedHumans::kWithin
   const std::atomic<bool>* stop = nullptr;  // checked after every episode
+  // After every episode: the family, its episodes done and its episodes in all (a progress line).
+  std::function<void(const std::string& family, int done, int total)> on_episode;
 };
 
 // Humans per grid value (a sample belongs to the grid value nearest its r_prox).
