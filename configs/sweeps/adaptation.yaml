@@ -44,3 +44,6 @@ variants:
   # for everybody does not fit.
   - {name: informed_zero_dense, set: [observation.reveal_r_prox=true, sim.human_robot_space=0, reward.R_step=0.03, scenario.humans=14]}
   - {name: zero_dense, set: [sim.human_robot_space=0, reward.R_step=0.03, scenario.humans=14]}
+  # The step_pay arm without the privileged r_prox: what the paper's rows give where the informed
+  # robot adapts.
+  - {name: zero_zone_step_pay, set: [sim.human_robot_space=0, reward.R_step=0.03, "scenario.name=circle_crossing*1+pedestrian_zone*1", reward.R_v=0, reward.R_vpref=0.052, reward.proxemic_payment=every_step]}
