@@ -37,9 +37,9 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
-# The core: simulator, environment, configs and files. No libtorch here.
-file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/base/*.cc src/sim/*.cc src/env/*.cc src/config/*.cc
-     src/io/*.cc)
+# The core: simulator, planners, environment, configs and files. No libtorch here.
+file(GLOB SINAV_CORE_SOURCES CONFIGURE_DEPENDS src/base/*.cc src/sim/*.cc src/plan/*.cc src/env/*.cc
+     src/config/*.cc src/io/*.cc)
 add_library(sinav_core ${SINAV_CORE_SOURCES})
 target_include_directories(sinav_core PUBLIC include)
 target_link_libraries(sinav_core PUBLIC Threads::Threads PRIVATE yaml-cpp nlohmann_json::nlohmann_json)

@@ -3,9 +3,10 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
-#include <thread>
 #include <memory>
+#include <thread>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
@@ -32,34 +33,16 @@ struct BenchTrainArgs {
   bool json = false;
 };
 
-int run_bench_train(const BenchTrainArgs& a) {
-  if (a.updates < 1) throw UsageError("--updates must be >= 1");
-  if (a.envs < 1) throw UsageError("--envs must be >= 1");
-#ifndef SINAV_WITH_TORCH
-  std::cerr << "sinav bench train: built without libtorch\n";
-  return 1;
-#else
-  rl::configure_torch_threads(1);
-  const rl::BlasInfo blas = rl::detect_blas();
-  nlohmann::json results = nlohmann::json::array();
-  if (!a.json) {
-    std::printf(
-        "bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
-        "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 BLAS thread per thread\n%s, "
-        "OPENBLAS_CORETYPE=%s\n",
-        a.history, a.envs, blas.describe().c_str(),
-        std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : "(auto)");
-    std::printf("%-8s %-8s %-5s %12s %12s %12s %12s %12s\n", "backend", "threads", "busy",
-                "steps/s", "rollout ms", "(infer ms)", "(env ms)", "update ms");
-  }
-  // A competing process's load: one thread that spins for as long as it is asked to.
-  std::atomic<bool> spin{false}, quit{false};
-  std::thread spinner;
-  if (a.busy) {
-    spinner = std::thread([&] {
+#ifdef SINAV_WITH_TORCH
+// A competing process's load: one thread that spins while `busy` is set, for as long as it lives.
+class BusyCore {
+ public:
+  explicit BusyCore(bool wanted) {
+    if (!wanted) return;
+    spinner_ = std::thread([this] {
       volatile double x = 1.0;
-      while (!quit.load(std::memory_order_relaxed)) {
-        if (!spin.load(std::memory_order_relaxed)) {
+      while (!quit_.load(std::memory_order_relaxed)) {
+        if (!busy.load(std::memory_order_relaxed)) {
           std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
@@ -67,61 +50,103 @@ int run_bench_train(const BenchTrainArgs& a) {
       }
     });
   }
-  for (const bool loaded : a.busy ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
-  spin = loaded;
+  ~BusyCore() {
+    quit_ = true;
+    if (spinner_.joinable()) spinner_.join();
+  }
+  std::atomic<bool> busy{false};
+
+ private:
+  std::atomic<bool> quit_{false};
+  std::thread spinner_;
+};
+
+const char* openblas_coretype() {
+  const char* v = std::getenv("OPENBLAS_CORETYPE");
+  return v != nullptr ? v : "";
+}
+
+// One case: the paper's training on `threads` threads with `backend`, `loaded` with a busy core.
+nlohmann::json bench_train_case(const BenchTrainArgs& a, const std::string& backend, int threads,
+                                bool loaded) {
+  ExperimentConfig c;
+  c.train.backend = train_backend_names().parse(backend);
+  c.train.num_envs = a.envs;
+  c.train.threads = threads;
+  c.env.observation.history = a.history;
+  if (c.ppo.n_steps % a.envs != 0) c.ppo.n_steps = (c.ppo.n_steps / a.envs) * a.envs;
+  rl::Trainer trainer(c);
+  trainer.iterate();  // warm-up
+  rl::IterationTiming sum;
+  for (int i = 0; i < a.updates; ++i) {
+    trainer.iterate();
+    const rl::IterationTiming& t = trainer.last_timing();
+    sum.inference_s += t.inference_s;
+    sum.env_s += t.env_s;
+    sum.rollout_s += t.rollout_s;
+    sum.update_s += t.update_s;
+  }
+  const double n = a.updates;
+  const double steps_per_s = c.ppo.n_steps * n / (sum.rollout_s + sum.update_s);
+  if (!a.json) {
+    std::printf("%-8s %-8d %-5s %12.0f %12.1f %12.1f %12.1f %12.1f\n", backend.c_str(), threads,
+                loaded ? "yes" : "no", steps_per_s, 1e3 * sum.rollout_s / n,
+                1e3 * sum.inference_s / n, 1e3 * sum.env_s / n, 1e3 * sum.update_s / n);
+  }
+  return {{"backend", backend},
+          {"busy_core", loaded},
+          {"threads", threads},
+          {"steps_per_second", steps_per_s},
+          {"rollout_ms", 1e3 * sum.rollout_s / n},
+          {"inference_ms", 1e3 * sum.inference_s / n},
+          {"env_ms", 1e3 * sum.env_s / n},
+          {"update_ms", 1e3 * sum.update_s / n},
+          {"steps_per_update", c.ppo.n_steps}};
+}
+#endif
+
+int run_bench_train(const BenchTrainArgs& a) {
+  if (a.updates < 1) throw UsageError("--updates must be >= 1");
+  if (a.envs < 1) throw UsageError("--envs must be >= 1");
   for (const std::string& backend : a.backends) {
-  if (backend != "fused" && backend != "torch") {
-    throw UsageError("--backend values must be fused or torch, got '" + backend + "'");
+    if (!train_backend_names().contains(backend)) {
+      throw UsageError("--backend values must be fused or torch, got '" + backend + "'");
+    }
   }
   for (int threads : a.threads) {
     if (threads < 1) throw UsageError("--threads values must be >= 1");
-    ExperimentConfig c;
-    c.train.backend = backend == "fused" ? TrainBackend::kFused : TrainBackend::kTorch;
-    c.train.num_envs = a.envs;
-    c.train.threads = threads;
-    c.env.observation.history = a.history;
-    if (c.ppo.n_steps % a.envs != 0) c.ppo.n_steps = (c.ppo.n_steps / a.envs) * a.envs;
-    rl::Trainer trainer(c);
-    trainer.iterate();  // warm-up
-    rl::IterationTiming sum;
-    for (int i = 0; i < a.updates; ++i) {
-      trainer.iterate();
-      const rl::IterationTiming& t = trainer.last_timing();
-      sum.inference_s += t.inference_s;
-      sum.env_s += t.env_s;
-      sum.rollout_s += t.rollout_s;
-      sum.update_s += t.update_s;
-    }
-    const double n = a.updates;
-    const double steps_per_s = c.ppo.n_steps * n / (sum.rollout_s + sum.update_s);
-    results.push_back({{"backend", backend},
-                       {"busy_core", loaded},
-                       {"threads", threads},
-                       {"steps_per_second", steps_per_s},
-                       {"rollout_ms", 1e3 * sum.rollout_s / n},
-                       {"inference_ms", 1e3 * sum.inference_s / n},
-                       {"env_ms", 1e3 * sum.env_s / n},
-                       {"update_ms", 1e3 * sum.update_s / n},
-                       {"steps_per_update", c.ppo.n_steps}});
-    if (!a.json) {
-      std::printf("%-8s %-8d %-5s %12.0f %12.1f %12.1f %12.1f %12.1f\n", backend.c_str(),
-                  threads, loaded ? "yes" : "no", steps_per_s, 1e3 * sum.rollout_s / n,
-                  1e3 * sum.inference_s / n, 1e3 * sum.env_s / n, 1e3 * sum.update_s / n);
+  }
+#ifndef SINAV_WITH_TORCH
+  std::cerr << "sinav bench train: built without libtorch\n";
+  return 1;
+#else
+  rl::configure_torch_threads(1);
+  const rl::BlasInfo blas = rl::detect_blas();
+  if (!a.json) {
+    std::printf(
+        "bench train: circle_crossing (HO/HE mix, 7 humans), history %d, %d envs, Table I "
+        "PPO (2048 steps/update, 2 epochs, minibatch 64), 1 BLAS thread per thread\n%s, "
+        "OPENBLAS_CORETYPE=%s\n",
+        a.history, a.envs, blas.describe().c_str(),
+        *openblas_coretype() != '\0' ? openblas_coretype() : "(auto)");
+    std::printf("%-8s %-8s %-5s %12s %12s %12s %12s %12s\n", "backend", "threads", "busy",
+                "steps/s", "rollout ms", "(infer ms)", "(env ms)", "update ms");
+  }
+  nlohmann::json results = nlohmann::json::array();
+  BusyCore core(a.busy);
+  for (const bool loaded : a.busy ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
+    core.busy = loaded;
+    for (const std::string& backend : a.backends) {
+      for (int threads : a.threads) results.push_back(bench_train_case(a, backend, threads, loaded));
     }
   }
-  }
-  }
-  quit = true;
-  if (spinner.joinable()) spinner.join();
   if (a.json) {
-    std::cout
-        << nlohmann::json{{"case", "train"},
-                          {"blas", blas.library},
-                          {"openblas_coretype",
-                           std::getenv("OPENBLAS_CORETYPE") ? std::getenv("OPENBLAS_CORETYPE") : ""},
-                          {"results", results}}
-               .dump(2)
-        << "\n";
+    std::cout << nlohmann::json{{"case", "train"},
+                                {"blas", blas.library},
+                                {"openblas_coretype", openblas_coretype()},
+                                {"results", results}}
+                     .dump(2)
+              << "\n";
   }
   return 0;
 #endif

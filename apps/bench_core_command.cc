@@ -9,6 +9,7 @@
 #include "sinav/base/rng.h"
 #include "sinav/env/scenario.h"
 #include "sinav/env/vec_env.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/sim/sim.h"
 
 namespace sinav::cli {
@@ -24,7 +25,7 @@ struct BenchCoreArgs {
 // Mean wall time of one world step of a circle crossing with `humans` humans (paper parameters),
 // with the grid threshold forced so that `grid` decides the neighbour search.
 double world_step_seconds(int humans, bool grid, double budget) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing_he", humans);
+  ScenarioSpec spec = resolve_scenario("circle_crossing_he", humans);
   spec.sim.grid_threshold = grid ? 2 : 1 << 30;
   const Scene scene = make_scene(spec, 1);
   World world = initial_world(scene);

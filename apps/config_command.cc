@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "sinav/config/config_fields.h"
+#include "sinav/io/config_docs.h"
 #include "sinav/io/config_yaml.h"
 
 namespace sinav::cli {

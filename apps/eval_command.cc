@@ -9,25 +9,22 @@
 
 #include "commands.h"
 #include "policy_arg.h"
-#include "scenario_arg.h"
 #include "sinav/base/files.h"
 #include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
-#include "sinav/io/eth_ucy.h"
 #include "sinav/io/run_watch.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "status_line.h"
+#include "world_args.h"
 
 namespace sinav::cli {
 namespace {
 
 struct EvalArgs {
   PolicyArgs policy;
-  std::string scenarios = "circle_crossing_ho,circle_crossing_he";
+  WorldArgs world{"circle_crossing_ho,circle_crossing_he"};  // --scenario: names, comma separated
   int episodes = 100;
-  uint64_t seed = 0;
-  int humans = -1;
-  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   bool json = false;
   bool quiet = false;
   std::string out;
@@ -52,9 +49,9 @@ std::vector<std::string> split_commas(const std::string& s) {
 // --adaptation: the benchmark's families (eval/adaptation.h) in the world of the --set keys.
 int run_adaptation(const EvalArgs& args) {
   if (args.scenario_given) throw UsageError("--adaptation runs its own scenes: drop --scenario");
-  if (args.humans != -1) throw UsageError("--adaptation runs its own scenes: drop --humans");
+  if (args.world.humans != -1) throw UsageError("--adaptation runs its own scenes: drop --humans");
   const std::vector<AdaptationFamily> families = adaptation_families(
-      [&](const std::string& name) { return scenario_arg(name, -1, args.sets); });
+      [&](const std::string& name) { return scenario_arg(name, args.world); });
   for (const AdaptationFamily& f : families) {
     check_planners_apply("--policy", args.policy.policy, args.policy.shield, f.scenario);
   }
@@ -63,7 +60,7 @@ int run_adaptation(const EvalArgs& args) {
   if (!args.out.empty()) lock.emplace(args.out);
   AdaptationOptions opt;
   opt.episodes = args.episodes;
-  opt.seed = args.seed;
+  opt.seed = args.world.seed;
   opt.stop = install_stop_signals();
   const AdaptationResult r = evaluate_adaptation(families, policy, opt);
   restore_stop_signals();
@@ -82,12 +79,11 @@ int run_adaptation(const EvalArgs& args) {
 
 int run_eval(const EvalArgs& args) {
   if (args.adaptation) return run_adaptation(args);
-  if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
-  const std::vector<std::string> names = split_commas(args.scenarios);
+  const std::vector<std::string> names = split_commas(args.world.scenario);
   if (names.empty()) throw UsageError("--scenario needs at least one name");
   std::vector<ScenarioSpec> specs;
   for (const std::string& n : names) {
-    specs.push_back(scenario_arg(n, args.humans, args.sets));
+    specs.push_back(scenario_arg(n, args.world));
     check_planners_apply("--policy", args.policy.policy, args.policy.shield, specs.back());
   }
   const RobotPolicy policy = load_robot_policy(args.policy);
@@ -99,7 +95,7 @@ int run_eval(const EvalArgs& args) {
   // written (not the one it was in), and the exit code says it was stopped.
   EvalOptions opt;
   opt.episodes = args.episodes;
-  opt.seed = args.seed;
+  opt.seed = args.world.seed;
   opt.stop = install_stop_signals();
   StatusLine status(args.quiet, 10.0);
   const auto t0 = std::chrono::steady_clock::now();
@@ -148,19 +144,14 @@ void add_eval(CLI::App& app) {
   auto args = std::make_shared<EvalArgs>();
   CLI::App* sub = app.add_subcommand("eval", "Table II metrics of a policy on scenarios");
   add_policy_options(sub, &args->policy);
-  sub->add_option("--scenario", args->scenarios, "scenario names, comma separated; `recorded`: the ten ETH/UCY scenes")
-      ->capture_default_str()
+  add_world_options(sub, &args->world,
+                    "scenario names, comma separated; `recorded`: the ten ETH/UCY scenes")
       ->each([args](const std::string&) { args->scenario_given = true; });
   sub->add_flag("--adaptation", args->adaptation,
                 "the adaptation benchmark instead of --scenario: the robot's clearance over the "
                 "humans' hidden r_prox (passing, standing, circle_crossing_he with --episodes; "
                 "docs/adaptation.md)");
   add_episodes_option(sub, &args->episodes, "episodes per scenario")->capture_default_str();
-  add_seed_option(sub, "--seed", &args->seed, "seed; episode e uses a stream derived from it");
-  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
-  sub->add_option("--set", args->sets,
-                  "KEY=VALUE config override for every scenario, e.g. sim.human_robot_space=0 "
-                  "(repeatable; docs/configs.md)");
   sub->add_flag("--json", args->json, "print a JSON array, one object per scenario");
   sub->add_flag("--quiet", args->quiet, "no progress line");
   add_path_option(sub, "--out", &args->out, "directory for per-episode CSV files");

@@ -5,24 +5,19 @@
 #include <memory>
 
 #include "commands.h"
-#include "sinav/eval/shield.h"
+#include "sinav/eval/shielded_policy.h"
 #include "sinav/rl/policy_file.h"
 
 namespace sinav::cli {
 namespace {
 
-bool is_baseline(const std::string& arg) {
-  for (const std::string& n : baseline_policy_names()) {
-    if (n == arg) return true;
-  }
-  return false;
-}
+bool is_baseline(const std::string& arg) { return baseline_policy_names().contains(arg); }
 
 #ifdef SINAV_WITH_TORCH
 // Models are loaded once per process and shared by every scenario evaluated.
 std::shared_ptr<PolicyRunner> runner_for(const std::string& path, const std::string& inference) {
   static std::map<std::pair<std::string, std::string>, std::shared_ptr<PolicyRunner>> cache;
-  const PolicyInference how = parse_policy_inference(inference);
+  const PolicyInference how = policy_inference_names().parse(inference);
   auto it = cache.find({path, inference});
   if (it == cache.end()) {
     it = cache.emplace(std::pair{path, inference}, load_policy_runner(path, how)).first;
@@ -33,11 +28,10 @@ std::shared_ptr<PolicyRunner> runner_for(const std::string& path, const std::str
 
 // `arg` as a policy: a baseline's name or a model file.
 RobotPolicy robot_policy(const std::string& arg, const std::string& inference) {
-  if (is_baseline(arg)) return baseline_robot_policy(parse_baseline_policy(arg));
+  if (is_baseline(arg)) return baseline_robot_policy(baseline_policy_names().parse(arg));
   if (arg.size() < 3 || arg.compare(arg.size() - 3, 3, ".pt") != 0) {
-    throw UsageError(
-        "unknown policy '" + arg +
-        "' (valid: orca, straight, still, oracle, predictive, oracle_seen, or a MODEL.pt file)");
+    throw UsageError(unknown_name_message("policy", arg, baseline_policy_names().names(),
+                                          ", or a MODEL.pt file"));
   }
   std::error_code ec;
   if (std::filesystem::is_directory(arg, ec)) {
@@ -55,7 +49,7 @@ RobotPolicy robot_policy(const std::string& arg, const std::string& inference) {
 
 void add_policy_options(CLI::App* sub, PolicyArgs* args) {
   sub->add_option("--policy", args->policy,
-                  "orca, straight, still, oracle, predictive, oracle_seen, or a trained MODEL.pt")
+                  join_names(baseline_policy_names().names()) + ", or a trained MODEL.pt")
       ->capture_default_str();
   sub->add_flag("--shield", args->shield,
                 "veto actions that a constant-velocity prediction says lead into someone within "
@@ -63,14 +57,14 @@ void add_policy_options(CLI::App* sub, PolicyArgs* args) {
   sub->add_option("--inference", args->inference,
                   "how a MODEL.pt computes its actions: fused (src/nn, as in training) or "
                   "torchscript (libtorch, the reference); docs/ppo.md")
-      ->check(CLI::IsMember({"fused", "torchscript"}))
+      ->check(CLI::IsMember(policy_inference_names().names()))
       ->capture_default_str();
 }
 
 void check_planners_apply(const std::string& flag, const std::string& policy, bool shield,
                           const ScenarioSpec& spec) {
   const bool baseline = is_baseline(policy);
-  const BaselinePolicy b = baseline ? parse_baseline_policy(policy) : BaselinePolicy::kOrca;
+  const BaselinePolicy b = baseline ? baseline_policy_names().parse(policy) : BaselinePolicy::kOrca;
   const bool oracle =
       baseline && (b == BaselinePolicy::kOracle || b == BaselinePolicy::kOracleSeen);
   const bool plans = oracle || (baseline && b == BaselinePolicy::kPredictive);
@@ -82,9 +76,12 @@ void check_planners_apply(const std::string& flag, const std::string& policy, bo
                            part == spec.name ? "scenario '" + part + "'"
                                              : "part '" + part + "' of '" + spec.name + "'");
     }
-    if (plans || shield) check_planner_step(scenario_robot_v_pref(spec), spec.sim.dt);
+    if (plans || shield) check_plan_step(scenario_robot_v_pref(spec), spec.sim.dt);
   } catch (const std::invalid_argument& e) {
-    throw UsageError((plans ? flag + " " + policy : std::string("--shield")) + ": " + e.what());
+    // The world's keys are typed with --set: say how.
+    const bool unicycle = oracle && spec.sim.kinematics != Kinematics::kHolonomic;
+    throw UsageError((plans ? flag + " " + policy : std::string("--shield")) + ": " + e.what() +
+                     (unicycle ? " (--set sim.kinematics=holonomic)" : ""));
   }
 }
 

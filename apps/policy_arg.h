@@ -11,7 +11,7 @@ namespace sinav::cli {
 
 struct PolicyArgs {
   std::string policy = "orca";
-  bool shield = false;              // the safety shield around the policy (eval/shield.h)
+  bool shield = false;              // the safety shield around the policy (eval/shielded_policy.h)
   std::string inference = "fused";  // how a model file acts: fused | torchscript (rl/policy_file.h)
 };
 

@@ -5,7 +5,7 @@
 
 #include "commands.h"
 #include "policy_arg.h"
-#include "scenario_arg.h"
+#include "world_args.h"
 #include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/eval/evaluate.h"
@@ -18,11 +18,8 @@ namespace {
 
 struct RenderArgs {
   PolicyArgs policy;
-  std::string scenario = "passing_prox";
-  uint64_t seed = 0;
+  WorldArgs world{"passing_prox"};
   int episode = 0;
-  int humans = -1;
-  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   std::string out;
   int frame = -1;  // >= 0: one replay frame (the HTML replay's view at that step) as a PNG
 };
@@ -36,7 +33,7 @@ int run_render(const RenderArgs& args) {
         has_extension(args.out, ".pdf") || has_extension(args.out, ".html"))) {
     throw UsageError("--out must end in .png, .svg, .pdf or .html (got '" + args.out + "')");
   }
-  const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
+  const ScenarioSpec spec = scenario_arg(args.world.scenario, args.world);
   check_planners_apply("--policy", args.policy.policy, args.policy.shield, spec);
   const RobotPolicy policy = load_robot_policy(args.policy);
   const OutputFileLock lock(args.out);  // one writer per output file
@@ -44,7 +41,7 @@ int run_render(const RenderArgs& args) {
   // The same episode `sinav eval --seed S` evaluates as its episode number `--episode`.
   EpisodeRecord rec;
   const EpisodeMetrics m = run_eval_episode(
-      cfg, policy, mix_seed(args.seed, static_cast<uint64_t>(args.episode)), &rec);
+      cfg, policy, mix_seed(args.world.seed, static_cast<uint64_t>(args.episode)), &rec);
   if (args.frame >= 0) {
     if (!has_extension(args.out, ".png")) throw UsageError("--frame draws a .png");
     const int step = std::min<int>(args.frame, static_cast<int>(rec.steps.size()) - 1);
@@ -68,14 +65,10 @@ void add_render(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   CLI::App* sub = app.add_subcommand("render", "Draw one episode as a figure or an HTML replay");
   add_policy_options(sub, &args->policy);
-  sub->add_option("--scenario", args->scenario, "scenario name or FILE.yaml")->capture_default_str();
-  add_seed_option(sub, "--seed", &args->seed, "seed (as for sinav eval)");
-  sub->add_option("--episode", args->episode, "which episode of that seed's sequence")
+  add_world_options(sub, &args->world, "scenario name or FILE.yaml (docs/scenarios.md)");
+  sub->add_option("--episode", args->episode, "which episode of that seed's sequence (as for eval)")
       ->check(CLI::Range(0, kMaxEpisodes - 1))
       ->capture_default_str();
-  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
-  sub->add_option("--set", args->sets,
-                  "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   add_path_option(sub, "--out", &args->out, "FILE.png, .svg, .pdf or .html")->required();
   sub->add_option("--frame", args->frame,
                   "draw the replay's frame at this step (the last one if the episode is shorter) "

@@ -6,7 +6,7 @@
 
 #include "commands.h"
 #include "policy_arg.h"
-#include "scenario_arg.h"
+#include "world_args.h"
 #include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/episode.h"
@@ -17,25 +17,21 @@ namespace sinav::cli {
 namespace {
 
 struct SimulateArgs {
-  std::string scenario = "circle_crossing_ho";
+  WorldArgs world{"circle_crossing_ho"};
   std::string robot = "orca";
   int episodes = 10;
-  uint64_t seed = 0;
-  int humans = -1;
-  std::vector<std::string> sets;  // --set KEY=VALUE, the world's config keys
   bool json = false;
   std::string trajectories;
 };
 
 int run_simulate(const SimulateArgs& args) {
-  if (args.humans == 0 || args.humans < -1) throw UsageError("--humans must be positive");
   BaselinePolicy policy;
   try {
-    policy = parse_baseline_policy(args.robot);
+    policy = baseline_policy_names().parse(args.robot);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
-  const ScenarioSpec spec = scenario_arg(args.scenario, args.humans, args.sets);
+  const ScenarioSpec spec = scenario_arg(args.world.scenario, args.world);
   check_planners_apply("--robot", args.robot, false, spec);
 
   std::unique_ptr<OutputFileLock> lock;  // one writer per output file
@@ -50,7 +46,7 @@ int run_simulate(const SimulateArgs& args) {
   long long violations = 0, entries = 0, hh_collisions = 0, hh_violations = 0;
   double success_time_sum = 0.0;
   for (int e = 0; e < args.episodes; ++e) {
-    const Scene scene = make_scene(spec, mix_seed(args.seed, static_cast<uint64_t>(e)));
+    const Scene scene = make_scene(spec, mix_seed(args.world.seed, static_cast<uint64_t>(e)));
     StepObserver observer;
     if (traj) observer = [&](const World& w, const StepEvents*) { traj->write(scene, w, e); };
     const EpisodeLedger s = run_baseline_episode(scene, policy, ws, observer);
@@ -67,10 +63,10 @@ int run_simulate(const SimulateArgs& args) {
   const double time_mean = success > 0 ? success_time_sum / success : 0.0;
 
   if (args.json) {
-    nlohmann::json j = {{"scenario", args.scenario},
+    nlohmann::json j = {{"scenario", args.world.scenario},
                         {"robot", args.robot},
                         {"episodes", args.episodes},
-                        {"seed", args.seed},
+                        {"seed", args.world.seed},
                         {"humans", scenario_num_humans(spec)},
                         {"success", success},
                         {"collisions", collisions},
@@ -83,8 +79,8 @@ int run_simulate(const SimulateArgs& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     std::printf("scenario %s, robot %s, %d episodes, seed %llu, %d humans\n",
-                args.scenario.c_str(), args.robot.c_str(), args.episodes,
-                static_cast<unsigned long long>(args.seed), scenario_num_humans(spec));
+                args.world.scenario.c_str(), args.robot.c_str(), args.episodes,
+                static_cast<unsigned long long>(args.world.seed), scenario_num_humans(spec));
     std::printf("  success              %d\n", success);
     std::printf("  collisions           %d\n", collisions);
     std::printf("  timeouts             %d\n", timeouts);
@@ -103,18 +99,13 @@ int run_simulate(const SimulateArgs& args) {
 void add_simulate(CLI::App& app) {
   auto args = std::make_shared<SimulateArgs>();
   CLI::App* sub = app.add_subcommand("simulate", "Run episodes with a non-learning robot policy");
-  sub->add_option("--scenario", args->scenario,
-                  "a built-in or recorded scene, a mixture, or FILE.yaml (docs/scenarios.md)")
-      ->capture_default_str();
+  add_world_options(sub, &args->world,
+                    "a built-in or recorded scene, a mixture, or FILE.yaml (docs/scenarios.md)");
   sub->add_option("--robot", args->robot,
                   "orca, straight, still, predictive, or (holonomic, among replayed people) "
                   "oracle, oracle_seen")
       ->capture_default_str();
   add_episodes_option(sub, &args->episodes, "number of episodes")->capture_default_str();
-  add_seed_option(sub, "--seed", &args->seed, "seed (episode e uses a stream derived from it)");
-  sub->add_option("--humans", args->humans, "number of humans (random scenarios)");
-  sub->add_option("--set", args->sets,
-                  "KEY=VALUE config override, e.g. sim.human_robot_space=0 (repeatable)");
   sub->add_flag("--json", args->json, "print one JSON object");
   add_path_option(sub, "--trajectories", &args->trajectories,
                   "write step,episode,agent,x,y,vx,vy,r_prox to this CSV");

@@ -8,13 +8,14 @@
 #include "sinav/base/rng.h"
 #include "sinav/env/env.h"
 #include "sinav/env/vec_env.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
 
 EnvConfig circle(int history) {
   EnvConfig cfg;
-  cfg.scenario = scenario_by_name("circle_crossing");
+  cfg.scenario = named_scenario("circle_crossing");
   cfg.observation.history = history;
   cfg.observation.max_humans = 7;
   return cfg;

@@ -1,4 +1,4 @@
-// The planning robots (include/sinav/sim/oracle.h, docs/recorded.md): one oracle plan (a whole
+// The planning robots (include/sinav/plan/planners.h, docs/recorded.md): one oracle plan (a whole
 // episode's space-time search), one predictive plan (from the start, people at constant
 // velocity) and one seen-oracle episode (all its plans) per recorded scene, episode seeds 0..7 in
 // turn, holonomic robot. The reference in the same run: one step of the world the plan is made
@@ -9,8 +9,9 @@
 #include <vector>
 
 #include "sinav/env/episode.h"
-#include "sinav/io/eth_ucy.h"
-#include "sinav/sim/oracle.h"
+#include "sinav/io/scenario_catalogue.h"
+#include "sinav/plan/baseline_driver.h"
+#include "sinav/plan/planners.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 
@@ -21,14 +22,14 @@ const char* const kScenes[] = {"eth", "hotel", "univ", "zara1", "zara2"};
 constexpr int kSeeds = 8;
 
 std::vector<Scene> scenes_of(int scene) {
-  ScenarioSpec spec = recorded_scenario(kScenes[scene]);
+  ScenarioSpec spec = named_scenario(kScenes[scene]);
   spec.sim.kinematics = Kinematics::kHolonomic;
   std::vector<Scene> out;
   for (uint64_t seed = 0; seed < kSeeds; ++seed) out.push_back(make_scene(spec, seed));
   return out;
 }
 
-void BM_OraclePlan(benchmark::State& state) {
+void BM_RobotPlan(benchmark::State& state) {
   const std::vector<Scene> scenes = scenes_of(static_cast<int>(state.range(0)));
   size_t k = 0;
   for (auto _ : state) {
@@ -36,7 +37,7 @@ void BM_OraclePlan(benchmark::State& state) {
   }
   state.SetLabel(kScenes[state.range(0)]);
 }
-BENCHMARK(BM_OraclePlan)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RobotPlan)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 
 void BM_PredictivePlan(benchmark::State& state) {
   const std::vector<Scene> scenes = scenes_of(static_cast<int>(state.range(0)));

@@ -10,6 +10,7 @@
 
 #include "sinav/env/scenario.h"
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

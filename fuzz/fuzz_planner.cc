@@ -1,9 +1,9 @@
-// libFuzzer target: the planners' inputs (sim/oracle.h, sim/shield.h). The bytes make a scene
+// libFuzzer target: the planners' inputs (plan/planners.h, plan/safety_shield.h). The bytes make a scene
 // within the documented limits — positions within ±100 km, 0 to 24 people near the robot or
 // anywhere, radii up to 10 m, time steps of 0.02 to 1 s, any robot speed, unicycle or holonomic,
 // a time limit up to 1e6 s — and a world (velocities up to 100 m/s); recorded tracks for the oracles on paths of
 // the recorded scenes' length. Every plan starts where the robot is, moves at most v_pref * dt a
-// step, stays finite, and costs a bounded number of operations (OraclePlan::work) whatever the
+// step, stays finite, and costs a bounded number of operations (RobotPlan::work) whatever the
 // distances; a step the grid cannot take is refused with std::invalid_argument.
 #include <fuzzer/FuzzedDataProvider.h>
 
@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "sinav/sim/oracle.h"
+#include "sinav/plan/planners.h"
+#include "sinav/plan/safety_shield.h"
 #include "sinav/sim/robot.h"
-#include "sinav/sim/shield.h"
 
 namespace {
 
@@ -22,12 +22,12 @@ using sinav::Vec2;
 double coordinate(FuzzedDataProvider& in) { return in.ConsumeFloatingPointInRange(-1e5, 1e5); }
 
 // A predictive plan's work: a window of at most 805 moves over 161 rows of 5 words for 2 plans of
-// at most 60 layers, the straight tail, and each person (oracle_test.cc's bound, wider here for any
+// at most 60 layers, the straight tail, and each person (crossing_search_test.cc's bound, wider here for any
 // time step).
 constexpr int64_t kMaxWork = 200'000'000;
 constexpr int64_t kWorkPerPerson = 200'000;
 
-void check(const sinav::OraclePlan& plan, const sinav::Scene& scene, const sinav::World& world,
+void check(const sinav::RobotPlan& plan, const sinav::Scene& scene, const sinav::World& world,
            int64_t bound) {
   if (plan.positions.empty() || !(plan.positions[0] == world.pos[0])) __builtin_trap();
   const double step = scene.agents[0].v_pref * scene.config.dt + 1e-6;
@@ -94,7 +94,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const int64_t bound = kMaxWork + kWorkPerPerson * people;
   try {
-    sinav::check_planner_step(robot.v_pref, scene.config.dt);
+    sinav::check_plan_step(robot.v_pref, scene.config.dt);
   } catch (const std::invalid_argument&) {
     // The grid cannot take the step: every planner refuses it, nothing else.
     try {

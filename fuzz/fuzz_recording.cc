@@ -14,8 +14,10 @@
 
 #include "sinav/env/scenario.h"
 #include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
+#include "sinav/plan/baseline_driver.h"
+#include "sinav/plan/safety_shield.h"
 #include "sinav/sim/robot.h"
-#include "sinav/sim/shield.h"
 
 namespace {
 
@@ -46,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string name = reactive ? "hotel_reactive" : "hotel";
   sinav::ScenarioSpec spec;
   try {
-    spec = sinav::recorded_scenario(name);
+    spec = sinav::named_scenario(name);
     sinav::set_walks_beyond_view(spec, walks);
   } catch (const std::runtime_error& e) {
     if (!names(e, "biwi_hotel.txt")) __builtin_trap();  // the file is named

@@ -17,38 +17,35 @@ error at 1 s and 2 s. Predictors:
 and the shield's clearance growth (0.02 m + 0.25 m/s x the time ahead) beside one that gives each
 person more in proportion to how far its own constant-velocity prediction made 1 s ago missed
 (`adaptive`, the same mean clearance): the share of predictions the clearance does not cover.
-Tracks are cut where an annotation is missing. Needs numpy.
+The recordings (each track contiguous, the reader refuses gaps), their time base and the
+shield's constants come from the sinav module. Needs numpy.
 
-    python3 scripts/prediction_error.py [--data data/eth_ucy]
+    PYTHONPATH=build/python python3 scripts/prediction_error.py
 """
 import argparse
-import os
 
 import numpy as np
 
-from recorded_contacts import SCENES, read  # the scenes' files and the reader of the format
+import sinav
+from recorded_contacts import replayed_scenes
 
-DT = 0.2  # s, the simulation step
+CONSTANTS = sinav.planner_constants()
+DT = CONSTANTS["dt"]  # s, the simulation step
 PAST, AHEAD = 12, (5, 10)  # steps: 2.4 s of past, predictions 1 s and 2 s ahead
-GROWTH, FIXED = 0.25, 0.02  # the shield's clearance: FIXED + GROWTH * seconds ahead
+# The shield's clearance: FIXED + GROWTH * seconds ahead (plan/prediction.h).
+GROWTH, FIXED = CONSTANTS["predict_clearance_growth"], CONSTANTS["plan_clearance"]
 
 
-def interval(name):
-    return 2.0 / 3.0 if name == "biwi_eth" else 0.4  # s between annotations (docs/recorded.md)
-
-
-def tracks(path, annotation_dt):
-    """Each person's annotated run, interpolated to the simulation step: arrays (steps, 2)."""
+def tracks(recording):
+    """Each person's annotated track, interpolated to the simulation step: arrays (steps, 2)."""
     out = []
-    for ann in read(path)[1].values():
-        a = np.array(sorted(ann), dtype=float)
-        cuts = np.where(np.diff(a[:, 0]) > 15)[0] + 1  # annotations 10 frames apart
-        for run in np.split(a, cuts):
-            if len(run) < 2:
-                continue
-            t = (run[:, 0] - run[0, 0]) / 10.0 * annotation_dt
-            ts = np.arange(0.0, t[-1] + 1e-9, DT)
-            out.append(np.stack([np.interp(ts, t, run[:, 1]), np.interp(ts, t, run[:, 2])], 1))
+    for p in recording["people"]:
+        points = p["points"]
+        if len(points) < 2:
+            continue
+        t = np.arange(len(points)) * recording["annotation_seconds"]
+        ts = np.arange(0.0, t[-1] + 1e-9, DT)
+        out.append(np.stack([np.interp(ts, t, points[:, 0]), np.interp(ts, t, points[:, 1])], 1))
     return out
 
 
@@ -113,13 +110,10 @@ def ridge_predict(w, past):
 
 
 def main():
-    here = os.path.dirname(os.path.abspath(__file__))
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--data", default=os.path.join(here, "..", "data", "eth_ucy"))
-    args = ap.parse_args()
+    argparse.ArgumentParser(description=__doc__.splitlines()[0]).parse_args()
     data = {}
-    for scene, files in SCENES.items():
-        runs = sum((tracks(os.path.join(args.data, f + ".txt"), interval(f)) for f in files), [])
+    for scene in replayed_scenes():
+        runs = sum((tracks(r) for r in sinav.recordings(scene)), [])
         data[scene] = samples(runs)
     print("error (m) at 1 s / 2 s, median and p90, of people walking; share the clearance misses")
     print(f"{'scene':6s} {'predictor':9s} {'1 s med':>8s} {'p90':>6s} {'2 s med':>8s} {'p90':>6s}")

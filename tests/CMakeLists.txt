@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
 
-# Every *_test.cc under sim/, env/ and io/ is a core test (no libtorch).
-file(GLOB SINAV_CORE_TEST_SOURCES CONFIGURE_DEPENDS base/*_test.cc sim/*_test.cc env/*_test.cc io/*_test.cc)
+# Every *_test.cc under base/, sim/, plan/, env/ and io/ is a core test (no libtorch).
+file(GLOB SINAV_CORE_TEST_SOURCES CONFIGURE_DEPENDS base/*_test.cc sim/*_test.cc plan/*_test.cc
+     env/*_test.cc io/*_test.cc)
 add_executable(sinav_core_tests ${SINAV_CORE_TEST_SOURCES})
 # src/ too: tests/io reaches the io layer's private reader (io/yaml_strict.h, on yaml-cpp).
 target_include_directories(sinav_core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/src)
@@ -27,6 +28,7 @@ gtest_discover_tests(sinav_nn_tests DISCOVERY_TIMEOUT 60)
 add_test(NAME cli_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 add_test(NAME sweep_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/sweep_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 add_test(NAME layers COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/layers_test.py ${PROJECT_SOURCE_DIR})
+add_test(NAME function_length COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/layers/function_length_test.py ${PROJECT_SOURCE_DIR})
 add_test(NAME reliability_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/reliability_test.sh $<TARGET_FILE:sinav> ${PROJECT_SOURCE_DIR})
 
 # Learning tests (libtorch): tests/rl/*_test.cc, and the reproduce pipeline's tests/reproduce/.

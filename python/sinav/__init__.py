@@ -13,13 +13,14 @@ import sinav.sb3 (docs/python.md).
 
 from . import _sinav, spaces
 from ._config import load_config
-from ._sinav import Config, mix_seed, reward_model_names, scenario_names, vec_env_seed
+from ._sinav import (Config, mix_seed, planner_constants, recorded_scene_names, recordings,
+                     reward_model_names, scenario_names, vec_env_seed)
 from .env import SinavEnv, make
 from .vector import VecEnv
 
 __all__ = ["Config", "SinavEnv", "VecEnv", "evaluate", "features", "load_config", "make",
-           "mix_seed", "model_frame", "reward_model_names", "scenario_names", "spaces",
-           "vec_env_seed"]
+           "mix_seed", "model_frame", "planner_constants", "recorded_scene_names", "recordings",
+           "reward_model_names", "scenario_names", "spaces", "vec_env_seed"]
 
 __version__ = "0.1.0"
 

@@ -40,5 +40,6 @@ void bind_env(py::module_& m);
 void bind_vec_env(py::module_& m);
 void bind_eval(py::module_& m);
 void bind_policy(py::module_& m);
+void bind_recordings(py::module_& m);
 
 }  // namespace sinav::py_bind

@@ -10,7 +10,7 @@
 #include "sinav/env/scenario.h"
 #include "sinav/env/vec_env.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 
 namespace sinav::py_bind {
@@ -228,8 +228,8 @@ void bind_config(py::module_& m) {
         py::arg("overrides") = std::vector<std::string>{},
         "Reads a built-in scenario name, a scene file or an experiment config with 'key.path=value' "
         "overrides (strict: ValueError with the reader's message).");
-  m.def("scenario_names", &all_scenario_names);
-  m.def("reward_model_names", &reward_model_names);
+  m.def("scenario_names", [] { return scenario_names(); });
+  m.def("reward_model_names", [] { return reward_model_names().names(); });
   m.def("mix_seed", &mix_seed, py::arg("seed"), py::arg("stream"),
         "The seed of episode `stream` of seed stream `seed` (as the C++ VecEnv and evaluator use).");
   m.def("vec_env_seed", &vec_env_seed, py::arg("seed"), py::arg("index"),

@@ -4,7 +4,7 @@
 
 #ifdef SINAV_PY_HAS_EVAL
 #include "sinav/eval/evaluate.h"
-#include "sinav/eval/shield.h"
+#include "sinav/eval/shielded_policy.h"
 #include "sinav/sim/robot.h"
 #endif
 #if defined(SINAV_PY_HAS_EVAL) && defined(SINAV_PY_HAS_RL)
@@ -58,7 +58,7 @@ py::dict evaluate_py(const ExperimentConfig& config, const py::object& policy, i
   } else
 #endif
   if (py::isinstance<py::str>(policy)) {
-    p = baseline_robot_policy(parse_baseline_policy(policy.cast<std::string>()));
+    p = baseline_robot_policy(baseline_policy_names().parse(policy.cast<std::string>()));
   } else {
     if (!PyCallable_Check(policy.ptr())) {
       throw py::type_error(

@@ -9,6 +9,7 @@ PYBIND11_MODULE(_sinav, m) {
   sp::bind_vec_env(m);
   sp::bind_eval(m);
   sp::bind_policy(m);
+  sp::bind_recordings(m);
   pybind11::dict features;
 #ifdef SINAV_PY_HAS_VIZ
   features["render"] = true;

@@ -19,7 +19,7 @@ void bind_policy(py::module_& m) {
                                                           "A model.pt loaded by the C++ side.")
       .def(py::init([](const std::string& path, const std::string& inference) {
              return std::shared_ptr<PolicyRunner>(
-                 load_policy_runner(path, parse_policy_inference(inference)));
+                 load_policy_runner(path, policy_inference_names().parse(inference)));
            }),
            py::arg("path"), py::arg("inference") = "fused",
            "inference: 'fused' (src/nn, as in training) or 'torchscript' (libtorch, the "
@@ -84,7 +84,7 @@ void bind_policy(py::module_& m) {
         config.policy.lstm_hidden = lstm_hidden;
         config.policy.policy_layers = std::move(policy_layers);
         config.policy.value_layers = std::move(value_layers);
-        config.policy.activation = activation;
+        config.policy.activation = activation_names().parse(activation);
         std::vector<NamedTensor> named;
         for (const auto& [key, value] : tensors) {
           using Floats = py::array_t<float, py::array::c_style | py::array::forcecast>;

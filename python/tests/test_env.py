@@ -101,8 +101,8 @@ def test_seed_streams():
 
 
 def test_bad_config_raises_value_error_with_cpp_message(tmp_path):
-    with pytest.raises(ValueError, match=r"scenario\.name.*'no_such_scenario' is not allowed "
-                                         r"\(allowed: circle_crossing"):
+    with pytest.raises(ValueError, match=r"scenario\.name.*unknown scenario 'no_such_scenario' "
+                                         r"\(valid: circle_crossing"):
         sinav.make("no_such_scenario")
     with pytest.raises(ValueError, match=r"observation\.history.*-1 is out of range"):
         sinav.make("circle_crossing", history=-1)

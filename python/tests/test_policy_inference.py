@@ -29,5 +29,6 @@ def test_fused_and_torchscript_inference_agree(tmp_path):
     got, want = fused.act(obs, mask), reference.act(obs, mask)
     assert np.abs(want).max() > 1e-3  # the actions say something
     np.testing.assert_allclose(got, want, rtol=0, atol=1e-5)
-    with pytest.raises(RuntimeError, match="unknown policy inference 'onnx'"):
+    with pytest.raises(ValueError,
+                       match=r"unknown policy inference 'onnx' \(valid: fused, torchscript\)"):
         sinav._sinav.PolicyRunner(path, inference="onnx")

@@ -217,7 +217,7 @@ def test_action_errors():
 
 
 def test_bad_config():
-    with pytest.raises(ValueError, match=r"'nowhere' is not allowed"):
+    with pytest.raises(ValueError, match=r"unknown scenario 'nowhere' \(valid: "):
         sinav.VecEnv("nowhere", num_envs=2)
     with pytest.raises(ValueError, match="num_envs"):
         sinav.VecEnv("circle_crossing", num_envs=0)

@@ -63,9 +63,8 @@ void RangeCheck::integer(const Field& f, int64_t& v, const IntRange& r) {
 
 void RangeCheck::choice(const Field& f, int& v, const std::vector<std::string>& names) {
   if (v >= 0 && v < static_cast<int>(names.size())) return;
-  std::string allowed;
-  for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
-  throw std::invalid_argument(path(f.key) + " is not a known value (allowed: " + allowed + ")");
+  throw std::invalid_argument(path(f.key) + " is not a known value (allowed: " +
+                              join_names(names) + ")");
 }
 
 void RangeCheck::interval(const Field& f, double& lo, double& hi, const RealRange& r) {
@@ -79,6 +78,14 @@ void RangeCheck::interval(const Field& f, double& lo, double& hi, const RealRang
     throw std::invalid_argument(path(f.key) + " = " + value.str() +
                                 " is not an interval (allowed: [min, max], min <= max)");
   }
+}
+
+void RangeCheck::point(const Field& f, Vec2& v, const RealRange& r) {
+  if (r.contains(v.x) && r.contains(v.y)) return;
+  std::ostringstream s;
+  s << path(f.key) << " = [" << v.x << ", " << v.y << "] is out of range (allowed: each in "
+    << r.allowed << ")";
+  throw std::invalid_argument(s.str());
 }
 
 void RangeCheck::widths(const Field& f, std::vector<int>& v, const IntRange& count,

@@ -13,24 +13,15 @@ constexpr IntRange kWarmup{0, int64_t{1} << 50};
 constexpr IntRange kLayerCount{1, 16};
 constexpr IntRange kLayerWidth{1, 65536};
 
-// A field stored as a string that must be one of `names`.
-void string_choice(FieldVisitor& v, const Field& f, std::string& value,
-                   const std::vector<std::string>& names) {
-  const auto it = std::find(names.begin(), names.end(), value);
-  int index = it == names.end() ? -1 : static_cast<int>(it - names.begin());
-  v.choice(f, index, names);
-  if (index >= 0 && index < static_cast<int>(names.size())) value = names[index];
-}
-
 }  // namespace
 
-const std::vector<std::string>& activation_names() {
-  static const std::vector<std::string> n = {"relu", "tanh"};
+const NameTable<Activation>& activation_names() {
+  static const NameTable<Activation> n("activation", {"relu", "tanh"});
   return n;
 }
 
-const std::vector<std::string>& train_backend_names() {
-  static const std::vector<std::string> n = {"fused", "torch"};
+const NameTable<TrainBackend>& train_backend_names() {
+  static const NameTable<TrainBackend> n("train back end", {"fused", "torch"});
   return n;
 }
 
@@ -39,7 +30,7 @@ void for_each_field(PolicyConfig& p, FieldVisitor& v) {
             kLayerWidth);
   v.widths({"policy_layers", "", "actor MLP"}, p.policy_layers, kLayerCount, kLayerWidth);
   v.widths({"value_layers", "", "critic MLP"}, p.value_layers, kLayerCount, kLayerWidth);
-  string_choice(v, {"activation", "", "MLP activation"}, p.activation, activation_names());
+  enum_field(v, {"activation", "", "MLP activation"}, p.activation, activation_names());
   v.real({"log_std_init", "",
           "initial log standard deviation of the Gaussian (SB3's default is 0; with 0 no policy "
           "learned circle crossing here, see docs/results.md)"},
@@ -133,135 +124,6 @@ void for_each_field(ExperimentConfig& c, FieldVisitor& v) {
   v.begin_section("train");
   for_each_field(c.train, v);
   v.end_section();
-}
-
-// ---------------------------------------------------------------------------------------------
-// docs/configs.md
-
-namespace {
-
-std::string number(double v) {
-  if (v == kInf) return "inf";
-  char buf[64];
-  std::snprintf(buf, sizeof(buf), "%.10g", v);
-  return buf;
-}
-
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (const std::string& n : names) out += (out.empty() ? "`" : ", `") + n + "`";
-  return out;
-}
-
-// One Markdown row per field of the section `want` ("reward", "scenario.robot", ...).
-class DocsTable : public FieldVisitor {
- public:
-  explicit DocsTable(std::string want) : want_(std::move(want)) {}
-  std::string rows;
-  std::string doc_prefix;  // e.g. "circle_crossing* only: "
-
-  void begin_section(const char* name) override { path_.push_back(name); }
-  void end_section() override { path_.pop_back(); }
-  void real(const Field& f, double& v, const RealRange& r) override {
-    row(f, number(v), r.allowed);
-  }
-  void integer(const Field& f, int64_t& v, const IntRange& r) override {
-    row(f, std::to_string(v), r.allowed());
-  }
-  void seed(const Field& f, uint64_t& v) override {
-    row(f, std::to_string(v), "0 to 2^64 - 1");
-  }
-  void boolean(const Field& f, bool& v) override {
-    row(f, v ? "`true`" : "`false`", "`true`, `false`");
-  }
-  void choice(const Field& f, int& v, const std::vector<std::string>& names) override {
-    row(f, "`" + names[v] + "`", join_names(names));
-  }
-  void interval(const Field& f, double& lo, double& hi, const RealRange& r) override {
-    row(f, "`[" + number(lo) + ", " + number(hi) + "]`",
-        "`[min, max]`, each in " + std::string(r.allowed) + ", min <= max");
-  }
-  void widths(const Field& f, std::vector<int>& v, const IntRange& count,
-              const IntRange& width) override {
-    std::string d = "`[";
-    for (size_t i = 0; i < v.size(); ++i) d += (i ? ", " : "") + std::to_string(v[i]);
-    row(f, d + "]`", count.allowed() + " widths, each " + width.allowed());
-  }
-
- private:
-  void row(const Field& f, const std::string& def, const std::string& allowed) {
-    std::string section;
-    for (const std::string& p : path_) section += (section.empty() ? "" : ".") + p;
-    if (section != want_) return;
-    // The unit has its own column: "(0, 10] s" is written "(0, 10]".
-    std::string range = allowed;
-    const std::string unit_suffix = std::string(" ") + f.unit;
-    if (*f.unit != '\0' && range.size() > unit_suffix.size() &&
-        range.compare(range.size() - unit_suffix.size(), unit_suffix.size(), unit_suffix) == 0) {
-      range.resize(range.size() - unit_suffix.size());
-    }
-    rows += "| `" + std::string(f.key) + "` | " + def + " | " + f.unit + " | " + range + " | " +
-            doc_prefix + f.doc + " |\n";
-  }
-  std::string want_;
-  std::vector<std::string> path_;
-};
-
-}  // namespace
-
-const std::vector<std::string>& config_sections_with_tables() {
-  static const std::vector<std::string> s = {"scenario",    "scenario.humans_distribution",
-                                             "scenario.robot", "sim",
-                                             "observation", "reward",
-                                             "env",         "policy",
-                                             "ppo",         "train"};
-  return s;
-}
-
-std::string config_keys_markdown(const std::string& section) {
-  DocsTable t(section);
-  if (section == "scenario") {
-    // name and humans choose the kind, so they are read before the field table (config_yaml.cc).
-    std::string kinds;
-    for (const std::string& n : scenario_names()) kinds += "`" + n + "`, ";
-    t.rows += "| `name` | `circle_crossing` | | " + kinds +
-              "a recorded scene (`eth`, `hotel`, `univ`, `zara1`, `zara2`, each also `_reactive`), "
-              "a mixture of these joined by `+` with optional weights `*W` "
-              "(`circle_crossing*4+hotel+univ`), or a scene file path ending in `.yaml`/`.yml` | "
-              "the scenario (docs/scenarios.md). `circle_crossing` draws HO or HE with probability "
-              "1/2 each; a mixture draws one part per episode |\n"
-              "| `humans` | 7 (passing, standing: 2; scene file: its count) | | " +
-              IntRange{1, kMaxHumans}.allowed() +
-              " | number of humans. Passing and standing have exactly 2; a scene file fixes its "
-              "own count (a different value is an error); a recorded scene has none to set; a "
-              "mixture's are those of its circle or square crossing |\n"
-              "| `humans_distribution` | | | map, below | the random humans' parameters, each "
-              "drawn uniformly from `[min, max]` per human |\n"
-              "| `robot` | | | map, below | the robot |\n";
-    // The scenario's own keys: every kind's, from default specs of each kind.
-    DocsTable circle(section), square(section), recorded(section);
-    circle.doc_prefix = "circle_crossing*: ";
-    square.doc_prefix = "square_crossing: ";
-    recorded.doc_prefix = "the recorded scenes: ";
-    CircleCrossing cc;
-    circle.begin_section("scenario");
-    for_each_field(cc, circle);
-    SquareCrossing sq;
-    square.begin_section("scenario");
-    for_each_field(sq, square);
-    RecordedScene rs;
-    recorded.begin_section("scenario");
-    for_each_field(rs, recorded);
-    t.rows += circle.rows + square.rows + recorded.rows;
-  } else if (section.rfind("scenario.", 0) == 0) {
-    ScenarioSpec spec = scenario_by_name("circle_crossing");
-    t.begin_section("scenario");
-    for_each_field(spec, t);
-  } else {
-    ExperimentConfig c;
-    for_each_field(c, t);
-  }
-  return "| key | default | unit | allowed | meaning |\n|---|---|---|---|---|\n" + t.rows;
 }
 
 }  // namespace sinav

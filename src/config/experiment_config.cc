@@ -55,8 +55,4 @@ double world_warmup_share(const ExperimentConfig& c, int64_t steps) {
   return 1.0 + t * (target - 1.0);
 }
 
-const char* train_backend_name(TrainBackend backend) {
-  return train_backend_names()[static_cast<int>(backend)].c_str();
-}
-
 }  // namespace sinav

@@ -4,8 +4,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "sinav/plan/safety_shield.h"
 #include "sinav/sim/robot.h"
-#include "sinav/sim/shield.h"
 
 namespace sinav {
 

@@ -10,16 +10,16 @@ constexpr RealRange kWeight{0.0, kInf, ">= 0"};
 
 }  // namespace
 
-const std::vector<std::string>& circle_goals_names() {
-  static const std::vector<std::string> n = {"antipodal", "uniform"};
+const NameTable<CircleGoals>& circle_goals_names() {
+  static const NameTable<CircleGoals> n("circle goals", {"antipodal", "uniform"});
   return n;
 }
-const std::vector<std::string>& social_weighting_names() {
-  static const std::vector<std::string> n = {"uniform", "inverse_distance"};
+const NameTable<SocialWeighting>& social_weighting_names() {
+  static const NameTable<SocialWeighting> n("social weighting", {"uniform", "inverse_distance"});
   return n;
 }
-const std::vector<std::string>& invalid_action_names() {
-  static const std::vector<std::string> n = {"reject", "zero"};
+const NameTable<InvalidActionPolicy>& invalid_action_names() {
+  static const NameTable<InvalidActionPolicy> n("invalid action rule", {"reject", "zero"});
   return n;
 }
 void for_each_field(HumanDistribution& h, FieldVisitor& v, HumanKeys keys) {

@@ -36,52 +36,11 @@ E get_enum(BinaryReader& in, E last, const char* what) {
   return static_cast<E>(v);
 }
 
-void put_vec2(BinaryWriter& out, Vec2 v) {
-  out.put(v.x);
-  out.put(v.y);
-}
-
-Vec2 get_vec2(BinaryReader& in) {
-  const double x = in.get<double>();
-  return {x, in.get<double>()};
-}
-
-// The simulator settings by their field table (sim/world.h): every key, in the table's order.
-void save_sim_config(SimConfig c, BinaryWriter& out) {
-  BinaryFieldWriter w(out);
-  for_each_field(c, w);
-}
-
-SimConfig load_sim_config(BinaryReader& in) {
-  SimConfig c;
-  BinaryFieldReader r(in);
-  for_each_field(c, r);
-  return c;
-}
-
-void save_agent(const AgentParams& a, BinaryWriter& out) {
-  put_vec2(out, a.start);
-  put_vec2(out, a.goal);
-  for (double v : {a.radius, a.v_pref, a.cooperation, a.r_prox, a.start_heading}) out.put(v);
-  put_enum(out, a.policy);
-}
-
-AgentParams load_agent(BinaryReader& in) {
-  AgentParams a;
-  a.start = get_vec2(in);
-  a.goal = get_vec2(in);
-  for (double* v : {&a.radius, &a.v_pref, &a.cooperation, &a.r_prox, &a.start_heading}) {
-    *v = in.get<double>();
-  }
-  a.policy = get_enum(in, HumanPolicy::kReplayUnaware, "human policy");
-  return a;
-}
-
 void save_scene(const Scene& s, BinaryWriter& out) {
   out.put_string(s.name);
-  save_sim_config(s.config, out);
+  write_fields(s.config, out);  // SimConfig and AgentParams by their field tables
   out.put<uint64_t>(s.agents.size());
-  for (const AgentParams& a : s.agents) save_agent(a, out);
+  for (const AgentParams& a : s.agents) write_fields(a, out);
   out.put(s.time_limit);
 }
 
@@ -106,11 +65,11 @@ void load_tracks(std::vector<Track>* tracks, size_t agents, BinaryReader& in) {
 
 void load_scene(Scene* s, BinaryReader& in) {
   s->name = in.get_string();
-  s->config = load_sim_config(in);
+  s->config = read_fields<SimConfig>(in);
   const uint64_t n = in.get<uint64_t>();
   if (n == 0 || n > (1u << 20)) throw std::runtime_error("env state is corrupt (agent count)");
   s->agents.clear();
-  for (uint64_t i = 0; i < n; ++i) s->agents.push_back(load_agent(in));
+  for (uint64_t i = 0; i < n; ++i) s->agents.push_back(read_fields<AgentParams>(in));
   s->time_limit = in.get<double>();
 }
 

@@ -50,14 +50,10 @@ EpisodeLedger run_baseline_episode(const Scene& scene, BaselineDriver& driver, S
   return stats;
 }
 
-const char* episode_end_name(EpisodeEnd end) {
-  switch (end) {
-    case EpisodeEnd::kRunning: return "running";
-    case EpisodeEnd::kSuccess: return "success";
-    case EpisodeEnd::kCollision: return "collision";
-    case EpisodeEnd::kTimeout: return "timeout";
-  }
-  return "?";
+const NameTable<EpisodeEnd>& episode_end_names() {
+  static const NameTable<EpisodeEnd> names("episode end",
+                                           {"running", "success", "collision", "timeout"});
+  return names;
 }
 
 }  // namespace sinav

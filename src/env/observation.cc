@@ -7,8 +7,8 @@
 
 namespace sinav {
 
-const std::vector<std::string>& observation_frame_names() {
-  static const std::vector<std::string> names = {"world", "heading", "goal"};
+const NameTable<ObservationFrame>& observation_frame_names() {
+  static const NameTable<ObservationFrame> names("observation frame", {"world", "heading", "goal"});
   return names;
 }
 

@@ -11,17 +11,6 @@
 #include "sinav/env/scenario.h"
 
 namespace sinav {
-
-Vec2 recorded_position(const Recording& r, const RecordedPerson& p, double t) {
-  const int64_t n = static_cast<int64_t>(p.points.size());
-  if (n == 1) return p.points[0];
-  const double s =
-      (t - r.first_time(p)) / (static_cast<double>(r.frame_step) * r.seconds_per_frame);
-  const int64_t i = std::clamp<int64_t>(static_cast<int64_t>(std::floor(s)), 0, n - 2);
-  const double u = std::clamp(s - static_cast<double>(i), 0.0, 1.0);
-  return p.points[i] + (p.points[i + 1] - p.points[i]) * u;
-}
-
 namespace {
 
 // univ (up to 75 people at once) accepts about 1 draw in 200: 1,000 draws failed for 1 episode
@@ -122,12 +111,8 @@ double distance_to_segment(Vec2 q, Vec2 a, Vec2 b) {
   return norm(q - (a + ab * u));
 }
 
-}  // namespace
-
-Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rng& rng) {
-  if (rs.recordings.empty()) throw std::invalid_argument(spec.name + ": no recordings");
-  const double dt = spec.sim.dt;
-  // Each recording's time span [first annotation, last annotation], once for every draw.
+// Each recording's time span [first annotation, last annotation], once for every draw.
+std::vector<std::pair<double, double>> recording_spans(const RecordedScene& rs) {
   std::vector<std::pair<double, double>> spans;
   for (const auto& r : rs.recordings) {
     double begin = 1e300, end = -1e300;
@@ -137,8 +122,99 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     }
     spans.push_back({begin, end});
   }
+  return spans;
+}
+
+// Why draws were rejected.
+struct Rejections {
+  int64_t nobody_walks = 0, not_clear = 0, few_crossings = 0;
+};
+
+// Nobody passes within `clearance` of the start or the goal in the whole window (a robot that
+// stands there is never walked into), and some people cross the path.
+bool path_is_usable(const WindowCrowd& crowd, const AgentParams& robot, double clearance,
+                    Rejections* why) {
+  bool clear = true;
+  int crossings = 0;
+  for (size_t j = 0; j < crowd.people.size() && clear; ++j) {
+    const std::vector<Vec2>& path = crowd.paths[j];
+    bool crossed = false;
+    for (size_t k = 0; k + 1 < path.size() && clear; ++k) {
+      clear = distance_to_segment(robot.start, path[k], path[k + 1]) >= clearance &&
+              distance_to_segment(robot.goal, path[k], path[k + 1]) >= clearance;
+      crossed = crossed || segments_cross(path[k], path[k + 1], robot.start, robot.goal);
+    }
+    crossings += crossed ? 1 : 0;
+  }
+  if (clear && crossings >= kMinCrossings) return true;
+  ++(clear ? why->few_crossings : why->not_clear);
+  return false;
+}
+
+// The episode of an accepted window: the robot, then every person of the window on its track at
+// the window's steps, with the spec's humans' radius, cooperation and personal space.
+Scene window_scene(const ScenarioSpec& spec, const RecordedScene& rs, const Recording& rec,
+                   const WindowCrowd& crowd, const AgentParams& robot, double t0, int64_t steps,
+                   Rng& rng) {
+  const double dt = spec.sim.dt;
+  Scene scene;
+  scene.agents.push_back(robot);
+  scene.tracks.emplace_back();  // the robot has none
+  for (size_t j = 0; j < crowd.people.size(); ++j) {
+    const RecordedPerson& p = rec.people[crowd.people[j]];
+    Track track{crowd.first_steps[j], {}};
+    for (int64_t k = crowd.first_steps[j]; k <= crowd.last_steps[j]; ++k) {
+      track.pos.push_back(recorded_position(rec, p, t0 + static_cast<double>(k) * dt));
+    }
+    double top_speed = 0.0;
+    for (size_t k = 1; k < track.pos.size(); ++k) {
+      top_speed = std::max(top_speed, norm(track.pos[k] - track.pos[k - 1]) / dt);
+    }
+    AgentParams h;
+    h.start = track.pos.front();
+    h.goal = track.pos.back();
+    h.radius = spec.humans.radius;
+    // Fast enough to catch up with its track after giving way (replay_reactive).
+    h.v_pref = std::max(1.25 * top_speed, 0.5);
+    h.cooperation = rng.uniform(spec.humans.cooperation_min, spec.humans.cooperation_max);
+    h.r_prox = rng.uniform(spec.humans.r_prox_min, spec.humans.r_prox_max);
+    const Vec2 d = track.pos.size() > 1 ? track.pos[1] - track.pos[0] : Vec2{};
+    h.start_heading = std::atan2(d.y, d.x);
+    h.policy = rs.people;
+    // Drawn only when asked for, so that scenes without unaware people keep their stream.
+    if (rs.people == HumanPolicy::kReplayReactive && spec.humans.unaware_share > 0.0 &&
+        rng.bernoulli(spec.humans.unaware_share)) {
+      h.policy = HumanPolicy::kReplayUnaware;
+    }
+    scene.agents.push_back(h);
+    scene.tracks.push_back(std::move(track));
+  }
+  scene.time_limit = static_cast<double>(steps) * dt;
+  return scene;
+}
+
+[[noreturn]] void no_episode(const ScenarioSpec& spec, const RecordedScene& rs,
+                             const Rejections& why) {
+  std::ostringstream s;
+  s << spec.name << ": no episode found in " << kMaxDraws
+    << " draws (no window with the robot's start and goal clear of everyone and at least "
+    << kMinCrossings << " people crossing its path): in " << why.nobody_walks
+    << " draws nobody walked 0.5 m in the window, in " << why.not_clear
+    << " someone passed within " << rs.clearance << " m of the start or goal, in "
+    << why.few_crossings
+    << " fewer people crossed the path (the path goes through the crowd's centre: a person "
+       "far from the others moves it away from where they walk)";
+  throw std::runtime_error(s.str());
+}
+
+}  // namespace
+
+Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rng& rng) {
+  if (rs.recordings.empty()) throw std::invalid_argument(spec.name + ": no recordings");
+  const double dt = spec.sim.dt;
+  const std::vector<std::pair<double, double>> spans = recording_spans(rs);
   WindowCrowd crowd;
-  int64_t nobody_walks = 0, not_clear = 0, few_crossings = 0;  // why draws were rejected
+  Rejections why;
   for (int draw = 0; draw < kMaxDraws; ++draw) {
     const size_t which = rng.below(rs.recordings.size());
     const Recording& rec = *rs.recordings[which];
@@ -159,7 +235,7 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     crowd_in_window(rec, t0, dt, steps, &crowd);
     Vec2 axis, centre;
     if (!main_axis(crowd, &axis, &centre)) {
-      ++nobody_walks;
+      ++why.nobody_walks;
       continue;
     }
     const Vec2 across = Vec2{-axis.y, axis.x} * sign;
@@ -167,70 +243,10 @@ Scene build_recorded_scene(const ScenarioSpec& spec, const RecordedScene& rs, Rn
     robot.start = mid - across * (0.5 * length);
     robot.goal = mid + across * (0.5 * length);
     robot.start_heading = std::atan2(across.y, across.x);
-
-    // Nobody passes within `clearance` of the start or the goal in the whole window (a robot
-    // that stands there is never walked into), and some people cross the path.
-    bool clear = true;
-    int crossings = 0;
-    for (size_t j = 0; j < crowd.people.size() && clear; ++j) {
-      const std::vector<Vec2>& path = crowd.paths[j];
-      bool crossed = false;
-      for (size_t k = 0; k + 1 < path.size() && clear; ++k) {
-        clear = distance_to_segment(robot.start, path[k], path[k + 1]) >= rs.clearance &&
-                distance_to_segment(robot.goal, path[k], path[k + 1]) >= rs.clearance;
-        crossed = crossed || segments_cross(path[k], path[k + 1], robot.start, robot.goal);
-      }
-      crossings += crossed ? 1 : 0;
-    }
-    if (!clear || crossings < kMinCrossings) {
-      ++(clear ? few_crossings : not_clear);
-      continue;
-    }
-
-    Scene scene;
-    scene.agents.push_back(robot);
-    scene.tracks.emplace_back();  // the robot has none
-    for (size_t j = 0; j < crowd.people.size(); ++j) {
-      const RecordedPerson& p = rec.people[crowd.people[j]];
-      Track track{crowd.first_steps[j], {}};
-      for (int64_t k = crowd.first_steps[j]; k <= crowd.last_steps[j]; ++k) {
-        track.pos.push_back(recorded_position(rec, p, t0 + static_cast<double>(k) * dt));
-      }
-      double top_speed = 0.0;
-      for (size_t k = 1; k < track.pos.size(); ++k) {
-        top_speed = std::max(top_speed, norm(track.pos[k] - track.pos[k - 1]) / dt);
-      }
-      AgentParams h;
-      h.start = track.pos.front();
-      h.goal = track.pos.back();
-      h.radius = spec.humans.radius;
-      // Fast enough to catch up with its track after giving way (replay_reactive).
-      h.v_pref = std::max(1.25 * top_speed, 0.5);
-      h.cooperation = rng.uniform(spec.humans.cooperation_min, spec.humans.cooperation_max);
-      h.r_prox = rng.uniform(spec.humans.r_prox_min, spec.humans.r_prox_max);
-      const Vec2 d = track.pos.size() > 1 ? track.pos[1] - track.pos[0] : Vec2{};
-      h.start_heading = std::atan2(d.y, d.x);
-      h.policy = rs.people;
-      // Drawn only when asked for, so that scenes without unaware people keep their stream.
-      if (rs.people == HumanPolicy::kReplayReactive && spec.humans.unaware_share > 0.0 &&
-          rng.bernoulli(spec.humans.unaware_share)) {
-        h.policy = HumanPolicy::kReplayUnaware;
-      }
-      scene.agents.push_back(h);
-      scene.tracks.push_back(std::move(track));
-    }
-    scene.time_limit = static_cast<double>(steps) * dt;
-    return scene;
+    if (!path_is_usable(crowd, robot, rs.clearance, &why)) continue;
+    return window_scene(spec, rs, rec, crowd, robot, t0, steps, rng);
   }
-  std::ostringstream why;
-  why << spec.name << ": no episode found in " << kMaxDraws
-      << " draws (no window with the robot's start and goal clear of everyone and at least "
-      << kMinCrossings << " people crossing its path): in " << nobody_walks
-      << " draws nobody walked 0.5 m in the window, in " << not_clear << " someone passed within "
-      << rs.clearance << " m of the start or goal, in " << few_crossings
-      << " fewer people crossed the path (the path goes through the crowd's centre: a person "
-         "far from the others moves it away from where they walk)";
-  throw std::runtime_error(why.str());
+  no_episode(spec, rs, why);
 }
 
 }  // namespace sinav

@@ -1,4 +1,4 @@
-// The walks beyond the camera's view of recorded people (docs/recorded.md, "The scenes").
+// Recorded people between their annotations and beyond the camera's view (docs/recorded.md).
 #include "sinav/env/recording.h"
 
 #include <algorithm>
@@ -63,6 +63,16 @@ void sort_people(std::vector<RecordedPerson>* people) {
       people->begin(), people->end(), [](const RecordedPerson& a, const RecordedPerson& b) {
         return a.first_frame != b.first_frame ? a.first_frame < b.first_frame : a.id < b.id;
       });
+}
+
+Vec2 recorded_position(const Recording& r, const RecordedPerson& p, double t) {
+  const int64_t n = static_cast<int64_t>(p.points.size());
+  if (n == 1) return p.points[0];
+  const double s =
+      (t - r.first_time(p)) / (static_cast<double>(r.frame_step) * r.seconds_per_frame);
+  const int64_t i = std::clamp<int64_t>(static_cast<int64_t>(std::floor(s)), 0, n - 2);
+  const double u = std::clamp(s - static_cast<double>(i), 0.0, 1.0);
+  return p.points[i] + (p.points[i + 1] - p.points[i]) * u;
 }
 
 }  // namespace sinav

@@ -6,28 +6,15 @@
 
 namespace sinav {
 
-const std::vector<std::string>& reward_model_names() {
-  static const std::vector<std::string> names = {"socially_integrated", "socially_aware",
-                                                 "collision_avoidance"};
+const NameTable<RewardModel>& reward_model_names() {
+  static const NameTable<RewardModel> names(
+      "reward model", {"socially_integrated", "socially_aware", "collision_avoidance"});
   return names;
 }
 
-const std::vector<std::string>& proxemic_payment_names() {
-  static const std::vector<std::string> names = {"every_step", "per_entry"};
+const NameTable<ProxemicPayment>& proxemic_payment_names() {
+  static const NameTable<ProxemicPayment> names("proxemic payment", {"every_step", "per_entry"});
   return names;
-}
-
-RewardModel parse_reward_model(const std::string& name) {
-  const std::vector<std::string>& names = reward_model_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it != names.end()) return static_cast<RewardModel>(it - names.begin());
-  std::string valid;
-  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown reward model '" + name + "' (valid: " + valid + ")");
-}
-
-const char* reward_model_name(RewardModel model) {
-  return reward_model_names()[static_cast<int>(model)].c_str();
 }
 
 RewardWeights reward_warmup_weights(const RewardWeights& w, RewardModel model, double progress) {

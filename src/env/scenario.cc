@@ -224,60 +224,6 @@ Scene build(const ScenarioSpec& spec, const ScenarioMixture& m, Rng& rng) {
 
 }  // namespace
 
-const std::vector<std::string>& scenario_names() {
-  static const std::vector<std::string> names = {
-      "circle_crossing", "circle_crossing_ho", "circle_crossing_he", "passing_prox",
-      "passing_noprox",  "standing_prox",      "standing_noprox",    "pedestrian_zone",
-      "square_crossing"};
-  return names;
-}
-
-ScenarioSpec scenario_by_name(const std::string& name, int num_humans) {
-  ScenarioSpec spec;
-  spec.name = name;
-  if (name.rfind("circle_crossing", 0) == 0) {
-    CircleCrossing cc;
-    if (name == "circle_crossing_ho") {
-      cc.proxemics = ProxemicMode::kHomogeneous;
-    } else if (name == "circle_crossing_he") {
-      cc.proxemics = ProxemicMode::kHeterogeneous;
-    } else if (name != "circle_crossing") {
-      cc.num_humans = -1;  // unknown: falls through to the error below
-    }
-    if (cc.num_humans >= 0) {
-      if (num_humans >= 0) cc.num_humans = num_humans;
-      spec.kind = cc;
-      return spec;
-    }
-  }
-  if (name == "passing_prox" || name == "passing_noprox" || name == "standing_prox" ||
-      name == "standing_noprox") {
-    if (num_humans >= 0 && num_humans != 2) {
-      throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
-    }
-    const bool prox = name == "passing_prox" || name == "standing_prox";
-    spec.kind = Passing{prox ? 0.8 : 0.0, name.rfind("standing", 0) == 0, std::nullopt, false};
-    return spec;
-  }
-  if (name == "pedestrian_zone") {
-    if (num_humans >= 0 && num_humans != 2) {
-      throw std::invalid_argument("scenario " + name + " has exactly 2 humans");
-    }
-    spec.kind = Passing{0.8, false, std::nullopt, true};
-    return spec;
-  }
-  if (name == "square_crossing") {
-    SquareCrossing sq;
-    if (num_humans >= 0) sq.num_humans = num_humans;
-    spec.kind = sq;
-    return spec;
-  }
-  std::string valid;
-  for (const std::string& n : scenario_names()) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown scenario '" + name + "' (valid: " + valid +
-                              ", or a path ending in .yaml)");
-}
-
 int scenario_num_humans(const ScenarioSpec& spec) {
   struct Visitor {
     int operator()(const CircleCrossing& c) const { return c.num_humans; }

@@ -62,8 +62,9 @@ size_t nearest_grid_index(const std::vector<double>& grid, double r) {
 
 }  // namespace
 
-const std::vector<std::string>& clearance_measure_names() {
-  static const std::vector<std::string> names = {"closest", "deviation", "from_start"};
+const NameTable<ClearanceMeasure>& clearance_measure_names() {
+  static const NameTable<ClearanceMeasure> names("clearance measure",
+                                                 {"closest", "deviation", "from_start"});
   return names;
 }
 

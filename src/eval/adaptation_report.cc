@@ -11,16 +11,14 @@
 namespace sinav {
 namespace {
 
-const char* measure_name(ClearanceMeasure m) {
-  return clearance_measure_names()[static_cast<int>(m)].c_str();
-}
+const char* measure_name(ClearanceMeasure m) { return clearance_measure_names().c_str(m); }
 
 ClearanceMeasure parse_measure(const std::string& name, const std::string& source) {
-  const std::vector<std::string>& names = clearance_measure_names();
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == name) return static_cast<ClearanceMeasure>(k);
+  try {
+    return clearance_measure_names().parse(name);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(source + ": " + e.what());
   }
-  throw std::invalid_argument(source + ": unknown clearance measure '" + name + "'");
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ bool run_episode(const EnvConfig& config, const RobotPolicy& policy, uint64_t se
 
 RobotPolicy baseline_robot_policy(BaselinePolicy policy) {
   RobotPolicy p;
-  p.name = baseline_policy_names()[static_cast<int>(policy)];
+  p.name = baseline_policy_names().name(policy);
   auto driver = std::make_shared<BaselineDriver>(policy);
   p.act = [driver](const Env& env, const float*, const float*, float* action) {
     const Vec2 desired = driver->desired_velocity(env.scene(), env.world());

@@ -16,6 +16,7 @@
 #include "field_yaml.h"
 #include "sinav/config/config_fields.h"
 #include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 #include "yaml_strict.h"
 
@@ -28,116 +29,84 @@ using io::StrictMap;
 const std::vector<std::string> kSections = {"scenario", "sim",    "observation", "reward",
                                             "env",      "policy", "ppo",         "train"};
 
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (const std::string& s : items) out += (out.empty() ? "" : ", ") + s;
-  return out;
-}
-
 std::string describe(const YAML::Node& n) {
   if (n.IsScalar()) return n.Scalar();
   return n.IsSequence() ? "a list" : "a map";
 }
 
-// The scenario section: `name` (and `humans`) pick the kind, then the kind's fields.
-void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) {
+// A scene file's path as a config gives it, absolute: relative to the config file, or to the
+// working directory when the name comes from an override or a flag.
+std::string scene_path(const StrictMap& m, const YAML::Node& name_node, const std::string& source,
+                       const std::string& name) {
+  std::filesystem::path path(name);
+  const bool from_override = m.origins() != nullptr && m.origins()->find(name_node) != nullptr;
+  if (path.is_relative() && !from_override) {
+    path = std::filesystem::path(source).parent_path() / path;
+  }
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+// `name` and `humans` through the scenario catalogue: the kind, whose fields are read next.
+ScenarioSpec read_scenario_name(StrictMap& m, const std::string& source) {
   const YAML::Node name_node = m.node("name");
-  const std::string name = m.text("name", "circle_crossing");
-  const bool humans_given = m.has("humans");
+  std::string name = m.text("name", "circle_crossing");
   int humans = -1;
-  if (humans_given) {
+  if (m.has("humans")) {
     int64_t h = 7;
     io::YamlFieldReader probe(m);
     probe.integer({"humans", "", ""}, h, {1, kMaxHumans});
     humans = static_cast<int>(h);
   }
-
-  if (is_scene_path(name)) {
-    // Relative to the config file; an override's path is relative to the working directory.
-    std::filesystem::path path(name);
-    const bool from_override = m.origins() != nullptr && m.origins()->find(name_node) != nullptr;
-    if (path.is_relative() && !from_override) {
-      path = std::filesystem::path(source).parent_path() / path;
-    }
-    path = std::filesystem::absolute(path).lexically_normal();
-    try {
-      *spec = resolve_scenario(path.string());
-    } catch (const std::exception& e) {
-      m.fail(name_node, "name", std::string("cannot use the scene file: ") + e.what());
-    }
-    const int file_humans = scenario_num_humans(*spec);
-    if (humans_given && humans != file_humans) {
-      m.fail(m.node("humans"), "humans",
-             std::to_string(humans) + " does not match the scene file, which has " +
-                 std::to_string(file_humans) + " humans");
-    }
-  } else if (is_mixture_name(name)) {
-    try {
-      *spec = mixture_scenario(name);
-    } catch (const std::invalid_argument& e) {
-      m.fail(name_node, "name", e.what());
-    }
-    if (humans_given && !set_scenario_generated_humans(*spec, humans)) {
-      m.fail(m.node("humans"), "humans",
-             "does not apply: the mixture '" + name + "' has no circle or square crossing");
-    }
-  } else if (is_recorded_scene_name(name)) {
-    if (humans_given) {
-      m.fail(m.node("humans"), "humans",
-             "does not apply to a recorded scene (scenario.name is '" + name +
-                 "'): the recording decides its people");
-    }
-    // A recording that cannot be read is the file's fault, not the config's: its
-    // std::runtime_error names the file (and line) and passes.
-    *spec = recorded_scenario(name);
-  } else {
-    bool known = false;
-    for (const std::string& n : scenario_names()) known = known || n == name;
-    if (!known) {
-      m.fail(name_node, "name",
-             "'" + name + "' is not allowed (allowed: " + join(all_scenario_names()) +
-                 ", a mixture of them joined by '+' (docs/scenarios.md), or a scene file path "
-                 "ending in .yaml)");
-    }
-    *spec = scenario_by_name(name);
-    if (humans_given) {
-      set_scenario_generated_humans(*spec, humans);
-      if (std::holds_alternative<Passing>(spec->kind) && humans != 2) {
-        m.fail(m.node("humans"), "humans",
-               std::to_string(humans) + " is not allowed (allowed: 2; " + name +
-                   " has exactly 2 humans)");
-      }
-    }
+  const bool file = is_scene_path(name);
+  if (file) name = scene_path(m, name_node, source, name);
+  try {
+    return resolve_scenario(name, humans);
+  } catch (const ScenarioNameError& e) {
+    const char* key = e.key() == ScenarioNameError::Key::kHumans ? "humans" : "name";
+    m.fail(m.node(key), key, e.what());
+  } catch (const std::runtime_error& e) {
+    // A recording's error names its file and line; a scene file's is placed at the key too.
+    if (!file) throw;
+    throw std::runtime_error(
+        m.where(name_node, "name", std::string("cannot use the scene file: ") + e.what()));
   }
+}
 
-  // A key of another kind is an error saying where it applies, not an unknown key.
+// A key of another kind is an error saying where it applies, not an unknown key; likewise a key
+// of the human distribution that does not act on recorded people.
+void refuse_keys_of_other_kinds(StrictMap& m, const ScenarioSpec& spec) {
   TopLevelKeys own;
-  for_each_field(*spec, own);
-  const std::string for_what = " (scenario.name is '" + name + "')";
+  ScenarioSpec copy = spec;  // the visitors take references
+  for_each_field(copy, own);
+  const std::string for_what = " (scenario.name is '" + spec.name + "')";
   for (const ScenarioKey& k : scenario_kind_keys()) {
     if (own.contains(k.key) || !m.has(k.key)) continue;
     std::string why;
-    if (std::holds_alternative<FileScenario>(spec->kind)) {
+    if (std::holds_alternative<FileScenario>(spec.kind)) {
       why = "does not apply to a scene file (the file fixes every agent)";
-    } else if (std::holds_alternative<Passing>(spec->kind)) {
+    } else if (std::holds_alternative<Passing>(spec.kind)) {
       why = "does not apply to the fixed passing layout" + for_what;
     } else {
       why = "applies only to " + k.kinds + for_what;
     }
     m.fail(m.node(k.key), k.key, why);
   }
-  // Likewise a key of the human distribution that does not act on recorded people.
-  if (m.has("humans_distribution")) {
-    StrictMap h = m.child("humans_distribution");
-    TopLevelKeys acting;
-    HumanDistribution probe;
-    for_each_field(probe, acting, human_keys_of(*spec));
-    for (const HumanKeyReason& r : human_key_reasons()) {
-      if (!acting.contains(r.key) && h.has(r.key)) {
-        h.fail(h.node(r.key), r.key, "does not apply to recorded people" + for_what + ": " + r.why);
-      }
+  if (!m.has("humans_distribution")) return;
+  StrictMap h = m.child("humans_distribution");
+  TopLevelKeys acting;
+  HumanDistribution probe;
+  for_each_field(probe, acting, human_keys_of(spec));
+  for (const HumanKeyReason& r : human_key_reasons()) {
+    if (!acting.contains(r.key) && h.has(r.key)) {
+      h.fail(h.node(r.key), r.key, "does not apply to recorded people" + for_what + ": " + r.why);
     }
   }
+}
+
+// The scenario section: `name` (and `humans`) pick the kind, then the kind's fields.
+void read_scenario(StrictMap& m, const std::string& source, ScenarioSpec* spec) {
+  *spec = read_scenario_name(m, source);
+  refuse_keys_of_other_kinds(m, *spec);
   io::YamlFieldReader reader(m);
   for_each_field(*spec, reader);
   m.finish();
@@ -296,13 +265,10 @@ std::string experiment_config_fingerprint(const ExperimentConfig& config,
     // The scene's agents, every field (a changed file is another run).
     o << "scenario.time_limit = " << io::shortest(f->time_limit) << "\n";
     for (size_t i = 0; i < f->agents.size(); ++i) {
-      const AgentParams& a = f->agents[i];
-      o << "scenario.agents[" << i << "] = " << io::shortest(a.start.x) << " "
-        << io::shortest(a.start.y) << " " << io::shortest(a.goal.x) << " "
-        << io::shortest(a.goal.y) << " " << io::shortest(a.radius) << " "
-        << io::shortest(a.v_pref) << " " << io::shortest(a.cooperation) << " "
-        << io::shortest(a.r_prox) << " " << io::shortest(a.start_heading) << " "
-        << static_cast<int>(a.policy) << "\n";
+      io::FieldValuesWriter values;
+      AgentParams a = f->agents[i];
+      for_each_field(a, values);
+      o << "scenario.agents[" << i << "] = " << values.line << "\n";
     }
   }
   io::FingerprintWriter scenario(o, skip);
@@ -377,7 +343,7 @@ ExperimentConfig parse_config_tree(const std::string& text, const std::string& s
   if (!root.IsNull() && !root.IsMap()) {
     throw std::invalid_argument(io::located(
         source_name, root,
-        "an experiment config must be a map of sections (allowed: " + join(kSections) + ")"));
+        "an experiment config must be a map of sections (allowed: " + join_names(kSections) + ")"));
   }
   if (root.IsNull()) root.reset(YAML::Node(YAML::NodeType::Map));  // an empty file
   auto origins = std::make_shared<NodeOrigins>();

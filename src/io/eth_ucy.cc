@@ -107,87 +107,109 @@ struct OpenTrack {
   int64_t last_line;
 };
 
+struct Annotation {
+  int64_t frame, id;
+  double x, y;
+};
+
+// One line's annotation, its numbers checked: four decimal numbers ("nan" and "inf" are read as
+// numbers, to be refused by name), a whole frame and id, coordinates within the scene files'
+// limit.
+Annotation parse_line(const std::string& raw, const std::string& source, int64_t line) {
+  std::istringstream fields(raw);
+  std::vector<std::string> tokens;
+  for (std::string t; tokens.size() <= 4 && fields >> t;) tokens.push_back(t);
+  double values[4] = {0, 0, 0, 0};
+  bool numbers = tokens.size() == 4;
+  for (size_t k = 0; numbers && k < 4; ++k) {
+    numbers = is_decimal(tokens[k]) || is_non_finite_word(tokens[k]);
+    if (numbers) values[k] = std::strtod(tokens[k].c_str(), nullptr);
+  }
+  if (!numbers) {
+    fail(source, line, "expected four numbers 'frame id x y', got " + quoted_excerpt(raw));
+  }
+  const Annotation a{whole(values[0], source, line, "the frame"),
+                     whole(values[1], source, line, "the pedestrian id"), values[2], values[3]};
+  if (a.frame < 0) fail(source, line, "the frame is negative");
+  if (!std::isfinite(a.x) || !std::isfinite(a.y)) {
+    fail(source, line, "pedestrian " + std::to_string(a.id) + ": x and y must be finite numbers");
+  }
+  if (std::fabs(a.x) > io::kMaxCoordinate || std::fabs(a.y) > io::kMaxCoordinate) {
+    fail(source, line,
+         "pedestrian " + std::to_string(a.id) + " at (" + shortest(a.x) + ", " + shortest(a.y) +
+             "): coordinates must lie within ±" + std::to_string(int(io::kMaxCoordinate)) +
+             " m (the scene files' limit)");
+  }
+  return a;
+}
+
+// A recording as its lines are read.
+struct RecordingReader {
+  Recording rec;
+  std::unordered_map<int64_t, OpenTrack> by_id;
+  int64_t frame_before = -1, people_in_frame = 0;
+
+  // Frames in order, at most kMaxHumans people in one, each person's track contiguous.
+  void add(const Annotation& a, const std::string& source, int64_t line) {
+    if (a.frame < frame_before) {
+      fail(source, line,
+           "frame " + std::to_string(a.frame) + " comes after frame " +
+               std::to_string(frame_before) + " (frames must not go backwards)");
+    }
+    if (a.frame != frame_before) {
+      ++rec.annotated_frames;
+      people_in_frame = 0;
+    }
+    frame_before = a.frame;
+    if (++people_in_frame > kMaxHumans) {
+      fail(source, line,
+           "frame " + std::to_string(a.frame) + " holds more than " + std::to_string(kMaxHumans) +
+               " people, the most a scene may hold");
+    }
+    rec.max_people_in_frame = std::max<int>(rec.max_people_in_frame, people_in_frame);
+    auto it = by_id.find(a.id);
+    if (it == by_id.end()) {
+      by_id[a.id] = {rec.people.size(), a.frame, line};
+      rec.people.push_back({a.id, a.frame, {{a.x, a.y}}});
+      return;
+    }
+    OpenTrack& t = it->second;
+    const std::string who = "pedestrian " + std::to_string(a.id);
+    if (a.frame == t.last_frame) {
+      fail(source, line,
+           who + " appears twice in frame " + std::to_string(a.frame) + " (also line " +
+               std::to_string(t.last_line) + ")");
+    }
+    if (a.frame != t.last_frame + kFrameStep) {
+      fail(source, line,
+           who + " reappears at frame " + std::to_string(a.frame) + " after frame " +
+               std::to_string(t.last_frame) + " (line " + std::to_string(t.last_line) +
+               "): tracks must be contiguous, " + std::to_string(kFrameStep) + " frames apart");
+    }
+    t.last_frame = a.frame;
+    t.last_line = line;
+    rec.people[t.person].points.push_back({a.x, a.y});
+  }
+};
+
 }  // namespace
 
 Recording parse_eth_ucy(const std::string& text, const std::string& source) {
-  Recording rec;
+  RecordingReader reader;
+  Recording& rec = reader.rec;
   const size_t slash = source.find_last_of('/');
   rec.name = source.substr(slash == std::string::npos ? 0 : slash + 1);
   if (rec.name.size() > 4 && rec.name.compare(rec.name.size() - 4, 4, ".txt") == 0) {
     rec.name.resize(rec.name.size() - 4);
   }
   rec.seconds_per_frame = seconds_per_frame_of(rec.name);
-  std::unordered_map<int64_t, OpenTrack> by_id;
   std::istringstream in(text);
   std::string raw;
-  int64_t line = 0, frame_before = -1, people_in_frame = 0;
+  int64_t line = 0;
   while (std::getline(in, raw)) {
     ++line;
     if (raw.find_first_not_of(" \t\r") == std::string::npos) continue;  // blank
-    // Four decimal numbers ("nan" and "inf" are read as numbers, to be refused by name below).
-    std::istringstream fields(raw);
-    std::vector<std::string> tokens;
-    for (std::string t; tokens.size() <= 4 && fields >> t;) tokens.push_back(t);
-    double values[4] = {0, 0, 0, 0};
-    bool numbers = tokens.size() == 4;
-    for (size_t k = 0; numbers && k < 4; ++k) {
-      numbers = is_decimal(tokens[k]) || is_non_finite_word(tokens[k]);
-      if (numbers) values[k] = std::strtod(tokens[k].c_str(), nullptr);
-    }
-    if (!numbers) {
-      fail(source, line, "expected four numbers 'frame id x y', got " + quoted_excerpt(raw));
-    }
-    const double f = values[0], id_value = values[1], x = values[2], y = values[3];
-    const int64_t frame = whole(f, source, line, "the frame");
-    const int64_t id = whole(id_value, source, line, "the pedestrian id");
-    if (frame < 0) fail(source, line, "the frame is negative");
-    if (!std::isfinite(x) || !std::isfinite(y)) {
-      fail(source, line, "pedestrian " + std::to_string(id) + ": x and y must be finite numbers");
-    }
-    if (std::fabs(x) > io::kMaxCoordinate || std::fabs(y) > io::kMaxCoordinate) {
-      fail(source, line,
-           "pedestrian " + std::to_string(id) + " at (" + shortest(x) + ", " + shortest(y) +
-               "): coordinates must lie within ±" + std::to_string(int(io::kMaxCoordinate)) +
-               " m (the scene files' limit)");
-    }
-    if (frame < frame_before) {
-      fail(source, line,
-           "frame " + std::to_string(frame) + " comes after frame " + std::to_string(frame_before) +
-               " (frames must not go backwards)");
-    }
-    if (frame != frame_before) {
-      ++rec.annotated_frames;
-      people_in_frame = 0;
-    }
-    frame_before = frame;
-    if (++people_in_frame > kMaxHumans) {
-      fail(source, line,
-           "frame " + std::to_string(frame) + " holds more than " + std::to_string(kMaxHumans) +
-               " people, the most a scene may hold");
-    }
-    rec.max_people_in_frame = std::max<int>(rec.max_people_in_frame, people_in_frame);
-    auto it = by_id.find(id);
-    if (it == by_id.end()) {
-      by_id[id] = {rec.people.size(), frame, line};
-      rec.people.push_back({id, frame, {{x, y}}});
-      continue;
-    }
-    OpenTrack& t = it->second;
-    if (frame == t.last_frame) {
-      fail(source, line,
-           "pedestrian " + std::to_string(id) + " appears twice in frame " + std::to_string(frame) +
-               " (also line " + std::to_string(t.last_line) + ")");
-    }
-    if (frame != t.last_frame + kFrameStep) {
-      fail(source, line,
-           "pedestrian " + std::to_string(id) + " reappears at frame " + std::to_string(frame) +
-               " after frame " + std::to_string(t.last_frame) + " (line " +
-               std::to_string(t.last_line) + "): tracks must be contiguous, " +
-               std::to_string(kFrameStep) + " frames apart");
-    }
-    t.last_frame = frame;
-    t.last_line = line;
-    rec.people[t.person].points.push_back({x, y});
+    reader.add(parse_line(raw, source, line), source, line);
   }
   if (rec.people.empty()) {
     throw std::invalid_argument(
@@ -201,7 +223,7 @@ Recording parse_eth_ucy(const std::string& text, const std::string& source) {
     all.insert(all.end(), p.points.begin(), p.points.end());
   }
   rec.area = convex_hull(std::move(all));
-  return rec;
+  return std::move(reader.rec);
 }
 
 Recording read_eth_ucy(const std::string& path) {
@@ -228,27 +250,6 @@ std::string eth_ucy_dir() {
 
 namespace {
 
-const std::vector<std::pair<std::string, std::vector<std::string>>>& scene_files() {
-  static const std::vector<std::pair<std::string, std::vector<std::string>>> files = {
-      {"eth", {"biwi_eth"}},
-      {"hotel", {"biwi_hotel"}},
-      {"univ", {"students001", "students003"}},
-      {"zara1", {"crowds_zara01"}},
-      {"zara2", {"crowds_zara02"}},
-  };
-  return files;
-}
-
-constexpr const char* kReactive = "_reactive";
-
-// The scene part of a name: "eth_reactive" -> "eth".
-std::string base_name(const std::string& name, bool* reactive) {
-  const std::string suffix = kReactive;
-  *reactive = name.size() > suffix.size() &&
-              name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0;
-  return *reactive ? name.substr(0, name.size() - suffix.size()) : name;
-}
-
 // Nobody is annotated beyond the camera's view, where a robot crossing a scene may start or end
 // its path: someone who enters at the view's edge walked in from beyond it, and someone who
 // leaves there walks on, for `scenario.walks_beyond_view` seconds at their velocity at the edge
@@ -273,55 +274,15 @@ std::shared_ptr<const Recording> cached_recording(const std::string& file, doubl
   return recording;
 }
 
-// The scene's recordings with walks of rs->walks_beyond_view, and their most people at once.
-void load_recordings(const std::string& name, RecordedScene* rs) {
+}  // namespace
+
+void load_recordings(RecordedScene* rs) {
   rs->recordings.clear();
   rs->max_people = 0;
-  for (const std::string& file : recorded_scene_files(name)) {
+  for (const std::string& file : rs->files) {
     rs->recordings.push_back(cached_recording(file, rs->walks_beyond_view));
     rs->max_people = std::max(rs->max_people, rs->recordings.back()->max_people_in_frame);
   }
-}
-
-}  // namespace
-
-const std::vector<std::string>& recorded_scene_names() {
-  static const std::vector<std::string> names = [] {
-    std::vector<std::string> out;
-    for (const auto& [scene, files] : scene_files()) out.push_back(scene);
-    for (const auto& [scene, files] : scene_files()) out.push_back(scene + kReactive);
-    return out;
-  }();
-  return names;
-}
-
-bool is_recorded_scene_name(const std::string& name) {
-  const auto& names = recorded_scene_names();
-  return std::find(names.begin(), names.end(), name) != names.end();
-}
-
-std::vector<std::string> recorded_scene_files(const std::string& name) {
-  bool reactive = false;
-  const std::string scene = base_name(name, &reactive);
-  for (const auto& [n, files] : scene_files()) {
-    if (n == scene) return files;
-  }
-  throw std::invalid_argument("unknown recorded scene '" + name + "'");
-}
-
-ScenarioSpec recorded_scenario(const std::string& name) {
-  if (!is_recorded_scene_name(name)) {
-    throw std::invalid_argument("unknown recorded scene '" + name + "'");
-  }
-  bool reactive = false;
-  base_name(name, &reactive);
-  RecordedScene rs;
-  rs.people = reactive ? HumanPolicy::kReplayReactive : HumanPolicy::kReplay;
-  load_recordings(name, &rs);
-  ScenarioSpec spec;
-  spec.name = name;
-  spec.kind = rs;
-  return spec;
 }
 
 void set_walks_beyond_view(ScenarioSpec& spec, double seconds) {
@@ -329,18 +290,12 @@ void set_walks_beyond_view(ScenarioSpec& spec, double seconds) {
     auto* rs = std::get_if<RecordedScene>(&part.kind);
     if (rs == nullptr) return;
     rs->walks_beyond_view = seconds;
-    load_recordings(part.name, rs);
+    load_recordings(rs);
   };
   set(spec);
   if (auto* mixture = std::get_if<ScenarioMixture>(&spec.kind)) {
     for (ScenarioSpec& part : mixture->parts) set(part);
   }
-}
-
-std::vector<std::string> all_scenario_names() {
-  std::vector<std::string> out = scenario_names();
-  for (const std::string& n : recorded_scene_names()) out.push_back(n);
-  return out;
 }
 
 }  // namespace sinav

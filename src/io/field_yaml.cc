@@ -164,6 +164,14 @@ void YamlFieldReader::widths(const Field& f, std::vector<int>& v, const IntRange
   v = std::move(out);
 }
 
+void YamlFieldReader::point(const Field& f, Vec2& v, const RealRange& r) {
+  StrictMap& m = current();
+  v = m.vec2(f.key);
+  if (!r.contains(v.x) || !r.contains(v.y)) {
+    m.fail(m.node(f.key), f.key, "coordinates must lie within " + std::string(r.allowed));
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 
 void FieldTextWriter::real(const Field& f, double& v, const RealRange&) {
@@ -187,6 +195,15 @@ void FieldTextWriter::widths(const Field& f, std::vector<int>& v, const IntRange
   std::string s = "[";
   for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + std::to_string(v[i]);
   emit(f, s + "]", f.unit);
+}
+
+void FieldTextWriter::point(const Field& f, Vec2& v, const RealRange&) {
+  emit(f, "[" + shortest(v.x) + ", " + shortest(v.y) + "]", f.unit);
+}
+
+void FieldValuesWriter::widths(const Field&, std::vector<int>& v, const IntRange&,
+                               const IntRange&) {
+  for (int w : v) add(std::to_string(w));
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -31,6 +31,7 @@ class YamlFieldReader : public FieldVisitor {
   void interval(const Field& f, double& lo, double& hi, const RealRange& r) override;
   void widths(const Field& f, std::vector<int>& v, const IntRange& count,
               const IntRange& width) override;
+  void point(const Field& f, Vec2& v, const RealRange& r) override;
 
  private:
   std::vector<StrictMap*> maps_;
@@ -48,6 +49,7 @@ class FieldTextWriter : public FieldVisitor {
   void choice(const Field& f, int& v, const std::vector<std::string>& names) override;
   void interval(const Field& f, double& lo, double& hi, const RealRange&) override;
   void widths(const Field& f, std::vector<int>& v, const IntRange&, const IntRange&) override;
+  void point(const Field& f, Vec2& v, const RealRange&) override;
 
  protected:
   // `comment`: the unit, or for an interval "unit, U[min, max]".
@@ -85,5 +87,31 @@ class FingerprintWriter : public FieldTextWriter {
 
 // The shortest text that reads back as the same double.
 std::string shortest(double v);
+
+// Every value on one line, separated by spaces, at full precision (a point as "x y", a choice as
+// its index): a record's fields in the checkpoint fingerprint (a scene file's agents).
+class FieldValuesWriter : public FieldVisitor {
+ public:
+  std::string line;
+  void begin_section(const char*) override {}
+  void end_section() override {}
+  void real(const Field&, double& v, const RealRange&) override { add(shortest(v)); }
+  void integer(const Field&, int64_t& v, const IntRange&) override { add(std::to_string(v)); }
+  void seed(const Field&, uint64_t& v) override { add(std::to_string(v)); }
+  void boolean(const Field&, bool& v) override { add(v ? "1" : "0"); }
+  void choice(const Field&, int& v, const std::vector<std::string>&) override {
+    add(std::to_string(v));
+  }
+  void interval(const Field&, double& lo, double& hi, const RealRange&) override {
+    add(shortest(lo) + " " + shortest(hi));
+  }
+  void widths(const Field&, std::vector<int>& v, const IntRange&, const IntRange&) override;
+  void point(const Field&, Vec2& v, const RealRange&) override {
+    add(shortest(v.x) + " " + shortest(v.y));
+  }
+
+ private:
+  void add(const std::string& value) { line += (line.empty() ? "" : " ") + value; }
+};
 
 }  // namespace sinav::io

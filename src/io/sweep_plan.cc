@@ -1,3 +1,4 @@
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/sweep_plan.h"
 
 #include <filesystem>
@@ -7,7 +8,6 @@
 
 #include "sinav/base/files.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/io/eth_ucy.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "yaml_strict.h"
@@ -108,8 +108,8 @@ void read_eval(io::StrictMap& top, const std::string& path, SweepPlan* plan) {
   for (const YAML::Node& s : scenarios) {
     if (!s.IsScalar()) e.fail(s, "scenarios", "expected a scenario name");
     try {
-      if (!is_recorded_scene_name(s.Scalar())) (void)scenario_by_name(s.Scalar());
-    } catch (const std::invalid_argument& err) {
+      check_scenario_name(s.Scalar());
+    } catch (const ScenarioNameError& err) {
       e.fail(s, "scenarios", err.what());
     }
     plan->eval.scenarios.push_back(s.Scalar());
@@ -270,16 +270,10 @@ SweepCellStatus sweep_cell_status(const SweepPlan& plan, const SweepCell& cell) 
   return {SweepCellState::kDone, ""};
 }
 
-const char* sweep_cell_state_name(SweepCellState s) {
-  switch (s) {
-    case SweepCellState::kPending: return "pending";
-    case SweepCellState::kPartial: return "partial";
-    case SweepCellState::kTrained: return "trained";
-    case SweepCellState::kDone: return "done";
-    case SweepCellState::kStale: return "stale";
-    case SweepCellState::kDamaged: return "damaged";
-  }
-  return "?";
+const NameTable<SweepCellState>& sweep_cell_state_names() {
+  static const NameTable<SweepCellState> names(
+      "sweep cell state", {"pending", "partial", "trained", "done", "stale", "damaged"});
+  return names;
 }
 
 }  // namespace sinav

@@ -158,9 +158,14 @@ YAML::Node StrictMap::node(const std::string& key) const {
   return n;
 }
 
+std::string StrictMap::where(const YAML::Node& at, const std::string& key,
+                             const std::string& what) const {
+  return located(file_, at.IsDefined() ? at : node_, "key '" + key_path(key) + "': " + what,
+                 origins_.get());
+}
+
 void StrictMap::fail(const YAML::Node& at, const std::string& key, const std::string& what) const {
-  throw std::invalid_argument(located(file_, at.IsDefined() ? at : node_,
-                                      "key '" + key_path(key) + "': " + what, origins_.get()));
+  throw std::invalid_argument(where(at, key, what));
 }
 
 double StrictMap::number(const std::string& key, double fallback, double lo, double hi,

@@ -51,8 +51,11 @@ class StrictMap {
   // Throws if the map holds a key nobody asked for, listing the allowed ones.
   void finish() const;
 
+  // Throws std::invalid_argument "FILE:LINE: key 'PATH': what" (the label of an override).
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const;
+  // fail()'s message, for an error of another type.
+  std::string where(const YAML::Node& at, const std::string& key, const std::string& what) const;
   const std::string& file() const { return file_; }
   const NodeOrigins* origins() const { return origins_.get(); }
 

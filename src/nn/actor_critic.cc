@@ -188,8 +188,9 @@ void orthogonal(float* w, int rows, int cols, double gain, Rng& rng) {
 }  // namespace
 
 ParamLayout param_layout(const NetShape& s) {
-  if (s.rows < 1 || s.row_size < kRobotPart || s.hidden < 1) {
-    throw std::invalid_argument("nn::param_layout: rows >= 1, row_size >= 6 and hidden >= 1");
+  if (s.rows < 1 || s.robot_part < 0 || s.row_size < s.robot_part || s.hidden < 1) {
+    throw std::invalid_argument("nn::param_layout: rows >= 1, row_size >= robot_part >= 0 and "
+                                "hidden >= 1");
   }
   ParamLayout l;
   const int G = 4 * s.hidden;
@@ -330,7 +331,7 @@ void ActorCritic::forward(const float* params, const float* obs, const float* ma
   for (int b = 0; b < B; ++b) {
     float* f = ws->features.data() + static_cast<size_t>(b) * nf;
     std::copy_n(ws->h.data() + T * state + static_cast<size_t>(b) * H, H, f);
-    std::copy_n(obs + (static_cast<size_t>(b) * T + (T - 1)) * F, kRobotPart, f + H);
+    std::copy_n(obs + (static_cast<size_t>(b) * T + (T - 1)) * F, shape_.robot_part, f + H);
   }
   mlp_forward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, B,
               ws->features.data(), &ws->pi_act, ws->mean.data());

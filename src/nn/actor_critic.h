@@ -19,23 +19,24 @@
 #include <string>
 #include <vector>
 
-#include "sinav/env/observation.h"
-
 namespace sinav::nn {
 
-constexpr int kRobotPart = kRobotFeatures;  // o_0: the first values of every row (observation.h)
 constexpr int kActionSize = 2;
 
+// The network's input and layers. The input is what the env's observation is (env/observation.h;
+// rl fills this from the config): `rows` rows of `row_size` values, each row starting with the
+// robot part o_0 of `robot_part` values.
 struct NetShape {
   int rows = 7;        // human rows per observation (T)
   int row_size = 88;   // values per row (F)
+  int robot_part = 6;  // o_0's values at the start of every row
   int hidden = 64;     // LSTM hidden size (H)
   std::vector<int> policy_layers{256, 256};
   std::vector<int> value_layers{256, 256};
   bool tanh = false;   // MLP activation: ReLU (false) or tanh
   bool aux_head = false;  // the per-row r_prox head (above)
 
-  int features() const { return hidden + kRobotPart; }
+  int features() const { return hidden + robot_part; }
 };
 
 // One tensor of the flat parameter array.

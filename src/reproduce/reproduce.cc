@@ -1,5 +1,6 @@
 // The pipeline of `sinav reproduce`: train every planned run (reusing finished ones, resuming
 // killed ones), evaluate the models and the robots without learning, draw, write the report.
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/reproduce/reproduce.h"
 
 #include <algorithm>
@@ -21,8 +22,7 @@
 #include "sinav/eval/adaptation_report.h"
 #include "sinav/eval/eval_report.h"
 #include "sinav/eval/evaluate.h"
-#include "sinav/eval/shield.h"
-#include "sinav/io/eth_ucy.h"
+#include "sinav/eval/shielded_policy.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "sinav/io/run_watch.h"
@@ -241,7 +241,7 @@ MethodResults evaluate_baseline(BaselinePolicy baseline, const ExperimentConfig&
                                 const ReproduceOptions& options) {
   MethodResults mr;
   mr.learned = false;
-  mr.key = baseline == BaselinePolicy::kStraight ? "straight" : "orca";
+  mr.key = baseline_policy_names().name(baseline);
   mr.label = mr.key + " (no learning)";
   const RobotPolicy policy = baseline_robot_policy(baseline);
   std::map<std::string, ScenarioMetrics> per_scenario;
@@ -290,18 +290,13 @@ void write_figures(const std::vector<Curve>& curves, const FigureEpisodes& episo
   write_replay_html(episodes.replay, episodes.replay_titles, out + "/replay.html");
 }
 
-// The recorded pedestrians (docs/recorded.md): every method with the model of each seed and the
-// robots without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
-// world's settings; one figure per scene (the first episode, the seed-0 models side by side).
-ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const ReproduceOptions& options,
-                              ReproduceReport* report, Log& log) {
+// The recorded pedestrians' table without its rows.
+ReportTable recorded_table(int seeds, int episodes) {
   ReportTable t;
-  int seeds = 0;
-  for (const ReproduceRun& run : runs) seeds = std::max(seeds, static_cast<int>(run.seed) + 1);
   t.title = "Recorded pedestrians (ETH/UCY): " +
             (seeds == 1 ? std::string("seed-0 models")
                         : "the models of " + std::to_string(seeds) + " seeds") +
-            ", " + std::to_string(options.episodes) + " episodes per scene";
+            ", " + std::to_string(episodes) + " episodes per scene";
   t.header = {"robot",
               "scene",
               "success",
@@ -326,14 +321,22 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
       "the SI models and `straight` with the safety shield (sinav eval --shield). With several "
       "seeds, a learned method's cells are the mean ± the 95 % confidence half-width across its "
       "seeds' models. docs/recorded.md";
-  // A row's robot: one policy per seed (one for a robot without learning). The oracles plan
-  // holonomic, among replayed people only (they cannot foresee people who react to them).
-  struct RecordedRobot {
-    std::string label;
-    std::vector<RobotPolicy> seeds;
-    bool holonomic_replay_only = false;
-    size_t seed0 = 0;  // which of `seeds` is the seed-0 model (the figures draw it)
-  };
+  return t;
+}
+
+// A row's robot among the recorded people: one policy per seed (one for a robot without
+// learning). The oracles plan holonomic, among replayed people only (they cannot foresee people
+// who react to them).
+struct RecordedRobot {
+  std::string label;
+  std::vector<RobotPolicy> seeds;
+  bool holonomic_replay_only = false;
+  size_t seed0 = 0;  // which of `seeds` is the seed-0 model (the figures draw it)
+};
+
+// The learned methods, SI with the shield, `straight` with the shield and the robots without
+// learning; the first *drawn of them (the learned ones and SI with the shield) are in the figures.
+std::vector<RecordedRobot> recorded_robots(const std::vector<ReproduceRun>& runs, size_t* drawn) {
   std::vector<RecordedRobot> robots;
   // SI and, to tell what the shield does from what the model learned, `straight` with the
   // safety shield.
@@ -356,8 +359,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
     }
     robots.push_back(std::move(learned));
   }
-  // The figures show the learned robots and the SI models with the shield.
-  const size_t drawn = robots.size() + shielded.size();
+  *drawn = robots.size() + shielded.size();
   shielded.push_back(
       {"straight + shield", {shielded_policy(baseline_robot_policy(BaselinePolicy::kStraight))}});
   robots.insert(robots.end(), shielded.begin(), shielded.end());
@@ -365,9 +367,35 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
        {BaselinePolicy::kStraight, BaselinePolicy::kOrca, BaselinePolicy::kStill,
         BaselinePolicy::kPredictive, BaselinePolicy::kOracleSeen, BaselinePolicy::kOracle}) {
     const bool oracle = b == BaselinePolicy::kOracle || b == BaselinePolicy::kOracleSeen;
-    robots.push_back(
-        {baseline_policy_names()[static_cast<int>(b)], {baseline_robot_policy(b)}, oracle});
+    robots.push_back({baseline_policy_names().name(b), {baseline_robot_policy(b)}, oracle});
   }
+  return robots;
+}
+
+// One figure per scene, its replayed people: the first episode of each drawn robot.
+void write_recorded_figures(const std::map<std::string, std::vector<EpisodeRecord>>& figures,
+                            const std::vector<std::string>& titles,
+                            const ReproduceOptions& options, ReproduceReport* report) {
+  for (const auto& [scene, records] : figures) {
+    if (scene.find("_reactive") != std::string::npos) continue;
+    const std::string path = "figures/recorded_" + scene + ".png";
+    render_side_by_side(records, titles, options.out_dir + "/" + path);
+    report->figures.push_back({path, scene + " (replay), first evaluation episode of the seed-0 "
+                                             "models (and of SI with the shield) among the "
+                                             "recorded people."});
+  }
+}
+
+// The recorded pedestrians (docs/recorded.md): every method with the model of each seed and the
+// robots without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
+// world's settings; one figure per scene (the first episode, the seed-0 models side by side).
+ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const ReproduceOptions& options,
+                              ReproduceReport* report, Log& log) {
+  int seeds = 0;
+  for (const ReproduceRun& run : runs) seeds = std::max(seeds, static_cast<int>(run.seed) + 1);
+  ReportTable t = recorded_table(seeds, options.episodes);
+  size_t drawn = 0;
+  const std::vector<RecordedRobot> robots = recorded_robots(runs, &drawn);
   const ExperimentConfig& world = runs.front().config;
   ExperimentConfig holonomic = world;
   holonomic.env.scenario.sim.kinematics = Kinematics::kHolonomic;
@@ -392,14 +420,7 @@ ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const Repro
   }
   std::vector<std::string> titles;
   for (size_t k = 0; k < drawn; ++k) titles.push_back(robots[k].label);
-  for (const auto& [scene, records] : figures) {
-    if (scene.find("_reactive") != std::string::npos) continue;  // one figure per scene: replay
-    const std::string path = "figures/recorded_" + scene + ".png";
-    render_side_by_side(records, titles, options.out_dir + "/" + path);
-    report->figures.push_back({path, scene + " (replay), first evaluation episode of the seed-0 "
-                                             "models (and of SI with the shield) among the "
-                                             "recorded people."});
-  }
+  write_recorded_figures(figures, titles, options, report);
   return t;
 }
 

@@ -6,7 +6,7 @@
 
 #include "sinav/config/config_fields.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/reproduce/reproduce.h"
 
 namespace sinav {
@@ -79,7 +79,7 @@ std::vector<ReproduceRun> plan_reproduction(const ReproduceOptions& options) {
 }
 
 ScenarioSpec scenario_in_world(const std::string& name, const ExperimentConfig& config) {
-  ScenarioSpec spec = is_recorded_scene_name(name) ? recorded_scenario(name) : scenario_by_name(name);
+  ScenarioSpec spec = named_scenario(name);
   const ScenarioSpec& trained = config.env.scenario;
   spec.sim = trained.sim;
   spec.humans = trained.humans;
@@ -107,8 +107,7 @@ std::string describe_world(const ExperimentConfig& config) {
       human_human_space_name(s.human_human_space));
   std::string out = buf;
   if (const auto* c = find_kind<CircleCrossing>(config.env.scenario)) {
-    out +=
-        std::string("; circle-crossing goals ") + circle_goals_names()[static_cast<int>(c->goals)];
+    out += "; circle-crossing goals " + circle_goals_names().name(c->goals);
   }
   return out + " (docs/calibration.md)";
 }

@@ -10,6 +10,7 @@
 
 #include "nn/actor_critic.h"
 #include "sinav/base/rng.h"
+#include "sinav/env/observation.h"
 
 namespace sinav::rl {
 namespace {
@@ -51,6 +52,7 @@ std::optional<FusedNetwork> read_network(const torch::jit::Module& module, int r
   FusedNetwork net;
   net.shape.rows = 1;
   net.shape.row_size = row_size;
+  net.shape.robot_part = kRobotFeatures;
   net.shape.hidden = static_cast<int>(w_hh->size(1));
   auto widths = [&](const std::string& prefix) {
     std::vector<int> w;

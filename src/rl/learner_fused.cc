@@ -1,7 +1,7 @@
-// The fused back end (train.backend: fused): nn::ActorCritic and nn::PpoUpdate on a flat array.
+#include "rl/learner_fused.h"
+
 #include <stdexcept>
 
-#include "rl/learner.h"
 #include "rl/learner_torch.h"
 
 namespace sinav::rl {
@@ -79,20 +79,7 @@ class FusedLearner : public Learner {
 
 }  // namespace
 
-nn::NetShape net_shape(const ExperimentConfig& c) {
-  nn::NetShape s;
-  s.rows = c.env.observation.max_humans;
-  s.row_size = c.env.observation.row_size();
-  s.hidden = c.policy.lstm_hidden;
-  s.policy_layers = c.policy.policy_layers;
-  s.value_layers = c.policy.value_layers;
-  s.tanh = c.policy.activation == "tanh";
-  s.aux_head = c.ppo.aux_r_prox > 0.0;
-  return s;
-}
-
-std::unique_ptr<Learner> make_learner(const ExperimentConfig& config, ThreadPool* pool) {
-  if (config.train.backend == TrainBackend::kTorch) return make_torch_learner(config);
+std::unique_ptr<Learner> make_fused_learner(const ExperimentConfig& config, ThreadPool* pool) {
   return std::make_unique<FusedLearner>(config, pool);
 }
 

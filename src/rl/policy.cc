@@ -31,9 +31,6 @@ void init_linear(torch::nn::Linear& layer, double gain) {
 ActorCriticImpl::ActorCriticImpl(const PolicyConfig& config, int row_size)
     : config_(config), row_size_(row_size) {
   if (config.lstm_hidden < 1) throw std::invalid_argument("policy.lstm_hidden must be >= 1");
-  if (config.activation != "relu" && config.activation != "tanh") {
-    throw std::invalid_argument("policy.activation must be relu or tanh, got " + config.activation);
-  }
   const int hidden = config.lstm_hidden;
   lstm = register_module(
       "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(row_size, hidden).batch_first(true)));
@@ -61,7 +58,7 @@ ActorCriticImpl::ActorCriticImpl(const PolicyConfig& config, int row_size)
 }
 
 torch::Tensor ActorCriticImpl::activation(const torch::Tensor& x) const {
-  return config_.activation == "tanh" ? torch::tanh(x) : torch::relu(x);
+  return config_.activation == Activation::kTanh ? torch::tanh(x) : torch::relu(x);
 }
 
 torch::Tensor ActorCriticImpl::lstm_fused(const torch::Tensor& obs) {
@@ -251,7 +248,7 @@ void register_attributes(const PolicyModelInfo& info, torch::jit::Module& m) {
 // the critic's value, forward and evaluate.
 std::string policy_script(ActorCritic& model) {
   const int hidden = model->config().lstm_hidden;
-  const std::string act = model->config().activation == "tanh" ? "torch.tanh" : "torch.relu";
+  const std::string act = model->config().activation == Activation::kTanh ? "torch.tanh" : "torch.relu";
   std::ostringstream s;
   s << "def features(self, obs: Tensor, mask: Tensor) -> Tensor:\n"
     << "    B = obs.size(0)\n"

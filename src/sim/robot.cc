@@ -34,21 +34,10 @@ Vec2 action_toward(const Scene& scene, const World& world, Vec2 desired) {
   return {2.0 * v / v_pref - 1.0, turn / kMaxTurnPerStep};
 }
 
-// By enum value.
-const std::vector<std::string>& baseline_policy_names() {
-  static const std::vector<std::string> names = {"orca",   "straight",   "still",
-                                                 "oracle", "predictive", "oracle_seen"};
+const NameTable<BaselinePolicy>& baseline_policy_names() {
+  static const NameTable<BaselinePolicy> names(
+      "robot policy", {"orca", "straight", "still", "oracle", "predictive", "oracle_seen"});
   return names;
-}
-
-BaselinePolicy parse_baseline_policy(const std::string& name) {
-  const std::vector<std::string>& names = baseline_policy_names();
-  std::string valid;
-  for (size_t k = 0; k < names.size(); ++k) {
-    if (names[k] == name) return static_cast<BaselinePolicy>(k);
-    valid += (k == 0 ? "" : ", ") + names[k];
-  }
-  throw std::invalid_argument("unknown robot policy '" + name + "' (valid: " + valid + ")");
 }
 
 Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const World& world,
@@ -66,30 +55,6 @@ Vec2 baseline_desired_velocity(BaselinePolicy policy, const Scene& scene, const 
       break;
   }
   throw std::logic_error("a planning robot follows a plan: drive it with a BaselineDriver");
-}
-
-Vec2 BaselineDriver::desired_velocity(const Scene& scene, const World& world) {
-  if (policy_ == BaselinePolicy::kOracle) {
-    if (world.step == 0) {
-      plan_ = plan_oracle(scene);
-      count_plan();
-    }
-  } else if (policy_ == BaselinePolicy::kPredictive) {
-    plan_ = plan_predictive(scene, world);
-    count_plan();
-  } else if (policy_ == BaselinePolicy::kOracleSeen) {
-    // Its knowledge changes only when someone appears: the plan made then stays the best, unless
-    // it ended hemmed in short of the goal (from a later step a way may open).
-    const bool stuck = !plan_.arrives && world.step + 1 - plan_.first_step >=
-                                             static_cast<int64_t>(plan_.positions.size());
-    if (world.step == 0 || someone_appeared(scene, plan_.first_step, world.step) || stuck) {
-      plan_ = plan_oracle_seen(scene, world);
-      count_plan();
-    }
-  } else {
-    return baseline_desired_velocity(policy_, scene, world, scratch_);
-  }
-  return plan_desired_velocity(plan_, scene, world);
 }
 
 }  // namespace sinav

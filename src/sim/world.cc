@@ -25,25 +25,51 @@ class Fnv1a {
 
 }  // namespace
 
-const std::vector<std::string>& kinematics_names() {
-  static const std::vector<std::string> names = {"unicycle", "holonomic"};
+const NameTable<Kinematics>& kinematics_names() {
+  static const NameTable<Kinematics> names("kinematics", {"unicycle", "holonomic"});
   return names;
 }
 
-const std::vector<std::string>& human_policy_names() {
-  static const std::vector<std::string> names = {"orca",   "static",          "orca_unaware",
-                                                 "replay", "replay_reactive", "replay_unaware"};
+const NameTable<HumanPolicy>& human_policy_names() {
+  static const NameTable<HumanPolicy> names(
+      "human policy",
+      {"orca", "static", "orca_unaware", "replay", "replay_reactive", "replay_unaware"});
   return names;
 }
 
-const std::vector<std::string>& human_human_space_names() {
-  static const std::vector<std::string> names = {"max", "own", "sum"};
+const NameTable<HumanHumanSpace>& human_human_space_names() {
+  static const NameTable<HumanHumanSpace> names("human-human space", {"max", "own", "sum"});
   return names;
 }
 
-const std::vector<std::string>& human_at_goal_names() {
-  static const std::vector<std::string> names = {"stop", "return"};
+const NameTable<HumanAtGoal>& human_at_goal_names() {
+  static const NameTable<HumanAtGoal> names("human at goal rule", {"stop", "return"});
   return names;
+}
+
+void for_each_field(AgentParams& a, FieldVisitor& v, AgentFields fields) {
+  const bool all = fields == AgentFields::kAll, human = fields == AgentFields::kSceneHuman;
+  const RealRange kPlace{-1e5, 1e5, "±100000 m"};
+  v.point({"start", "m", "initial position"}, a.start, kPlace);
+  v.point({"goal", "m", "goal position"}, a.goal, kPlace);
+  v.real({"radius", "m", "disc radius"}, a.radius, {1e-3, 10.0, "(0, 10] m"});
+  v.real({"v_pref", "m/s", "preferred (and maximum) speed"}, a.v_pref,
+         {1e-3, 100.0, "(0, 100] m/s"});
+  if (all || human) {
+    v.real({"c", "", "ORCA cooperation"}, a.cooperation, {0.0, 1.0, "[0, 1]"});
+    v.real({"r_prox", "m", "personal space"}, a.r_prox, {0.0, 10.0, "[0, 10] m"});
+  }
+  if (!human) {
+    v.real({"heading", "rad", "initial heading"}, a.start_heading, {-10.0, 10.0, "[-10, 10] rad"});
+  }
+  if (all || human) {
+    // A scene file's humans walk by ORCA or stand; the replays need a recording's track.
+    const std::vector<std::string>& names = human_policy_names().names();
+    static const std::vector<std::string> scene_policies(names.begin(), names.begin() + 3);
+    int index = static_cast<int>(a.policy);
+    v.choice({"policy", "", "how the human moves"}, index, all ? names : scene_policies);
+    a.policy = static_cast<HumanPolicy>(index);
+  }
 }
 
 void for_each_field(SimConfig& c, FieldVisitor& v) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "scene_draw.h"
 #include "sinav/base/files.h"
 
 namespace sinav::viz {
@@ -171,8 +172,8 @@ double measure_text(const std::string& text, double size, bool bold) {
 }
 
 void spark_path(cairo_t* cr, double x, double y, double r) {
-  constexpr int kRays = 8;
-  const double inner = 0.38 * r;
+  const int kRays = static_cast<int>(kSceneStyle.spark_rays);
+  const double inner = kSceneStyle.spark_inner * r;
   for (int k = 0; k < 2 * kRays; ++k) {
     const double a = M_PI * k / kRays - M_PI / 2.0;
     const double rad = (k % 2 == 0) ? r : inner;

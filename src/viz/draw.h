@@ -33,7 +33,10 @@ Rgb curve_color(int index);
 
 constexpr Rgb kRobotColor{0.10, 0.10, 0.12};
 constexpr Rgb kViolationColor{0.86, 0.08, 0.08};
-constexpr Rgb kTextColor{0.12, 0.12, 0.12};
+constexpr Rgb kTextColor{0.12, 0.12, 0.12};  // and the scale bar
+constexpr Rgb kGridColor{0.91, 0.91, 0.92};
+constexpr Rgb kSparkOutlineColor{0.45, 0.0, 0.0};
+constexpr Rgb kSparkNowColor{0.0, 0.0, 0.0};  // the replay page's sparks of the step shown
 
 void set_color(cairo_t* cr, Rgb c, double alpha = 1.0);
 
@@ -49,7 +52,7 @@ void draw_text(cairo_t* cr, const std::string& text, double x, double y,
 // Width of `text` at `size` without a drawing context.
 double measure_text(const std::string& text, double size, bool bold = false);
 
-// A five-pointed-ish spark (8 rays) centred at (x, y) with outer radius r.
+// A spark of kSceneStyle.spark_rays rays centred at (x, y) with outer radius r.
 void spark_path(cairo_t* cr, double x, double y, double r);
 
 // A "nice" step (1, 2 or 5 times a power of ten) near range / target_ticks.

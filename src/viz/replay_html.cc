@@ -115,6 +115,10 @@ json style_json() {
 #undef SINAV_STYLE
   return {{"robot", rgb_json(viz::kRobotColor)},
           {"violation", rgb_json(viz::kViolationColor)},
+          {"text", rgb_json(viz::kTextColor)},
+          {"grid", rgb_json(viz::kGridColor)},
+          {"spark_outline", rgb_json(viz::kSparkOutlineColor)},
+          {"spark_now", rgb_json(viz::kSparkNowColor)},
           {"humans", std::move(humans)},
           {"scale_bars", std::move(bars)},
           {"scene", std::move(scene)}};

@@ -77,7 +77,8 @@ void agent_disc(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a, int
   set_color(cr, c, alpha);
   cairo_fill_preserve(cr);
   set_color(cr, c, solid_outline ? 1.0 : std::min(1.0, alpha + kSceneStyle.trail_outline_extra));
-  cairo_set_line_width(cr, solid_outline ? 1.4 : kSceneStyle.trail_outline_width);
+  cairo_set_line_width(cr, solid_outline ? kSceneStyle.disc_outline_width
+                                         : kSceneStyle.trail_outline_width);
   cairo_stroke(cr);
   if (a == 0) {
     const double th = robot_heading(rec, w);
@@ -104,7 +105,8 @@ void personal_space(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a,
     set_color(cr, violated ? kViolationColor : agent_color(a), outline_alpha);
     const double dash[] = {kSceneStyle.space_dash_on, kSceneStyle.space_dash_off};
     cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_line_width(cr, violated ? 1.4 : 0.9);
+    cairo_set_line_width(cr, violated ? kSceneStyle.space_outline_width_violated
+                                      : kSceneStyle.space_outline_width);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   } else {
@@ -116,8 +118,8 @@ void violation_spark(cairo_t* cr, double x, double y, double r) {
   spark_path(cr, x, y, r);
   set_color(cr, kViolationColor);
   cairo_fill_preserve(cr);
-  cairo_set_source_rgba(cr, 0.45, 0.0, 0.0, 0.9);
-  cairo_set_line_width(cr, 0.5);
+  set_color(cr, kSparkOutlineColor, kSceneStyle.spark_outline_alpha);
+  cairo_set_line_width(cr, kSceneStyle.spark_outline_width);
   cairo_stroke(cr);
 }
 
@@ -138,7 +140,7 @@ void start_square(cairo_t* cr, double x, double y, double h, Rgb c) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_fill_preserve(cr);
   set_color(cr, c);
-  cairo_set_line_width(cr, 1.3);
+  cairo_set_line_width(cr, kSceneStyle.start_outline_width);
   cairo_stroke(cr);
 }
 
@@ -147,9 +149,10 @@ void robot_goal(cairo_t* cr, double x, double y, double r) {
   cairo_set_source_rgb(cr, 1, 1, 1);
   cairo_fill_preserve(cr);
   set_color(cr, kRobotColor);
-  cairo_set_line_width(cr, 1.4);
+  cairo_set_line_width(cr, kSceneStyle.robot_goal_width);
   cairo_stroke(cr);
-  goal_cross(cr, x, y, 0.55 * r, kRobotColor, 1.4);
+  goal_cross(cr, x, y, kSceneStyle.robot_goal_cross * r, kRobotColor,
+             kSceneStyle.robot_goal_width);
 }
 
 void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
@@ -159,15 +162,18 @@ void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
     if (cand * v.scale <= kSceneStyle.scale_bar_fit * plot_w) len = cand;
   }
   const double px = len * v.scale;
-  const double x0 = v.x(b.xmin) + 12, y0 = v.y(b.ymin) - 12;
+  const double x0 = v.x(b.xmin) + kSceneStyle.scale_bar_inset;
+  const double y0 = v.y(b.ymin) - kSceneStyle.scale_bar_inset;
   char label[32];
   std::snprintf(label, sizeof label, len < 1.0 ? "%.1f m" : "%.0f m", len);
   set_font(cr, 10.0);
   const double tw = text_width(cr, label);
-  cairo_rectangle(cr, x0 - 5, y0 - 22, std::max(px, tw) + 10, 28);
-  cairo_set_source_rgba(cr, 1, 1, 1, 0.8);
+  const double pad = kSceneStyle.scale_bar_pad, bar = kSceneStyle.scale_bar_thickness;
+  cairo_rectangle(cr, x0 - pad, y0 - kSceneStyle.scale_bar_box_top, std::max(px, tw) + 2 * pad,
+                  kSceneStyle.scale_bar_box_height);
+  cairo_set_source_rgba(cr, 1, 1, 1, kSceneStyle.scale_bar_box_alpha);
   cairo_fill(cr);
-  cairo_rectangle(cr, x0, y0 - 3, px, 3);
+  cairo_rectangle(cr, x0, y0 - bar, px, bar);
   set_color(cr, kTextColor);
   cairo_fill(cr);
   cairo_move_to(cr, x0, y0 - 7);
@@ -180,8 +186,8 @@ void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {
 }
 
 void grid_lines(cairo_t* cr, const Bounds& b, const View& v) {
-  cairo_set_line_width(cr, 0.5);
-  cairo_set_source_rgb(cr, 0.91, 0.91, 0.92);
+  cairo_set_line_width(cr, kSceneStyle.grid_width);
+  set_color(cr, kGridColor);
   const double step = grid_spacing(b);
   for (double gx = std::ceil(b.xmin / step) * step; gx <= b.xmax; gx += step) {
     cairo_move_to(cr, v.x(gx), v.y(b.ymin));
@@ -338,7 +344,10 @@ void draw_paths(const SceneLayers& l) {
   }
 }
 
-double marker_size(const View& v) { return std::clamp(0.09 * v.scale, 3.0, 6.0); }
+double marker_size(const View& v) {
+  return std::clamp(kSceneStyle.marker_per_metre * v.scale, kSceneStyle.marker_min,
+                    kSceneStyle.marker_max);
+}
 
 // 3. Goal markers.
 void draw_goals(const SceneLayers& l) {
@@ -346,9 +355,12 @@ void draw_goals(const SceneLayers& l) {
     const AgentParams& p = l.rec.scene.agents[a];
     if (!l.marked(a)) continue;
     if (a == 0) {
-      robot_goal(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), std::clamp(0.16 * l.v.scale, 5.0, 9.0));
+      robot_goal(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y),
+                 std::clamp(kSceneStyle.robot_goal_per_metre * l.v.scale,
+                            kSceneStyle.robot_goal_min, kSceneStyle.robot_goal_max));
     } else {
-      goal_cross(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), marker_size(l.v), agent_color(a), 1.6);
+      goal_cross(l.cr, l.v.x(p.goal.x), l.v.y(p.goal.y), marker_size(l.v), agent_color(a),
+                 kSceneStyle.goal_cross_width);
     }
   }
 }
@@ -392,7 +404,8 @@ void draw_starts(const SceneLayers& l) {
   for (int a = 0; a < l.n; ++a) {
     if (!l.marked(a)) continue;
     const Vec2 p = l.rec.scene.agents[a].start;
-    start_square(l.cr, l.v.x(p.x), l.v.y(p.y), 0.6 * marker_size(l.v), agent_color(a));
+    start_square(l.cr, l.v.x(p.x), l.v.y(p.y), kSceneStyle.start_half * marker_size(l.v),
+                 agent_color(a));
   }
 }
 
@@ -448,14 +461,17 @@ void draw_scene(cairo_t* cr, const EpisodeRecord& rec, const Bounds& b, const Vi
   if (style.scale_bar) scale_bar(cr, b, v);
 }
 
-double draw_legend(cairo_t* cr, double x, double y, double width, bool draw) {
-  constexpr double kFont = 11.0, kIcon = 22.0, kGap = 5.0, kSpacing = 18.0, kRow = 22.0;
-  using Icon = std::function<void(cairo_t*, double, double)>;  // centre of the icon
-  struct Entry {
-    std::string label;
-    Icon icon;
-  };
-  const std::vector<Entry> entries = {
+namespace {
+
+using Icon = std::function<void(cairo_t*, double, double)>;  // centre of the icon
+struct LegendEntry {
+  std::string label;
+  Icon icon;
+};
+
+// The legend's entries, each a label and its icon.
+const std::vector<LegendEntry>& legend_entries() {
+  static const std::vector<LegendEntry> entries = {
       {"robot",
        [](cairo_t* c, double cx, double cy) {
          circle(c, cx, cy, 7);
@@ -506,6 +522,14 @@ double draw_legend(cairo_t* cr, double x, double y, double width, bool draw) {
          }
        }},
   };
+  return entries;
+}
+
+}  // namespace
+
+double draw_legend(cairo_t* cr, double x, double y, double width, bool draw) {
+  constexpr double kFont = 11.0, kIcon = 22.0, kGap = 5.0, kSpacing = 18.0, kRow = 22.0;
+  const std::vector<LegendEntry>& entries = legend_entries();
   // Lay out left to right, wrapping; centre each row.
   std::vector<std::vector<std::pair<int, double>>> rows(1);
   double row_w = 0;

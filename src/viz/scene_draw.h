@@ -81,10 +81,36 @@ Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i);
   X(path_alpha_human, 0.6, "a human's trajectory")                                            \
   X(path_width_robot, 1.4, "")                                                                \
   X(path_width_human, 1.1, "")                                                                \
+  X(disc_outline_width, 1.4, "a disc's solid outline (a figure's last disc, a frame's current)") \
+  X(space_outline_width, 0.9, "a personal space's dashed outline ...")                        \
+  X(space_outline_width_violated, 1.4, "... while the robot is inside it")                    \
+  X(marker_per_metre, 0.09, "a human's goal cross: its half size per metre of scale ...")     \
+  X(marker_min, 3.0, "... at least")                                                          \
+  X(marker_max, 6.0, "... at most")                                                           \
+  X(goal_cross_width, 1.6, "its lines")                                                       \
+  X(start_half, 0.6, "a start square: its half side, in goal-cross sizes")                    \
+  X(start_outline_width, 1.3, "its outline")                                                  \
+  X(robot_goal_per_metre, 0.16, "the robot's goal, a ring: its radius per metre of scale ...") \
+  X(robot_goal_min, 5.0, "... at least")                                                      \
+  X(robot_goal_max, 9.0, "... at most")                                                       \
+  X(robot_goal_cross, 0.55, "its cross's half size, in ring radii")                           \
+  X(robot_goal_width, 1.4, "the ring's and the cross's lines")                                \
   X(spark_per_metre, 0.13, "a violation spark's radius per metre of scale ...")              \
   X(spark_min, 4.0, "... at least")                                                           \
   X(spark_max, 9.0, "... at most")                                                            \
-  X(scale_bar_fit, 0.3, "the scale bar: the longest offered length within this share of the width")
+  X(spark_rays, 8, "its rays")                                                                \
+  X(spark_inner, 0.38, "its inner radius, in outer radii")                                    \
+  X(spark_outline_alpha, 0.9, "its outline (spark_outline's colour)")                         \
+  X(spark_outline_width, 0.5, "")                                                             \
+  X(spark_now_width, 1.0, "the replay page's sparks of the step shown (spark_now's colour)")   \
+  X(grid_width, 0.5, "the grid's lines")                                                      \
+  X(scale_bar_fit, 0.3, "the scale bar: the longest offered length within this share of the width") \
+  X(scale_bar_inset, 12.0, "its distance from the view's lower left corner")                  \
+  X(scale_bar_thickness, 3.0, "")                                                             \
+  X(scale_bar_pad, 5.0, "the white box behind it: its margin left and right ...")             \
+  X(scale_bar_box_top, 22.0, "... its top above the bar's bottom ...")                        \
+  X(scale_bar_box_height, 28.0, "... its height ...")                                         \
+  X(scale_bar_box_alpha, 0.8, "... and its alpha")
 
 struct SceneStyleNumbers {
 #define SINAV_STYLE(name, value, what) double name = value;

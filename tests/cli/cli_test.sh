@@ -132,8 +132,8 @@ run "scene syntax error" 1 simulate --scenario "$TMP/syntax.yaml" &&
   expect_in "scene syntax error message" "$TMP/err" "$TMP/syntax.yaml:"
 run "missing scene file" 1 simulate --scenario "$TMP/none.yaml" &&
   expect_in "missing scene file message" "$TMP/err" "$TMP/none.yaml"
-run "scene file humans mismatch" 1 simulate --scenario "$TMP/good.yaml" --humans 5 &&
-  ok "scene file humans mismatch"
+run "scene file humans mismatch" 2 simulate --scenario "$TMP/good.yaml" --humans 5 &&
+  expect_in "scene file humans mismatch message" "$TMP/err" "--humans: 5 does not match the scene file"
 for f in "$SRC"/configs/scenes/*.yaml; do
   [ -e "$f" ] || continue
   run "shipped scene $(basename "$f")" 0 simulate --scenario "$f" --episodes 1 &&

@@ -32,7 +32,7 @@ TEST(ConfigValidate, MessagesNameTheKeyPath) {
   EXPECT_EQ(error_of([&] { x.validate(); }),
             "ppo.n_steps = 2048 must be divisible by train.num_envs = 3");
   x.train.num_envs = 16;
-  x.policy.activation = "gelu";
+  x.policy.activation = static_cast<Activation>(7);
   EXPECT_NE(error_of([&] { x.validate(); }).find("policy.activation"), std::string::npos);
 }
 

@@ -6,12 +6,13 @@
 #include <gtest/gtest.h>
 
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
 
 TEST(EpisodeLedger, AddsTheStepsEventsAndRewards) {
-  Scene scene = make_scene(scenario_by_name("passing_prox"), 0);
+  Scene scene = make_scene(named_scenario("passing_prox"), 0);
   World world = initial_world(scene);
   EpisodeLedger ledger;
   StepEvents events;
@@ -39,7 +40,7 @@ TEST(EpisodeLedger, AddsTheStepsEventsAndRewards) {
 }
 
 TEST(RobotEpisodeEnd, CollisionBeatsSuccessBeatsTimeout) {
-  Scene scene = make_scene(scenario_by_name("passing_prox"), 0);
+  Scene scene = make_scene(named_scenario("passing_prox"), 0);
   World world = initial_world(scene);
   StepEvents events;
   EXPECT_EQ(robot_episode_end(scene, world, events), EpisodeEnd::kRunning);
@@ -54,7 +55,7 @@ TEST(RobotEpisodeEnd, CollisionBeatsSuccessBeatsTimeout) {
 
 TEST(BaselineEpisode, LedgerAgreesWithTheObservedEvents) {
   for (BaselinePolicy policy : {BaselinePolicy::kStraight, BaselinePolicy::kOrca}) {
-    const Scene scene = make_scene(scenario_by_name("circle_crossing_he"), 3);
+    const Scene scene = make_scene(named_scenario("circle_crossing_he"), 3);
     SimWorkspace ws;
     int steps = 0, violations = 0, calls = 0;
     double last_time = -1.0;
@@ -79,7 +80,7 @@ TEST(BaselineEpisode, LedgerAgreesWithTheObservedEvents) {
 // humans step out of the way of a robot that drives straight on, standing ones cannot.
 TEST(BaselineEpisode, StandingPeopleCannotGiveWayWalkingOnesDo) {
   auto entries = [](const std::string& name) {
-    ScenarioSpec spec = scenario_by_name(name);
+    ScenarioSpec spec = named_scenario(name);
     spec.sim.human_robot_space = 1.0;
     SimWorkspace ws;
     const EpisodeLedger l = run_baseline_episode(make_scene(spec, 0), BaselinePolicy::kStraight, ws,

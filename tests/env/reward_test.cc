@@ -253,11 +253,11 @@ TEST(RewardWarmup, FadesPersonalSpaceInAndPreferredSpeedOut) {
 }
 
 TEST(RewardModelNames, ParseAndReject) {
-  for (const std::string& n : reward_model_names()) {
-    EXPECT_EQ(reward_model_name(parse_reward_model(n)), n);
+  for (const std::string& n : reward_model_names().names()) {
+    EXPECT_EQ(reward_model_name(reward_model_names().parse(n)), n);
   }
   try {
-    parse_reward_model("social");
+    reward_model_names().parse("social");
     FAIL();
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("socially_integrated"), std::string::npos);

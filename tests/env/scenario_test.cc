@@ -1,6 +1,7 @@
 // Every built-in scenario draws valid scenes, deterministically per seed, within the SPEC's
 // time limits.
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 #include <gtest/gtest.h>
 
@@ -27,7 +28,7 @@ bool is_pair(const std::string& n) { return is_fixed(n) || n == "pedestrian_zone
 
 TEST_P(BuiltInScenario, DrawsValidScenes) {
   const std::string name = GetParam();
-  const ScenarioSpec spec = scenario_by_name(name);
+  const ScenarioSpec spec = named_scenario(name);
   const int humans = scenario_num_humans(spec);
   EXPECT_EQ(humans, is_pair(name) ? 2 : 7);
   int homogeneous_scenes = 0;
@@ -119,7 +120,7 @@ TEST_P(BuiltInScenario, DrawsValidScenes) {
 }
 
 TEST(PedestrianZone, DrawsWalkingAndStandingPairsOfHoAndHeSpaces) {
-  const ScenarioSpec spec = scenario_by_name("pedestrian_zone");
+  const ScenarioSpec spec = named_scenario("pedestrian_zone");
   int standing = 0, homogeneous = 0;
   const int n = 400;
   for (uint64_t seed = 0; seed < n; ++seed) {
@@ -149,11 +150,11 @@ TEST(PedestrianZone, DrawsWalkingAndStandingPairsOfHoAndHeSpaces) {
   EXPECT_LT(standing, n / 2 + 40);
   EXPECT_GT(homogeneous, n / 2 - 40);
   EXPECT_LT(homogeneous, n / 2 + 40);
-  EXPECT_THROW(scenario_by_name("pedestrian_zone", 3), std::invalid_argument);
+  EXPECT_THROW(resolve_scenario("pedestrian_zone", 3), std::invalid_argument);
 }
 
 TEST(CircleCrossing, AntipodalGoalsAreTheAntipodePlusNoise) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing");
+  ScenarioSpec spec = named_scenario("circle_crossing");
   std::get<CircleCrossing>(spec.kind).goals = CircleGoals::kAntipodal;
   for (uint64_t seed = 0; seed < 100; ++seed) {
     const Scene s = make_scene(spec, seed);
@@ -166,7 +167,7 @@ TEST(CircleCrossing, AntipodalGoalsAreTheAntipodePlusNoise) {
 }
 
 TEST(CircleCrossing, UniformGoalsKeepTheMinimumDistanceAndSpread) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing");
+  ScenarioSpec spec = named_scenario("circle_crossing");
   auto& cc = std::get<CircleCrossing>(spec.kind);
   cc.min_goal_distance = 6.5;
   double shortest = 1e9, longest = 0.0;
@@ -185,7 +186,7 @@ TEST(CircleCrossing, UniformGoalsKeepTheMinimumDistanceAndSpread) {
 }
 
 TEST_P(BuiltInScenario, SeedFixesTheScene) {
-  const ScenarioSpec spec = scenario_by_name(GetParam());
+  const ScenarioSpec spec = named_scenario(GetParam());
   EXPECT_TRUE(same_scene(make_scene(spec, 42), make_scene(spec, 42)));
   if (is_fixed(GetParam())) {
     EXPECT_TRUE(same_scene(make_scene(spec, 1), make_scene(spec, 2)));  // deterministic layout
@@ -194,11 +195,11 @@ TEST_P(BuiltInScenario, SeedFixesTheScene) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(All, BuiltInScenario, ::testing::ValuesIn(scenario_names()));
+INSTANTIATE_TEST_SUITE_P(All, BuiltInScenario, ::testing::ValuesIn(built_in_scenario_names()));
 
 TEST(Scenario, CircleCrossingScalesTo200Humans) {
   for (int n : {1, 20, 50, 200}) {
-    const ScenarioSpec spec = scenario_by_name("circle_crossing_he", n);
+    const ScenarioSpec spec = resolve_scenario("circle_crossing_he", n);
     for (uint64_t seed = 0; seed < 20; ++seed) {
       const Scene s = make_scene(spec, seed);
       ASSERT_EQ(s.num_humans(), n);
@@ -209,17 +210,6 @@ TEST(Scenario, CircleCrossingScalesTo200Humans) {
       }
     }
   }
-}
-
-TEST(Scenario, UnknownNamesListTheValidOnes) {
-  try {
-    scenario_by_name("circle_crossing_xx");
-    FAIL() << "no exception";
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    for (const std::string& n : scenario_names()) EXPECT_NE(msg.find(n), std::string::npos) << msg;
-  }
-  EXPECT_THROW(scenario_by_name("passing_prox", 3), std::invalid_argument);
 }
 
 TEST(Scenario, TimeLimitFollowsTheSpec) {

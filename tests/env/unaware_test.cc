@@ -5,6 +5,7 @@
 
 #include "fixtures.h"
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 
@@ -44,7 +45,7 @@ TEST(UnawareHumans, IgnoreTheRobotButAvoidHumans) {
 }
 
 TEST(UnawareHumans, TheShareDecidesHowMany) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing", 40);
+  ScenarioSpec spec = resolve_scenario("circle_crossing", 40);
   auto unaware = [&](double share) {
     spec.humans.unaware_share = share;
     int n = 0;

@@ -6,13 +6,14 @@
 #include <set>
 
 #include "sinav/base/rng.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
 
 EnvConfig config(int history) {
   EnvConfig cfg;
-  cfg.scenario = scenario_by_name("circle_crossing");
+  cfg.scenario = named_scenario("circle_crossing");
   cfg.observation.history = history;
   cfg.observation.max_humans = 7;
   return cfg;

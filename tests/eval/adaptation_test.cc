@@ -6,6 +6,7 @@
 
 #include "fixtures.h"
 #include "sinav/eval/adaptation_report.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -127,7 +128,7 @@ TEST(Adaptation, OneBubbleForEverybodyHasSlopeZeroAndEntersTheLargerSpaces) {
 }
 
 TEST(Adaptation, MixedPairsGiveTheSecondHumanItsOwnSpace) {
-  AdaptationFamily passing{"passing", scenario_by_name("passing_prox"),
+  AdaptationFamily passing{"passing", named_scenario("passing_prox"),
                            ClearanceMeasure::kClosest, PassedHumans::kAll, true};
   AdaptationOptions options;
   options.grid = {0.0, 0.8};

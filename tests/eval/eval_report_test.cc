@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sinav/eval/evaluate.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -21,7 +22,7 @@ EvalResult orca_on_circle(int episodes) {
   EvalOptions opt;
   opt.episodes = episodes;
   opt.seed = 4;
-  EvalResult r = evaluate(eval_env_config(scenario_by_name("circle_crossing_he"), orca), orca, opt);
+  EvalResult r = evaluate(eval_env_config(named_scenario("circle_crossing_he"), orca), orca, opt);
   r.summary.scenario = "circle_crossing_he";
   return r;
 }

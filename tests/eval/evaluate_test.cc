@@ -11,8 +11,8 @@
 
 #include "fixtures.h"
 #include "sinav/base/rng.h"
-#include "sinav/eval/shield.h"
-#include "sinav/io/eth_ucy.h"
+#include "sinav/eval/shielded_policy.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -85,7 +85,7 @@ TEST(Evaluate, HumansKeepWalkingAfterTheRobotsSuccess) {
 }
 
 TEST(Evaluate, SameSeedsSameNumbers) {
-  const ScenarioSpec spec = scenario_by_name("circle_crossing_he");
+  const ScenarioSpec spec = named_scenario("circle_crossing_he");
   const RobotPolicy orca = baseline_robot_policy(BaselinePolicy::kOrca);
   EvalOptions opt;
   opt.episodes = 20;
@@ -108,7 +108,7 @@ TEST(Evaluate, SameSeedsSameNumbers) {
 TEST(Evaluate, RejectsAScenarioWithMoreHumansThanThePolicyObserves) {
   RobotPolicy p = baseline_robot_policy(BaselinePolicy::kOrca);
   p.observation.max_humans = 3;
-  EXPECT_THROW(eval_env_config(scenario_by_name("circle_crossing_ho", 7), p),
+  EXPECT_THROW(eval_env_config(resolve_scenario("circle_crossing_ho", 7), p),
                std::invalid_argument);
 }
 
@@ -117,7 +117,7 @@ TEST(Evaluate, RejectsAScenarioWithMoreHumansThanThePolicyObserves) {
 // the episode's record: the person the robot touches at its last step and that person's first step.
 TEST(Evaluate, TellsCollisionsWithPeopleWhoJustAppeared) {
   const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
-  const EnvConfig cfg = eval_env_config(recorded_scenario("univ"), straight);
+  const EnvConfig cfg = eval_env_config(named_scenario("univ"), straight);
   int collisions = 0, newcomers = 0, on_appearance = 0;
   for (int e = 0; e < 40; ++e) {
     EpisodeRecord rec;
@@ -161,9 +161,9 @@ TEST(Evaluate, AStopIsHonouredWithinOneStep) {
     RobotPolicy policy;
     ScenarioSpec spec;
   };
-  ScenarioSpec zara1 = recorded_scenario("zara1");
+  ScenarioSpec zara1 = named_scenario("zara1");
   zara1.sim.kinematics = Kinematics::kHolonomic;
-  const ScenarioSpec circle = scenario_by_name("circle_crossing_ho");
+  const ScenarioSpec circle = named_scenario("circle_crossing_ho");
   const std::vector<Case> cases = {
       {baseline_robot_policy(BaselinePolicy::kPredictive), circle},
       {baseline_robot_policy(BaselinePolicy::kPredictive), zara1},

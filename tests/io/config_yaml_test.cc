@@ -185,7 +185,7 @@ TEST(ConfigDefaults, EmptyFileIsTableI) {
   EXPECT_EQ(c.policy.lstm_hidden, 64);
   EXPECT_EQ(c.policy.policy_layers, (std::vector<int>{256, 256}));
   EXPECT_EQ(c.policy.value_layers, (std::vector<int>{256, 256}));
-  EXPECT_EQ(c.policy.activation, "relu");
+  EXPECT_EQ(c.policy.activation, Activation::kRelu);
   EXPECT_DOUBLE_EQ(c.policy.log_std_init, -1.0);  // our deviation from SB3's 0 (docs/results.md)
   EXPECT_DOUBLE_EQ(c.ppo.learning_rate, 3e-4);
   EXPECT_EQ(c.ppo.n_steps, 2048);
@@ -347,7 +347,7 @@ TEST(ConfigErrors, OutOfRange) {
       {"scenario:\n  humans_distribution:\n    r_prox: [0.8, 0.1]\n", "has min > max"},
       {"sim:\n  dt: 0\n", "cfg.yaml:2: key 'sim.dt': 0 is out of range (allowed: [0.001, 10] s)"},
       {"scenario:\n  name: corridor\n",
-       "cfg.yaml:2: key 'scenario.name': 'corridor' is not allowed (allowed: circle_crossing, "},
+       "cfg.yaml:2: key 'scenario.name': unknown scenario 'corridor' (valid: circle_crossing, "},
       {"scenario:\n  name: passing_noprox\n  humans: 3\n",
        "cfg.yaml:3: key 'scenario.humans': 3 is not allowed (allowed: 2;"},
       {"scenario:\n  name: passing_prox\n  circle_radius: 3\n",
@@ -605,8 +605,9 @@ TEST_F(SceneFileConfig, RelativeToTheConfigFileAndRoundTrips) {
               load_experiment_config(cfg_path, {"scenario.robot.radius=0.2"});
             }).find("does not apply to a scene file"),
             std::string::npos);
-  const std::string missing =
-      error_of([&] { load_experiment_config(cfg_path, {"scenario.name=scenes/none.yaml"}); });
+  // A scene file that cannot be read is the file's fault (a runtime error), placed at the key.
+  const std::string missing = error_of<std::runtime_error>(
+      [&] { load_experiment_config(cfg_path, {"scenario.name=scenes/none.yaml"}); });
   EXPECT_NE(missing.find("--set scenario.name: key 'scenario.name': cannot use the scene file"),
             std::string::npos)
       << missing;

@@ -5,6 +5,7 @@
 #include <variant>
 
 #include "sinav/io/config_yaml.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/reproduce/reproduce.h"
 
 namespace sinav {
@@ -89,7 +90,7 @@ TEST(ScenarioInWorld, TakesTheTrainedWorldAndKeepsItsProxemics) {
   ASSERT_NE(circle, nullptr);
   EXPECT_EQ(circle->radius, 5.5);
   EXPECT_EQ(circle->proxemics,
-            std::get<CircleCrossing>(scenario_by_name("circle_crossing_he").kind).proxemics);
+            std::get<CircleCrossing>(named_scenario("circle_crossing_he").kind).proxemics);
   EXPECT_EQ(he.sim.human_robot_space, 0.25);
   const ScenarioSpec passing = scenario_in_world("passing_prox", cfg);
   EXPECT_TRUE(std::holds_alternative<Passing>(passing.kind));

@@ -26,7 +26,7 @@ using test::temp_path;
 std::string export_model(const std::string& name, const std::string& activation) {
   torch::manual_seed(11);
   PolicyConfig pc;
-  pc.activation = activation;
+  pc.activation = activation_names().parse(activation);
   ActorCritic model(pc, kRow);
   {
     torch::NoGradGuard no_grad;
@@ -124,11 +124,11 @@ TEST(FusedInference, AnotherScriptKeepsItsTorchScript) {
 }
 
 TEST(FusedInference, UnknownInferenceNameIsRefused) {
-  EXPECT_EQ(parse_policy_inference("torchscript"), PolicyInference::kTorchScript);
+  EXPECT_EQ(policy_inference_names().parse("torchscript"), PolicyInference::kTorchScript);
   try {
-    parse_policy_inference("onnx");
+    policy_inference_names().parse("onnx");
     FAIL();
-  } catch (const std::runtime_error& e) {
+  } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("'onnx' (valid: fused, torchscript)"), std::string::npos)
         << e.what();
   }

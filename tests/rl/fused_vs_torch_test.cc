@@ -24,7 +24,7 @@ nn::NetShape shape_of(const PolicyConfig& pc) {
   s.hidden = pc.lstm_hidden;
   s.policy_layers = pc.policy_layers;
   s.value_layers = pc.value_layers;
-  s.tanh = pc.activation == "tanh";
+  s.tanh = pc.activation == Activation::kTanh;
   return s;
 }
 
@@ -179,7 +179,7 @@ TEST(FusedVsTorch, PaddedRowsGradientsMatch) { compare(PolicyConfig{}, true, 21)
 
 TEST(FusedVsTorch, TanhAndOtherWidthsGradientsMatch) {
   PolicyConfig pc;
-  pc.activation = "tanh";
+  pc.activation = Activation::kTanh;
   pc.lstm_hidden = 16;
   pc.policy_layers = {32};
   pc.value_layers = {24, 8, 12};

@@ -33,7 +33,7 @@ ExperimentConfig small_config() {
   c.policy.lstm_hidden = 6;
   c.policy.policy_layers = {12, 10};
   c.policy.value_layers = {8};
-  c.policy.activation = "tanh";
+  c.policy.activation = Activation::kTanh;
   return c;
 }
 

@@ -1,5 +1,5 @@
 // The seeded paper network and temporary model paths shared by the TorchScript tests
-// (export in policy_test.cc, loading in policy_runner_test.cc). Includes libtorch.
+// (export in policy_test.cc, loading in policy_file_test.cc). Includes libtorch.
 #pragma once
 
 #include <gtest/gtest.h>

@@ -7,6 +7,7 @@
 #include "fixtures.h"
 #include "sinav/env/episode.h"
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -76,7 +77,7 @@ constexpr int kEpisodes = test::kSanitized ? 100 : 1000;
 // dissolve slowly), after 60 s: 0. Asserted: zero overlap (tolerance 0 m) and everyone at its
 // goal within 60 s. (Under sanitizers: the first 100 episodes.)
 TEST(CrowdInvariants, CircleCrossingOfEightOrcaAgentsHasNoOverlapAndEveryoneArrives) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing_he", 7);
+  ScenarioSpec spec = resolve_scenario("circle_crossing_he", 7);
   spec.name = "circle_crossing c=0.5 no personal space";
   spec.humans.cooperation_min = spec.humans.cooperation_max = 0.5;
   spec.humans.r_prox_min = spec.humans.r_prox_max = 0.0;
@@ -100,7 +101,7 @@ TEST(CrowdInvariants, CircleCrossingOfEightOrcaAgentsHasNoOverlapAndEveryoneArri
 // average (3x the measured 0.32) and at most 25% of episodes with a violation (measured 15%),
 // at most 8% of episodes unfinished (measured 4.4%).
 TEST(CrowdInvariants, CircleCrossingHeterogeneousHumans) {
-  ScenarioSpec spec = scenario_by_name("circle_crossing_he");
+  ScenarioSpec spec = named_scenario("circle_crossing_he");
   spec.sim.kinematics = Kinematics::kHolonomic;
   const CrowdStats st = run_crowd(spec, kEpisodes, 60.0);
   EXPECT_EQ(st.hh_collisions, 0);

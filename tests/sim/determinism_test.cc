@@ -9,6 +9,7 @@
 #include "sinav/base/thread_pool.h"
 #include "sinav/env/episode.h"
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -50,8 +51,8 @@ ScenarioSpec first_defaults(ScenarioSpec spec) {
 }
 
 TEST(Determinism, HalfSpaceWorldKeepsItsHashes) {
-  ScenarioSpec large = scenario_by_name("circle_crossing_he", 99);
-  ScenarioSpec small = scenario_by_name("circle_crossing_he", 7);
+  ScenarioSpec large = resolve_scenario("circle_crossing_he", 99);
+  ScenarioSpec small = resolve_scenario("circle_crossing_he", 7);
   large.sim.human_robot_space = small.sim.human_robot_space = 0.5;
   ThreadPool two(2);
   EXPECT_EQ(hash_after_200_steps(make_scene(large, 7), &two), kGoldenLargeHalfSpace);
@@ -59,15 +60,15 @@ TEST(Determinism, HalfSpaceWorldKeepsItsHashes) {
 }
 
 TEST(Determinism, FirstDefaultsKeepTheirHashes) {
-  const Scene large = make_scene(first_defaults(scenario_by_name("circle_crossing_he", 99)), 7);
-  const Scene small = make_scene(first_defaults(scenario_by_name("circle_crossing_he", 7)), 7);
+  const Scene large = make_scene(first_defaults(resolve_scenario("circle_crossing_he", 99)), 7);
+  const Scene small = make_scene(first_defaults(resolve_scenario("circle_crossing_he", 7)), 7);
   ThreadPool two(2);
   EXPECT_EQ(hash_after_200_steps(large, &two), kGoldenLargeFirstDefaults);
   EXPECT_EQ(hash_after_200_steps(small, nullptr), kGoldenSmallFirstDefaults);
 }
 
 TEST(Determinism, LargeCrowdSameHashForAnyThreadCount) {
-  const Scene scene = make_scene(scenario_by_name("circle_crossing_he", 99), 7);
+  const Scene scene = make_scene(resolve_scenario("circle_crossing_he", 99), 7);
   ASSERT_TRUE(uses_grid(scene));
   ThreadPool one(1), two(2);
   const uint64_t h0 = hash_after_200_steps(scene, nullptr);
@@ -80,7 +81,7 @@ TEST(Determinism, LargeCrowdSameHashForAnyThreadCount) {
 }
 
 TEST(Determinism, SmallCrowdSameHashForAnyThreadCount) {
-  const Scene scene = make_scene(scenario_by_name("circle_crossing_he", 7), 7);
+  const Scene scene = make_scene(resolve_scenario("circle_crossing_he", 7), 7);
   ASSERT_FALSE(uses_grid(scene));
   ThreadPool one(1), two(2);
   const uint64_t h1 = hash_after_200_steps(scene, &one);
@@ -91,7 +92,7 @@ TEST(Determinism, SmallCrowdSameHashForAnyThreadCount) {
 }
 
 TEST(Determinism, HashSeesEveryField) {
-  const Scene scene = make_scene(scenario_by_name("circle_crossing_he", 3), 1);
+  const Scene scene = make_scene(resolve_scenario("circle_crossing_he", 3), 1);
   const World w = initial_world(scene);
   const uint64_t h = hash_world(w);
   World a = w;

@@ -62,11 +62,11 @@ TEST(RobotAction, ActionTowardReachesTheDesiredVelocityWhenItCan) {
 }
 
 TEST(BaselinePolicyNames, ParseTheNamesAndRejectOthers) {
-  for (const std::string& name : baseline_policy_names()) {
-    EXPECT_NO_THROW(parse_baseline_policy(name));
+  for (const std::string& name : baseline_policy_names().names()) {
+    EXPECT_NO_THROW(baseline_policy_names().parse(name));
   }
-  EXPECT_EQ(parse_baseline_policy("orca"), BaselinePolicy::kOrca);
-  EXPECT_THROW(parse_baseline_policy("dwa"), std::invalid_argument);
+  EXPECT_EQ(baseline_policy_names().parse("orca"), BaselinePolicy::kOrca);
+  EXPECT_THROW(baseline_policy_names().parse("dwa"), std::invalid_argument);
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/viz/replay_html.h"
 
 #include <gtest/gtest.h>
@@ -10,7 +11,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sinav/io/eth_ucy.h"
 #include "viz/scene_draw.h"
 #include "viz/viz_fixtures.h"
 
@@ -107,7 +107,7 @@ TEST(ReplayHtml, DataIsWhatTheFiguresDraw) {
 // which it is present, and it has no start and goal markers.
 TEST(ReplayHtml, RecordedPeopleCarryTheirSpan) {
   EpisodeRecord rec;
-  rec.scene = make_scene(recorded_scenario("zara1"), 3);
+  rec.scene = make_scene(named_scenario("zara1"), 3);
   rec.policy = "straight";
   SimWorkspace ws;
   rec.end = run_baseline_episode(rec.scene, BaselinePolicy::kStraight, ws,

@@ -8,6 +8,7 @@
 #include "sinav/env/episode.h"
 #include "sinav/env/scenario.h"
 #include "sinav/eval/record.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 
@@ -19,7 +20,7 @@ inline EpisodeRecord record_episode(const std::string& scenario, BaselinePolicy 
                                     uint64_t seed, double human_cooperation = -1.0,
                                     int walk_on_steps = 200) {
   EpisodeRecord rec;
-  rec.scene = make_scene(scenario_by_name(scenario), seed);
+  rec.scene = make_scene(named_scenario(scenario), seed);
   if (human_cooperation >= 0.0) {
     for (int i = 1; i < rec.scene.num_agents(); ++i) {
       rec.scene.agents[i].cooperation = human_cooperation;

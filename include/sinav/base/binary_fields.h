@@ -27,6 +27,10 @@ class BinaryFieldWriter : public FieldVisitor {
   void widths(const Field&, std::vector<int>& v, const IntRange&, const IntRange&) override {
     out_.put_vector(v);
   }
+  void point(const Field&, Vec2& v, const RealRange&) override {
+    out_.put(v.x);
+    out_.put(v.y);
+  }
 
  private:
   BinaryWriter& out_;
@@ -50,9 +54,28 @@ class BinaryFieldReader : public FieldVisitor {
   void widths(const Field&, std::vector<int>& v, const IntRange&, const IntRange&) override {
     in_.get_vector(&v);
   }
+  void point(const Field&, Vec2& v, const RealRange&) override {
+    v.x = in_.get<double>();
+    v.y = in_.get<double>();
+  }
 
  private:
   BinaryReader& in_;
 };
+
+// A struct written and read by its field table (`for_each_field(T&, FieldVisitor&)`), every field
+// in the table's order.
+template <typename T>
+void write_fields(T value, BinaryWriter& out) {
+  BinaryFieldWriter w(out);
+  for_each_field(value, w);
+}
+template <typename T>
+T read_fields(BinaryReader& in) {
+  T value;
+  BinaryFieldReader r(in);
+  for_each_field(value, r);
+  return value;
+}
 
 }  // namespace sinav

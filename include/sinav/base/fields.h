@@ -11,6 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "sinav/base/math.h"
+#include "sinav/base/name_table.h"
+
 namespace sinav {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -53,6 +56,8 @@ class FieldVisitor {
   // A list of `count` positive layer widths.
   virtual void widths(const Field& f, std::vector<int>& v, const IntRange& count,
                       const IntRange& width) = 0;
+  // A position, both coordinates in r. Readers require it (no place is a default).
+  virtual void point(const Field& f, Vec2& v, const RealRange& r) = 0;
 };
 
 // Adapters for fields stored as int or as an enum (the visitor sees int64 / an index).
@@ -63,10 +68,9 @@ inline void int_field(FieldVisitor& v, const Field& f, int& value, const IntRang
 }
 
 template <typename Enum>
-void enum_field(FieldVisitor& v, const Field& f, Enum& value,
-                const std::vector<std::string>& names) {
+void enum_field(FieldVisitor& v, const Field& f, Enum& value, const NameTable<Enum>& names) {
   int index = static_cast<int>(value);
-  v.choice(f, index, names);
+  v.choice(f, index, names.names());
   value = static_cast<Enum>(index);
 }
 
@@ -90,6 +94,7 @@ class RangeCheck : public FieldVisitor {
   void interval(const Field& f, double& lo, double& hi, const RealRange& r) override;
   void widths(const Field& f, std::vector<int>& v, const IntRange& count,
               const IntRange& width) override;
+  void point(const Field& f, Vec2& v, const RealRange& r) override;
 
  private:
   std::string path(const char* key) const;
@@ -112,6 +117,7 @@ class TopLevelKeys : public FieldVisitor {
   void widths(const Field& f, std::vector<int>&, const IntRange&, const IntRange&) override {
     add(f);
   }
+  void point(const Field& f, Vec2&, const RealRange&) override { add(f); }
 
  private:
   void add(const Field& f);

@@ -7,13 +7,18 @@
 #include <string>
 #include <vector>
 
+#include "sinav/base/name_table.h"
+
 namespace sinav {
+
+enum class Activation { kRelu, kTanh };
+const NameTable<Activation>& activation_names();  // relu, tanh
 
 struct PolicyConfig {
   int lstm_hidden = 64;                     // LSTM hidden size over the human rows
   std::vector<int> policy_layers{256, 256}; // actor MLP
   std::vector<int> value_layers{256, 256};  // critic MLP
-  std::string activation = "relu";          // relu | tanh
+  Activation activation = Activation::kRelu;  // of the MLPs' hidden layers
   double log_std_init = -1.0;  // initial log std of the Gaussian (SB3: 0; see docs/ppo.md)
 };
 
@@ -39,7 +44,10 @@ enum class TrainBackend {
   kFused,  // hand-written forward/backward on OpenBLAS (src/nn)
   kTorch,  // libtorch autograd, the reference
 };
-const char* train_backend_name(TrainBackend backend);  // fused, torch
+const NameTable<TrainBackend>& train_backend_names();  // fused, torch
+inline const char* train_backend_name(TrainBackend backend) {
+  return train_backend_names().c_str(backend);
+}
 
 struct TrainConfig {
   int64_t total_steps = 2'000'000;  // env steps

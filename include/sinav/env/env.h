@@ -25,12 +25,12 @@ enum class InvalidActionPolicy {
 };
 
 struct EnvConfig {
-  ScenarioSpec scenario = scenario_by_name("circle_crossing");
+  ScenarioSpec scenario = {"circle_crossing", CircleCrossing{}, {}, {}, {}};  // HO or HE, 1/2 each
   ObservationConfig observation;
   RewardModel reward_model = RewardModel::kSociallyIntegrated;
   RewardWeights reward;
   InvalidActionPolicy invalid_action = InvalidActionPolicy::kReject;
-  // The safety shield (sim/shield.h) inside the env: a vetoed action is replaced by the shield's
+  // The safety shield (plan/safety_shield.h) inside the env: a vetoed action is replaced by the shield's
   // before the robot moves, and the step's reward loses shield_penalty. For training a policy
   // with the shield in the loop; evaluation puts it around the policy instead (--shield).
   bool shield = false;

@@ -17,10 +17,10 @@
 
 namespace sinav {
 
-// Name tables, by enum value (one per enum; the CLI, the configs and Python use them).
-const std::vector<std::string>& circle_goals_names();       // antipodal, uniform
-const std::vector<std::string>& social_weighting_names();   // uniform, inverse_distance
-const std::vector<std::string>& invalid_action_names();     // reject, zero
+// The name tables of the env config's enums.
+const NameTable<CircleGoals>& circle_goals_names();            // antipodal, uniform
+const NameTable<SocialWeighting>& social_weighting_names();    // uniform, inverse_distance
+const NameTable<InvalidActionPolicy>& invalid_action_names();  // reject, zero
 
 // The keys of the human distribution that act on a scenario's people: all of them for generated
 // humans; r_prox and radius only for recorded people who replay their tracks; cooperation and

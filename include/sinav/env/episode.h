@@ -4,7 +4,9 @@
 
 #include <functional>
 
+#include "sinav/base/name_table.h"
 #include "sinav/sim/events.h"
+#include "sinav/plan/baseline_driver.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 
@@ -56,6 +58,7 @@ EpisodeLedger run_baseline_episode(const Scene& scene, BaselinePolicy policy, Si
 EpisodeLedger run_baseline_episode(const Scene& scene, BaselineDriver& driver, SimWorkspace& ws,
                                    const StepObserver& observer = nullptr);
 
-const char* episode_end_name(EpisodeEnd end);
+const NameTable<EpisodeEnd>& episode_end_names();  // running, success, collision, timeout
+inline const char* episode_end_name(EpisodeEnd end) { return episode_end_names().c_str(end); }
 
 }  // namespace sinav

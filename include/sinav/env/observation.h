@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "sinav/base/binary.h"
+#include "sinav/base/name_table.h"
 #include "sinav/sim/world.h"
 
 namespace sinav {
@@ -36,7 +37,7 @@ enum class ObservationFrame {
   kGoal,     // gym-collision-avoidance's: x axis toward the goal (dp_g = (d_g, 0)), theta the
              // heading relative to the goal direction, in (-pi, pi]
 };
-const std::vector<std::string>& observation_frame_names();  // world, heading, goal (by value)
+const NameTable<ObservationFrame>& observation_frame_names();  // world, heading, goal
 
 struct ObservationConfig;
 // The options beyond the paper's rows that a config turns on, as a model file names them:
@@ -45,7 +46,7 @@ std::string observation_cues(const ObservationConfig& config);
 // Sets them from such a text; throws std::invalid_argument naming an unknown cue.
 void set_observation_cues(const std::string& cues, ObservationConfig* config);
 inline const char* observation_frame_name(ObservationFrame f) {
-  return observation_frame_names()[static_cast<int>(f)].c_str();
+  return observation_frame_names().c_str(f);
 }
 
 struct ObservationConfig {

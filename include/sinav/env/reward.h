@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sinav/base/name_table.h"
 #include "sinav/env/episode.h"
 #include "sinav/sim/events.h"
 #include "sinav/sim/world.h"
@@ -30,7 +31,7 @@ enum class ProxemicPayment {
   kEveryStep,  // on every step the robot is inside the space
   kPerEntry,   // once, on the step the robot enters a space it was not inside at the step before
 };
-const std::vector<std::string>& proxemic_payment_names();  // every_step, per_entry (by value)
+const NameTable<ProxemicPayment>& proxemic_payment_names();  // every_step, per_entry
 
 struct RewardWeights {
   double goal = 4.0;            // R_g
@@ -65,9 +66,9 @@ struct RewardTerms {
   double total = 0.0;
 };
 
-const std::vector<std::string>& reward_model_names();  // socially_integrated, socially_aware, collision_avoidance
-RewardModel parse_reward_model(const std::string& name);  // throws listing the valid names
-const char* reward_model_name(RewardModel model);
+// socially_integrated, socially_aware, collision_avoidance
+const NameTable<RewardModel>& reward_model_names();
+inline const char* reward_model_name(RewardModel model) { return reward_model_names().c_str(model); }
 
 // The weights a training run uses `progress` (0 to 1) of the way through its reward warm-up
 // (train.reward_warmup_steps): the personal-space penalty R_prox fades in from 0 and, for the

@@ -1,5 +1,7 @@
 // Scenarios (SPEC §4): how an episode's agents are placed and parameterised. A closed set of
-// generators held in a std::variant, plus scenes read from YAML files. One seed fixes a scene.
+// kinds held in a std::variant (generators, scene files, recorded scenes, mixtures), each drawn
+// by make_scene; one seed fixes a scene. Their names are the catalogue's
+// (io/scenario_catalogue.h).
 #pragma once
 
 #include <cstdint>
@@ -10,7 +12,7 @@
 #include <vector>
 
 #include "sinav/env/recording.h"
-#include "sinav/sim/oracle.h"
+#include "sinav/plan/planners.h"
 #include "sinav/sim/world.h"
 
 namespace sinav {
@@ -89,7 +91,8 @@ struct FileScenario {
 // of the scene's recordings, the robot walking straight across the crowd's main direction, from
 // a start to a goal nobody passes near in the window. docs/recorded.md gives the rule.
 struct RecordedScene {
-  std::vector<std::shared_ptr<const Recording>> recordings;  // the scene's files
+  std::vector<std::string> files;  // the recordings' files: data/eth_ucy/FILE.txt
+  std::vector<std::shared_ptr<const Recording>> recordings;  // read from them (io/eth_ucy.h)
   HumanPolicy people = HumanPolicy::kReplay;  // kReplay or kReplayReactive
   double min_path = 6.0;    // m, the robot's start-goal distance, at least
   double max_path = 12.0;   // m, at most
@@ -152,18 +155,10 @@ int scenario_generated_humans(const ScenarioSpec& spec);
 // Sets the number of humans of the scenario's circle or square crossing; false when it has none.
 bool set_scenario_generated_humans(ScenarioSpec& spec, int humans);
 
-// The built-in names: circle_crossing (HO/HE mix), circle_crossing_ho, circle_crossing_he,
-// passing_prox, passing_noprox, standing_prox, standing_noprox, pedestrian_zone, square_crossing.
-const std::vector<std::string>& scenario_names();
-
-// A built-in scenario by name (scene files: io/scenario_yaml.h's resolve_scenario). num_humans < 0
-// keeps the default. Throws std::invalid_argument listing the valid names.
-ScenarioSpec scenario_by_name(const std::string& name, int num_humans = -1);
-
 // The number of humans the scenario makes (a recorded scene: the most people at once).
 int scenario_num_humans(const ScenarioSpec& spec);
 
-// Who the scenario's people are, for the oracles (sim/oracle.h): of a mixture the least replayed
+// Who the scenario's people are, for the oracles (plan/planners.h): of a mixture the least replayed
 // part's (replayed, then reactive, then simulated), whose name goes to *part.
 ScenePeople scenario_people(const ScenarioSpec& spec, std::string* part);
 

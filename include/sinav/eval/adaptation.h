@@ -26,7 +26,7 @@ enum class ClearanceMeasure {
                // start (m): the robot's own clearance from people who stand, whatever small
                // steps aside they take
 };
-const std::vector<std::string>& clearance_measure_names();  // closest, deviation, from_start
+const NameTable<ClearanceMeasure>& clearance_measure_names();  // closest, deviation, from_start
 
 // Which humans of an episode are samples.
 enum class PassedHumans {

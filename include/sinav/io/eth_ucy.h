@@ -1,5 +1,5 @@
 // The ETH/UCY recordings (data/eth_ucy/, its README): a strict reader for the plain-text format
-// `frame  id  x  y` and the five standard scenes as scenario names (docs/scenarios.md).
+// `frame  id  x  y`, and the recorded scenes' recordings (their names: io/scenario_catalogue.h).
 #pragma once
 
 #include <cstddef>
@@ -32,24 +32,14 @@ Recording read_eth_ucy(const std::string& path);
 // data/eth_ucy.
 std::string eth_ucy_dir();
 
-// eth, hotel, univ, zara1, zara2 and the same with _reactive (replay_reactive people).
-const std::vector<std::string>& recorded_scene_names();
-bool is_recorded_scene_name(const std::string& name);
-
-// The files of a scene (without the directory): eth biwi_eth; hotel biwi_hotel; univ
-// students001, students003; zara1 crowds_zara01; zara2 crowds_zara02.
-std::vector<std::string> recorded_scene_files(const std::string& name);
-
-// The scenario of a recorded scene name, with the default walks beyond the view
-// (RecordedScene::walks_beyond_view); each file is read once per walk length while any scenario
-// holds it. A recording that cannot be read throws std::runtime_error naming the file.
-ScenarioSpec recorded_scenario(const std::string& name);
+// Fills rs->recordings from the files rs->files (data/eth_ucy/FILE.txt) with walks beyond the
+// view of rs->walks_beyond_view seconds, and rs->max_people; each file is read once per walk
+// length while any scenario holds it (a file changed after that is read again). A recording that
+// cannot be read throws std::runtime_error naming the file.
+void load_recordings(RecordedScene* rs);
 
 // Gives the spec's recorded scene, or every recorded part of its mixture, walks beyond the view
 // of `seconds` (`scenario.walks_beyond_view`; 0: the recordings as they are).
 void set_walks_beyond_view(ScenarioSpec& spec, double seconds);
-
-// Every scenario name: the built-in ones, then the recorded scenes.
-std::vector<std::string> all_scenario_names();
 
 }  // namespace sinav

@@ -26,19 +26,4 @@ bool is_scene_path(const std::string& name);
 // than an experiment config. False for a file that cannot be read or parsed.
 bool is_scene_file(const std::string& path);
 
-// Whether a scenario name is a mixture of scenarios: parts joined by '+'.
-bool is_mixture_name(const std::string& name);
-
-// A mixture (ScenarioMixture) from its name: parts joined by '+', each a built-in or recorded
-// scenario name with an optional weight `*W` (W > 0, default 1), e.g. `circle_crossing*3+hotel+
-// univ+zara1+zara2`: 3/7 of the episodes in the circle crossing, 1/7 in each scene. Throws
-// std::invalid_argument naming the part that is wrong.
-ScenarioSpec mixture_scenario(const std::string& name);
-
-// A built-in scenario (scenario_by_name), a recorded scene, a mixture or, for a scene path, the
-// file's agents and time limit as a FileScenario with its sim section as the spec's SimConfig.
-// num_humans < 0 keeps the count; a scene file's count cannot change. Throws std::invalid_argument
-// naming the name or the file.
-ScenarioSpec resolve_scenario(const std::string& name, int num_humans = -1);
-
 }  // namespace sinav

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "sinav/base/name_table.h"
 #include "sinav/config/experiment_config.h"
 
 namespace sinav {
@@ -99,6 +100,9 @@ SweepCellStatus sweep_cell_status(const SweepPlan& plan, const SweepCell& cell);
 inline SweepCellState sweep_cell_state(const SweepPlan& plan, const SweepCell& cell) {
   return sweep_cell_status(plan, cell).state;
 }
-const char* sweep_cell_state_name(SweepCellState state);
+const NameTable<SweepCellState>& sweep_cell_state_names();
+inline const char* sweep_cell_state_name(SweepCellState state) {
+  return sweep_cell_state_names().c_str(state);
+}
 
 }  // namespace sinav

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "sinav/base/name_table.h"
 #include "sinav/env/policy_runner.h"
 
 namespace sinav {
@@ -15,8 +16,7 @@ namespace sinav {
 // not the exporter's network falls back to TorchScript). kTorchScript: libtorch's interpreter of
 // the file's own script, the reference. Actions agree to ~1e-6 (docs/ppo.md, "Inference").
 enum class PolicyInference { kFused, kTorchScript };
-const std::vector<std::string>& policy_inference_names();         // "fused", "torchscript"
-PolicyInference parse_policy_inference(const std::string& name);  // throws naming the valid ones
+const NameTable<PolicyInference>& policy_inference_names();  // fused, torchscript
 
 // Throws std::runtime_error naming the file if it is missing, a directory, damaged (its seal),
 // not a sinav policy, or its attributes are out of range or contradict each other.

@@ -13,10 +13,8 @@
 namespace sinav {
 
 enum class Kinematics { kUnicycle, kHolonomic };
-const std::vector<std::string>& kinematics_names();  // unicycle, holonomic (by enum value)
-inline const char* kinematics_name(Kinematics k) {
-  return kinematics_names()[static_cast<int>(k)].c_str();
-}
+const NameTable<Kinematics>& kinematics_names();  // unicycle, holonomic
+inline const char* kinematics_name(Kinematics k) { return kinematics_names().c_str(k); }
 
 // How a human (or the robot, for the non-learning robot policies) chooses its velocity.
 enum class HumanPolicy {
@@ -29,8 +27,8 @@ enum class HumanPolicy {
                     // ORCA (personal space, cooperation) against everyone it sees
   kReplayUnaware,   // as kReplayReactive against the other humans only: never sees the robot
 };
-// orca, static, orca_unaware, replay, replay_reactive, replay_unaware (by enum value)
-const std::vector<std::string>& human_policy_names();
+// orca, static, orca_unaware, replay, replay_reactive, replay_unaware
+const NameTable<HumanPolicy>& human_policy_names();
 
 // Constant per-agent parameters for one episode (the hidden state s^h plus the radius).
 struct AgentParams {
@@ -43,6 +41,13 @@ struct AgentParams {
   double start_heading = 0.0;  // rad, initial heading (used by the unicycle robot)
   HumanPolicy policy = HumanPolicy::kOrca;
 };
+
+// Which of an agent's fields a visit of its field table covers: every one (the checkpoint's env
+// state, the fingerprint of a scene file's agents), or the keys a scene file gives its robot
+// (start, goal, radius, v_pref, heading) or a human (start, goal, radius, v_pref, c, r_prox, and
+// policy: orca, static or orca_unaware), docs/scenarios.md.
+enum class AgentFields { kAll, kSceneRobot, kSceneHuman };
+void for_each_field(AgentParams& a, FieldVisitor& v, AgentFields fields = AgentFields::kAll);
 
 // How much personal space a human keeps from another human (SPEC §2: "they react according to
 // d_ij >= 0 and thus respect each proxemic radius"). The surface distance human i plans with.
@@ -122,14 +127,12 @@ struct World {
   int num_agents() const { return static_cast<int>(pos.size()); }
 };
 
-const std::vector<std::string>& human_human_space_names();  // max, own, sum (by enum value)
-const std::vector<std::string>& human_at_goal_names();      // stop, return
+const NameTable<HumanHumanSpace>& human_human_space_names();  // max, own, sum
+const NameTable<HumanAtGoal>& human_at_goal_names();          // stop, return
 inline const char* human_human_space_name(HumanHumanSpace rule) {
-  return human_human_space_names()[static_cast<int>(rule)].c_str();
+  return human_human_space_names().c_str(rule);
 }
-inline const char* human_at_goal_name(HumanAtGoal rule) {
-  return human_at_goal_names()[static_cast<int>(rule)].c_str();
-}
+inline const char* human_at_goal_name(HumanAtGoal rule) { return human_at_goal_names().c_str(rule); }
 
 // No episode runs longer than this many steps (at dt = 0.2 s, 5.6 simulated hours): a scene with
 // far-away goals or a tiny v_pref ends with a timeout instead of running for years.

@@ -39,7 +39,7 @@
     var a, p, s;
     ctx.fillStyle = "#fff"; ctx.fillRect(0, 0, canvas.width, canvas.height);
     // The grid (1 m, coarser for large scenes: scene_draw.cc's grid_spacing).
-    ctx.strokeStyle = "#e8e8ea"; ctx.lineWidth = 1; ctx.beginPath();
+    ctx.strokeStyle = rgba(STYLE.grid, 1); ctx.lineWidth = SC.grid_width; ctx.beginPath();
     var gs = e.grid;
     for (var gx = Math.ceil(v.xmin / gs) * gs; gx <= v.xmax; gx += gs) { ctx.moveTo(X(gx), Y(v.ymin)); ctx.lineTo(X(gx), Y(v.ymax)); }
     for (var gy = Math.ceil(v.ymin / gs) * gs; gy <= v.ymax; gy += gs) { ctx.moveTo(X(v.xmin), Y(gy)); ctx.lineTo(X(v.xmax), Y(gy)); }
@@ -51,17 +51,25 @@
       ctx.strokeStyle = rgba(color(a), a === 0 ? SC.path_alpha_robot : SC.path_alpha_human);
       ctx.lineWidth = a === 0 ? SC.path_width_robot : SC.path_width_human; ctx.stroke();
     }
-    // Goals and starts.
+    // Goals and starts, as scene_draw.cc draws them: a cross for a human's goal, a ring with a
+    // cross for the robot's, a square for a start.
+    var h = clamp(SC.marker_per_metre * v.s, SC.marker_min, SC.marker_max);
+    var ring = clamp(SC.robot_goal_per_metre * v.s, SC.robot_goal_min, SC.robot_goal_max);
     for (a = 0; a < n; a++) {
       if (e.agents[a].span) continue;
-      var g = e.agents[a].goal, st = e.agents[a].start, h = Math.max(3, Math.min(6, 0.09 * v.s));
-      ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = 1.6; ctx.beginPath();
-      ctx.moveTo(X(g[0]) - h, Y(g[1]) - h); ctx.lineTo(X(g[0]) + h, Y(g[1]) + h);
-      ctx.moveTo(X(g[0]) - h, Y(g[1]) + h); ctx.lineTo(X(g[0]) + h, Y(g[1]) - h); ctx.stroke();
-      if (a === 0) { ctx.beginPath(); ctx.arc(X(g[0]), Y(g[1]), 1.6 * h, 0, 2 * Math.PI); ctx.stroke(); }
-      ctx.fillStyle = "#fff"; ctx.lineWidth = 1.2;
-      ctx.fillRect(X(st[0]) - 0.6 * h, Y(st[1]) - 0.6 * h, 1.2 * h, 1.2 * h);
-      ctx.strokeRect(X(st[0]) - 0.6 * h, Y(st[1]) - 0.6 * h, 1.2 * h, 1.2 * h);
+      var g = e.agents[a].goal, st = e.agents[a].start, q = SC.start_half * h;
+      if (a === 0) {
+        ctx.beginPath(); ctx.arc(X(g[0]), Y(g[1]), ring, 0, 2 * Math.PI);
+        ctx.fillStyle = "#fff"; ctx.fill();
+        ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = SC.robot_goal_width; ctx.stroke();
+        cross(X(g[0]), Y(g[1]), SC.robot_goal_cross * ring, color(a), SC.robot_goal_width);
+      } else {
+        cross(X(g[0]), Y(g[1]), h, color(a), SC.goal_cross_width);
+      }
+      ctx.fillStyle = "#fff"; ctx.strokeStyle = rgba(color(a), 1);
+      ctx.lineWidth = SC.start_outline_width;
+      ctx.fillRect(X(st[0]) - q, Y(st[1]) - q, 2 * q, 2 * q);
+      ctx.strokeRect(X(st[0]) - q, Y(st[1]) - q, 2 * q, 2 * q);
     }
     // Faded past discs at the disc instants up to now, older ones lighter.
     var tEnd = Math.max(1e-9, e.t[k] - e.t[0]);
@@ -97,7 +105,8 @@
       ctx.fillStyle = rgba(color(a), hit ? SC.space_alpha_violated : SC.space_alpha); ctx.fill();
       ctx.setLineDash([SC.space_dash_on, SC.space_dash_off]);
       ctx.strokeStyle = rgba(hit ? STYLE.violation : color(a), SC.space_outline_alpha);
-      ctx.lineWidth = hit ? 1.4 : 0.9; ctx.stroke(); ctx.setLineDash([]);
+      ctx.lineWidth = hit ? SC.space_outline_width_violated : SC.space_outline_width;
+      ctx.stroke(); ctx.setLineDash([]);
     }
     // Current discs, the robot on top with its heading.
     var order = []; for (a = 1; a < n; a++) order.push(a); order.push(0);
@@ -107,7 +116,7 @@
       p = P(sa, a); var r = e.agents[a].r * v.s;
       ctx.beginPath(); ctx.arc(X(p[0]), Y(p[1]), r, 0, 2 * Math.PI);
       ctx.fillStyle = rgba(color(a), SC.agent_alpha); ctx.fill();
-      ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = 1.2; ctx.stroke();
+      ctx.strokeStyle = rgba(color(a), 1); ctx.lineWidth = SC.disc_outline_width; ctx.stroke();
       if (a === 0) {
         var th = e.heading[sa];
         ctx.beginPath(); ctx.moveTo(X(p[0]), Y(p[1]));
@@ -125,9 +134,11 @@
     // Scale bar: the longest of the offered lengths that fits its share of the canvas.
     var len = STYLE.scale_bars[0];
     STYLE.scale_bars.forEach(function (c) { if (c * v.s <= SC.scale_bar_fit * canvas.width) len = c; });
-    var bx = 12, by = canvas.height - 14;
-    ctx.fillStyle = "rgba(255,255,255,.8)"; ctx.fillRect(bx - 5, by - 22, len * v.s + 10, 28);
-    ctx.fillStyle = "#1f1f1f"; ctx.fillRect(bx, by - 3, len * v.s, 3);
+    var bx = SC.scale_bar_inset, by = canvas.height - SC.scale_bar_inset, pad = SC.scale_bar_pad;
+    ctx.fillStyle = "rgba(255,255,255," + SC.scale_bar_box_alpha + ")";
+    ctx.fillRect(bx - pad, by - SC.scale_bar_box_top, len * v.s + 2 * pad, SC.scale_bar_box_height);
+    ctx.fillStyle = rgba(STYLE.text, 1);
+    ctx.fillRect(bx, by - SC.scale_bar_thickness, len * v.s, SC.scale_bar_thickness);
     ctx.font = "11px sans-serif"; ctx.textAlign = "center"; ctx.fillText(len + " m", bx + len * v.s / 2, by - 8);
     ctx.textAlign = "left"; ctx.font = "13px sans-serif";
     ctx.fillText("t = " + e.t[k].toFixed(1) + " s" + (e.active[k] ? "" : "  (robot done, humans walk on)"), 10, 18);
@@ -138,13 +149,24 @@
 
   function spark(x, y, r, fresh) {
     ctx.beginPath();
-    for (var m = 0; m < 16; m++) {
-      var ang = Math.PI * m / 8 - Math.PI / 2, rad = m % 2 === 0 ? r : 0.38 * r;
+    for (var m = 0; m < 2 * SC.spark_rays; m++) {
+      var ang = Math.PI * m / SC.spark_rays - Math.PI / 2, rad = m % 2 === 0 ? r : SC.spark_inner * r;
       var px = x + rad * Math.cos(ang), py = y + rad * Math.sin(ang);
       if (m === 0) ctx.moveTo(px, py); else ctx.lineTo(px, py);
     }
     ctx.closePath(); ctx.fillStyle = rgba(STYLE.violation, 1); ctx.fill();
-    ctx.strokeStyle = fresh ? "#000" : "#730000"; ctx.lineWidth = fresh ? 1 : 0.5; ctx.stroke();
+    ctx.strokeStyle = fresh ? rgba(STYLE.spark_now, 1) : rgba(STYLE.spark_outline, SC.spark_outline_alpha);
+    ctx.lineWidth = fresh ? SC.spark_now_width : SC.spark_outline_width; ctx.stroke();
+  }
+
+  function clamp(x, lo, hi) { return Math.max(lo, Math.min(hi, x)); }
+
+  // A goal's cross of half size s (round caps, as the figures').
+  function cross(x, y, s, c, width) {
+    ctx.beginPath(); ctx.moveTo(x - s, y - s); ctx.lineTo(x + s, y + s);
+    ctx.moveTo(x - s, y + s); ctx.lineTo(x + s, y - s);
+    ctx.strokeStyle = rgba(c, 1); ctx.lineWidth = width; ctx.lineCap = "round"; ctx.stroke();
+    ctx.lineCap = "butt";
   }
 
   function setFrame(n) {
@@ -188,7 +210,7 @@
   document.querySelectorAll("[data-color]").forEach(function (node) {
     var name = node.getAttribute("data-color");
     if (name === "space") {
-      node.style.background = rgba(STYLE.humans[0], 0.16);
+      node.style.background = rgba(STYLE.humans[0], SC.space_alpha);
       node.style.border = "1px dashed " + rgba(STYLE.humans[0], 1);
     } else if (node.tagName === "I") {
       node.style.background = swatches[name];

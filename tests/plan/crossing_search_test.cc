@@ -1,8 +1,7 @@
-// The planners' cost (include/sinav/sim/oracle.h, shield.h): counted in operations
-// (OraclePlan::work, shield_veto's work), it is bounded per step whatever the scene's distances,
-// crowd size and time limit. Behaviour: tests/io/planning_robots_test.cc,
-// tests/eval/shield_test.cc.
-#include "sinav/sim/oracle.h"
+// The planners' search and its cost (include/sinav/plan/crossing_search.h): counted in operations
+// (RobotPlan::work, shield_veto's work), it is bounded per step whatever the scene's distances,
+// crowd size and time limit. The planners' behaviour: planners_test.cc, safety_shield_test.cc.
+#include "sinav/plan/crossing_search.h"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -12,8 +11,11 @@
 #include <stdexcept>
 
 #include "fixtures.h"
+#include "sinav/plan/baseline_driver.h"
+#include "sinav/plan/planners.h"
+#include "sinav/plan/prediction.h"
+#include "sinav/plan/safety_shield.h"
 #include "sinav/sim/robot.h"
-#include "sinav/sim/shield.h"
 
 namespace sinav {
 namespace {
@@ -47,8 +49,8 @@ TEST(PlannerCost, DoesNotGrowWithTheDistanceToTheGoal) {
     Scene near = head_on({0.0, 0.0}, 1000.0, 3, 100.0);
     Scene far = head_on({-50000.0, 0.0}, 100000.0, 3, 100.0);
     near.config.kinematics = far.config.kinematics = k;
-    const OraclePlan a = plan_predictive(near, walking(near));
-    const OraclePlan b = plan_predictive(far, walking(far));
+    const RobotPlan a = plan_predictive(near, walking(near));
+    const RobotPlan b = plan_predictive(far, walking(far));
     EXPECT_EQ(a.work, b.work);
     EXPECT_LT(b.work, 2'000'000);
     const int64_t horizon = predict_horizon_steps(near);
@@ -61,8 +63,8 @@ TEST(PlannerCost, DoesNotGrowWithTheDistanceToTheGoal) {
     const double cap = kMaxEpisodeSteps * near.config.dt;
     Scene ten_m = head_on({0.0, 0.0}, 10.0, 3, cap), ten_km = head_on({0.0, 0.0}, 1e4, 3, cap);
     ten_m.config.kinematics = ten_km.config.kinematics = k;
-    const OraclePlan c = plan_predictive(ten_m, walking(ten_m));
-    const OraclePlan d = plan_predictive(ten_km, walking(ten_km));
+    const RobotPlan c = plan_predictive(ten_m, walking(ten_m));
+    const RobotPlan d = plan_predictive(ten_km, walking(ten_km));
     ASSERT_TRUE(c.arrives && d.arrives);
     EXPECT_EQ(c.work - static_cast<int64_t>(c.positions.size()),
               d.work - static_cast<int64_t>(d.positions.size()));
@@ -89,8 +91,8 @@ TEST(PlannerCost, ATooLongStepIsRefusedNamingTheKeys) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("scenario.robot.v_pref or sim.dt"), std::string::npos);
   }
-  EXPECT_NO_THROW(check_planner_step(10.0, 0.3));
-  EXPECT_THROW(check_planner_step(10.0, 0.32), std::invalid_argument);
+  EXPECT_NO_THROW(check_plan_step(10.0, 0.3));
+  EXPECT_THROW(check_plan_step(10.0, 0.32), std::invalid_argument);
 }
 
 // Work per step of a robot whose step is at most 0.8 m (v_pref * dt): the window's layers (at

@@ -1,4 +1,4 @@
-#include "sinav/eval/shield.h"
+#include "sinav/eval/shielded_policy.h"
 
 #include <utility>
 

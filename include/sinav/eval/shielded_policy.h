@@ -1,9 +1,9 @@
-// The safety shield (sim/shield.h) around a robot policy, for evaluation: `sinav eval --shield`,
-// `sinav render --shield`, Python's evaluate(shield=True) and sinav reproduce's shielded rows.
+// The safety shield (plan/safety_shield.h) around a robot policy, for evaluation: `sinav eval
+// --shield`, `sinav render --shield`, Python's evaluate(shield=True) and reproduce's shielded rows.
 #pragma once
 
 #include "sinav/eval/evaluate.h"
-#include "sinav/sim/shield.h"
+#include "sinav/plan/safety_shield.h"
 
 namespace sinav {
 

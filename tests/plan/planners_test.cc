@@ -1,6 +1,9 @@
-// The planning robots (include/sinav/sim/oracle.h, docs/recorded.md): the oracle, which knows
+// The planning robots (include/sinav/plan/planners.h, docs/recorded.md): the oracle, which knows
 // the recorded people's future, never collides and arrives, and refuses scenes and kinematics it
-// cannot plan for; the predictive robot avoids what it can foresee, holonomic or unicycle.
+// cannot plan for; the predictive robot avoids what it can foresee, holonomic or unicycle, and
+// escapes when hemmed in; the seen-oracle knows only who has appeared.
+#include "sinav/plan/planners.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,8 +13,8 @@
 
 #include "fixtures.h"
 #include "sinav/env/episode.h"
-#include "sinav/io/eth_ucy.h"
-#include "sinav/sim/oracle.h"
+#include "sinav/io/scenario_catalogue.h"
+#include "sinav/plan/prediction.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 
@@ -19,7 +22,7 @@ namespace sinav {
 namespace {
 
 Scene holonomic_scene(const std::string& name, uint64_t seed) {
-  ScenarioSpec spec = recorded_scenario(name);
+  ScenarioSpec spec = named_scenario(name);
   spec.sim.kinematics = Kinematics::kHolonomic;
   return make_scene(spec, seed);
 }
@@ -61,7 +64,7 @@ TEST(OracleRobot, ArrivesWithoutACollisionAmongReplayedPeople) {
 // of |goal - start| / v_pref, every step at most v_pref dt long.
 TEST(OracleRobot, TakesTheStraightLineWhenNobodyIsInTheWay) {
   const Scene scene = zara1_without_people();
-  const OraclePlan plan = plan_oracle(scene);
+  const RobotPlan plan = plan_oracle(scene);
   ASSERT_TRUE(plan.arrives);
   const AgentParams& robot = scene.agents[0];
   const double ideal_steps = norm(robot.goal - robot.start) / (robot.v_pref * scene.config.dt);
@@ -79,7 +82,7 @@ TEST(OracleRobot, TakesTheStraightLineWhenNobodyIsInTheWay) {
 TEST(PredictiveRobot, PlansBeyondItsHorizonInAStraightLine) {
   const Scene scene = zara1_without_people();
   const World world = initial_world(scene);
-  const OraclePlan plan = plan_predictive(scene, world);
+  const RobotPlan plan = plan_predictive(scene, world);
   ASSERT_TRUE(plan.arrives);
   const AgentParams& robot = scene.agents[0];
   EXPECT_GT(plan.positions.size(), static_cast<size_t>(predict_horizon_steps(scene)) + 1);
@@ -101,10 +104,10 @@ std::string error_of(const Scene& scene) {
 }
 
 TEST(OracleRobot, RefusesWhatItCannotPlanFor) {
-  EXPECT_NE(error_of(make_scene(recorded_scenario("eth"), 0)).find("sim.kinematics=holonomic"),
+  EXPECT_NE(error_of(make_scene(named_scenario("eth"), 0)).find("sim.kinematics=holonomic"),
             std::string::npos);
   EXPECT_NE(error_of(holonomic_scene("eth_reactive", 0)).find("react"), std::string::npos);
-  ScenarioSpec circle = scenario_by_name("circle_crossing");
+  ScenarioSpec circle = named_scenario("circle_crossing");
   circle.sim.kinematics = Kinematics::kHolonomic;
   EXPECT_NE(error_of(make_scene(circle, 0)).find("scene 'circle_crossing' holds simulated people"),
             std::string::npos);
@@ -131,32 +134,22 @@ TEST(PredictiveRobot, StepsAsideForSomeoneWalkingAtIt) {
             EpisodeEnd::kSuccess);
 }
 
-// A recorded person has no velocity at the step it appears (the sim's is zero until its first
-// step in the scene): the prediction keeps a clearance that grows as fast as a walker, for that
-// step only; a step later it walks at its velocity with the usual clearance.
-TEST(PredictiveRobot, GivesSomeoneWhoJustAppearedRoomToWalkAnyWay) {
-  Scene scene = test::head_on_walker(Kinematics::kUnicycle);
-  scene.tracks[1].first_step = 5;
-  SimWorkspace ws;
+// Hemmed in on every side (every cell within a step closer to someone than the plan's clearance),
+// the predictive robot's one move is the escape from backing away from the person foreseen
+// nearest: away from them, not toward the goal past them.
+TEST(PredictiveRobot, EscapesWhenHemmedIn) {
+  Scene scene = test::scene_of({test::agent({0, 0}, {10, 0}), test::agent({0.63, 0}, {-10, 0}),
+                                test::agent({0, 0.62}, {0, 10}), test::agent({0, -0.62}, {0, -10}),
+                                test::agent({-0.62, 0}, {-10, 0})});
+  scene.config.kinematics = Kinematics::kHolonomic;
   World world = initial_world(scene);
-  const RobotMotion stand = robot_motion_from_action(scene, world, {-1.0, 0.0});
-  Vec2 at;
-  double clearance = 0.0;
-  while (world.step < 5) {
-    EXPECT_FALSE(predict_person(scene, world, 1, 1, 0.0, &at, &clearance));
-    step_world(scene, world, stand, ws);
-  }
-  const int64_t k = predict_horizon_steps(scene);
-  const double seconds = static_cast<double>(k) * scene.config.dt;
-  ASSERT_TRUE(predict_person(scene, world, 1, k, 0.0, &at, &clearance));
-  EXPECT_EQ(world.vel[1], Vec2{});
-  EXPECT_EQ(at, scene.tracks[1].pos[0]);
-  EXPECT_NEAR(clearance, kOracleClearance + kUnseenWalkerSpeed * seconds, 1e-12);
-  step_world(scene, world, stand, ws);
-  ASSERT_TRUE(predict_person(scene, world, 1, k, kPredictClearanceGrowth, &at, &clearance));
-  EXPECT_NEAR(world.vel[1].x, -1.25, 1e-9);
-  EXPECT_NEAR(at.x, scene.tracks[1].pos[1].x - 1.25 * seconds, 1e-9);
-  EXPECT_NEAR(clearance, kOracleClearance + kPredictClearanceGrowth * seconds, 1e-12);
+  world.vel[1] = {-0.3, 0.0};  // the nearest a step ahead, 0.57 m from the robot
+  const RobotPlan plan = plan_predictive(scene, world);
+  ASSERT_EQ(plan.positions.size(), 2u);
+  EXPECT_FALSE(plan.arrives);
+  const Vec2 move = plan.positions[1] - world.pos[0];
+  EXPECT_LT(move.x, -0.1) << move.x << ", " << move.y;
+  EXPECT_NEAR(norm(move), scene.agents[0].v_pref * scene.config.dt, 1e-9);
 }
 
 // The seen-oracle knows a recorded person's future only from the step the person appears. With
@@ -176,7 +169,7 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
   later.tracks[1].first_step = 12;  // appears 7.6 m ahead, about 3 s before they would meet
   Scene nobody = present;
   nobody.tracks[1].first_step = 1000;  // never in the scene
-  const OraclePlan first = plan_oracle_seen(later, initial_world(later));
+  const RobotPlan first = plan_oracle_seen(later, initial_world(later));
   EXPECT_EQ(first.positions, plan_oracle(nobody).positions);
   EXPECT_NE(first.positions, plan_oracle(later).positions);
   EXPECT_EQ(run(later, BaselinePolicy::kOracleSeen), EpisodeEnd::kSuccess);
@@ -195,31 +188,8 @@ TEST(SeenOracle, KnowsOnlyThePeopleWhoHaveAppeared) {
   EXPECT_EQ(run(on_robot, BaselinePolicy::kOracle), EpisodeEnd::kSuccess);
 }
 
-// The plans a driver makes through one episode of the scene.
-int64_t plans_in_episode(const Scene& scene, BaselinePolicy policy) {
-  SimWorkspace ws;
-  BaselineDriver driver(policy);
-  run_baseline_episode(scene, driver, ws);
-  return driver.plans_made();
-}
-
-// The seen-oracle plans again only when its knowledge changes (or its plan ended hemmed in): once
-// when nobody appears, twice when one person appears on the way; the predictive robot every step.
-TEST(SeenOracle, PlansAgainOnlyWhenSomeoneAppears) {
-  const Scene present = test::head_on_walker(Kinematics::kHolonomic);
-  EXPECT_EQ(plans_in_episode(present, BaselinePolicy::kOracleSeen), 1);
-  Scene later = present;
-  later.tracks[1].first_step = 12;
-  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kOracleSeen), 2);
-  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kOracle), 1);
-  EpisodeLedger predictive;
-  ASSERT_EQ(run(later, BaselinePolicy::kPredictive, &predictive), EpisodeEnd::kSuccess);
-  EXPECT_EQ(plans_in_episode(later, BaselinePolicy::kPredictive),
-            std::llround(predictive.robot_time / later.config.dt));
-}
-
 TEST(SeenOracle, RefusesWhatTheOracleRefuses) {
-  const Scene unicycle = make_scene(recorded_scenario("eth"), 0);
+  const Scene unicycle = make_scene(named_scenario("eth"), 0);
   EXPECT_THROW(plan_oracle_seen(unicycle, initial_world(unicycle)), std::invalid_argument);
   const Scene reactive = holonomic_scene("eth_reactive", 0);
   EXPECT_THROW(plan_oracle_seen(reactive, initial_world(reactive)), std::invalid_argument);

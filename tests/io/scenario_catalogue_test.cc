@@ -1,14 +1,22 @@
-// Mixtures of scenarios (ScenarioMixture, io/scenario_yaml.h's mixture_scenario): each episode
-// draws one part with its weight; every part takes the mixture's humans, robot and sim settings;
-// the name's errors name the part; a config with a mixture reads back as it was written.
+// The scenario catalogue (include/sinav/io/scenario_catalogue.h): every name resolves and is
+// listed, an unknown one lists them all, the number of humans fits the kind or is refused as the
+// humans' error. Mixtures (ScenarioMixture): each episode draws one part with its weight; every
+// part takes the mixture's humans, robot and sim settings; the name's errors name the part; a
+// config with a mixture reads back as it was written.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
+#include <variant>
 
 #include "error_of.h"
 #include "fixtures.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 
 namespace sinav {
@@ -16,10 +24,77 @@ namespace {
 
 using test::error_of;
 
+TEST(ScenarioCatalogue, NamesResolveAndAreListed) {
+  EXPECT_EQ(scenario_names().size(),
+            built_in_scenario_names().size() + recorded_scene_names().size());
+  for (const std::string& name : built_in_scenario_names()) {
+    const ScenarioSpec s = named_scenario(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_FALSE(has_recorded_part(s)) << name;
+    EXPECT_NO_THROW(check_scenario_name(name));
+  }
+  for (const std::string& name : recorded_scene_names()) {
+    const ScenarioSpec s = named_scenario(name);
+    ASSERT_TRUE(std::holds_alternative<RecordedScene>(s.kind)) << name;
+    EXPECT_GT(scenario_num_humans(s), 0) << name;
+  }
+  EXPECT_EQ(std::get<RecordedScene>(named_scenario("univ").kind).files.size(), 2u);
+  EXPECT_EQ(std::get<RecordedScene>(named_scenario("zara1_reactive").kind).people,
+            HumanPolicy::kReplayReactive);
+  EXPECT_EQ(std::get<Passing>(named_scenario("standing_noprox").kind).r_prox, 0.0);
+  EXPECT_EQ(std::get<CircleCrossing>(named_scenario("circle_crossing_he").kind).proxemics,
+            ProxemicMode::kHeterogeneous);
+}
+
+// One message for a name the catalogue does not hold, whoever asks: it lists every name.
+TEST(ScenarioCatalogue, AnUnknownNameListsEveryName) {
+  for (const std::string& typo : {"circle_crossing_xx", "zara3"}) {
+    try {
+      resolve_scenario(typo);
+      FAIL() << typo;
+    } catch (const ScenarioNameError& e) {
+      EXPECT_EQ(e.key(), ScenarioNameError::Key::kName);
+      const std::string msg = e.what();
+      EXPECT_EQ(msg.rfind("unknown scenario '" + typo + "' (valid: ", 0), 0u) << msg;
+      for (const std::string& n : scenario_names()) EXPECT_NE(msg.find(n), std::string::npos);
+      EXPECT_NE(msg.find("joined by '+'"), std::string::npos) << msg;
+      EXPECT_NE(msg.find(".yaml"), std::string::npos) << msg;
+    }
+  }
+  EXPECT_THROW(check_scenario_name("hotel+eth"), ScenarioNameError);  // a mixture is no name
+  EXPECT_NO_THROW(check_scenario_name("zara2_reactive"));
+  const std::string in_config =
+      error_of([] { parse_experiment_config("scenario: {name: zara3}", "c.yaml"); });
+  EXPECT_EQ(in_config, "c.yaml:1: key 'scenario.name': " + error_of([] { resolve_scenario("zara3"); }));
+}
+
+// The number of humans is the generators' to set; the others refuse it as its own error.
+TEST(ScenarioCatalogue, TheNumberOfHumansFitsTheKind) {
+  EXPECT_EQ(scenario_num_humans(resolve_scenario("circle_crossing", 12)), 12);
+  EXPECT_EQ(scenario_num_humans(resolve_scenario("square_crossing", 3)), 3);
+  EXPECT_EQ(scenario_num_humans(resolve_scenario("passing_prox", 2)), 2);
+  const std::string scene = (std::filesystem::temp_directory_path() /
+                             ("sinav_catalogue_" + std::to_string(::getpid()) + ".yaml"))
+                                .string();
+  std::ofstream(scene) << "robot: {start: [0, 0], goal: [4, 0]}\n"
+                          "humans:\n  - {start: [2, 1], goal: [2, -1]}\n";
+  EXPECT_EQ(scenario_num_humans(resolve_scenario(scene, 1)), 1);
+  for (const auto& [name, humans] : std::vector<std::pair<std::string, int>>{
+           {"passing_prox", 3}, {"hotel", 5}, {"hotel+eth", 5}, {scene, 4}}) {
+    try {
+      resolve_scenario(name, humans);
+      FAIL() << name;
+    } catch (const ScenarioNameError& e) {
+      EXPECT_EQ(e.key(), ScenarioNameError::Key::kHumans) << name << ": " << e.what();
+    }
+  }
+  std::filesystem::remove(scene);
+}
+
 TEST(ScenarioMixture, DrawsEachPartWithItsWeight) {
   const ScenarioSpec spec = resolve_scenario("circle_crossing*3+hotel");
   ASSERT_TRUE(std::holds_alternative<ScenarioMixture>(spec.kind));
-  EXPECT_EQ(scenario_num_humans(spec), scenario_num_humans(recorded_scenario("hotel")));
+  EXPECT_EQ(scenario_num_humans(spec), scenario_num_humans(named_scenario("hotel")));
   int recorded = 0;
   const int n = 2000;
   for (uint64_t seed = 0; seed < n; ++seed) {
@@ -71,7 +146,8 @@ TEST(ScenarioMixture, ErrorsNameThePart) {
   EXPECT_NE(err("hotel+").find("part ''"), std::string::npos);
   EXPECT_NE(err("circle_crossing+square_crossing").find("at most one"), std::string::npos);
   EXPECT_NE(err("a.yaml+hotel").find("scene file"), std::string::npos);
-  EXPECT_NE(error_of([] { resolve_scenario("hotel+eth", 5); }).find("--humans"), std::string::npos);
+  EXPECT_NE(error_of([] { resolve_scenario("hotel+eth", 5); }).find("no circle or square crossing"),
+            std::string::npos);
   EXPECT_GE(scenario_num_humans(resolve_scenario("circle_crossing+eth", 11)), 11);
   EXPECT_EQ(scenario_generated_humans(resolve_scenario("circle_crossing+eth", 11)), 11);
 }

@@ -1,7 +1,7 @@
-// The safety shield (include/sinav/eval/shield.h, docs/recorded.md): it keeps the policy's action
-// when nobody is predicted near, and among recorded people who never avoid the robot it vetoes
-// the `straight` robot's way into them.
-#include "sinav/eval/shield.h"
+// The safety shield around a policy in evaluation (include/sinav/eval/shielded_policy.h,
+// docs/recorded.md): it keeps the policy's action when nobody is predicted near, and among
+// recorded people who never avoid the robot it vetoes the `straight` robot's way into them.
+#include "sinav/eval/shielded_policy.h"
 
 #include <gtest/gtest.h>
 
@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "fixtures.h"
-#include "sinav/io/eth_ucy.h"
-#include "sinav/sim/oracle.h"
+#include "sinav/io/scenario_catalogue.h"
+#include "sinav/plan/planners.h"
 #include "sinav/sim/robot.h"
-#include "sinav/sim/shield.h"
+#include "sinav/plan/safety_shield.h"
 
 namespace sinav {
 namespace {
@@ -23,7 +23,7 @@ EvalResult run(const std::string& scene, const RobotPolicy& policy, int episodes
   EvalOptions opt;
   opt.episodes = episodes;
   opt.seed = seed;
-  return evaluate(eval_env_config(recorded_scenario(scene), policy), policy, opt);
+  return evaluate(eval_env_config(named_scenario(scene), policy), policy, opt);
 }
 
 TEST(Shield, VetoesTheWayIntoPeopleWhoDoNotAvoid) {
@@ -47,7 +47,7 @@ TEST(Shield, KeepsTheActionWhileNobodyIsNear) {
     action[1] = -0.05f;
   };
   // One human, who all but stands at its start on a circle of 30 m.
-  ScenarioSpec empty = scenario_by_name("circle_crossing");
+  ScenarioSpec empty = named_scenario("circle_crossing");
   std::get<CircleCrossing>(empty.kind).num_humans = 1;
   std::get<CircleCrossing>(empty.kind).radius = 30.0;
   empty.humans.v_pref_min = empty.humans.v_pref_max = 1e-4;
@@ -62,27 +62,6 @@ TEST(Shield, KeepsTheActionWhileNobodyIsNear) {
     EXPECT_EQ(a.episodes[e].steps, b.episodes[e].steps);
     EXPECT_EQ(a.episodes[e].robot_path_length, b.episodes[e].robot_path_length);
   }
-}
-
-// One person walks head-on at the unicycle robot along its line at 1.25 m/s: `straight` is hit;
-// with the shield, which vetoes and takes the predictive robot's way around, it arrives.
-EpisodeEnd head_on_episode(const RobotPolicy& policy) {
-  const Scene scene = test::head_on_walker(Kinematics::kUnicycle);
-  Env env(EnvConfig{});
-  std::vector<float> obs(env.obs_size()), mask(env.max_humans());
-  env.reset_scene(scene, obs.data(), mask.data());
-  float action[2];
-  while (!env.done()) {
-    policy.act(env, obs.data(), mask.data(), action);
-    env.step(action, obs.data(), mask.data());
-  }
-  return env.info().end;
-}
-
-TEST(Shield, StepsAsideForSomeoneWalkingAtTheRobot) {
-  const RobotPolicy straight = baseline_robot_policy(BaselinePolicy::kStraight);
-  EXPECT_EQ(head_on_episode(straight), EpisodeEnd::kCollision);
-  EXPECT_EQ(head_on_episode(shielded_policy(straight)), EpisodeEnd::kSuccess);
 }
 
 // A policy whose action lasts: `orca`, which slows and waits for people to give way (they do
@@ -117,7 +96,7 @@ TEST(Shield, TakesAMoveTheUnicycleCanFollowClear) {
     ++vetoes;
     const Scene& scene = env.scene();
     const World& world = env.world();
-    const OraclePlan plan = plan_predictive(scene, world);
+    const RobotPlan plan = plan_predictive(scene, world);
     const Vec2 planned = action_toward(scene, world, plan_desired_velocity(plan, scene, world));
     const int taken = shield_clear_steps(scene, world, replacement, scene.config.dt);
     const int of_plan = shield_clear_steps(scene, world, planned, scene.config.dt);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -80,10 +81,9 @@ ObservationFrame model_frame(const torch::jit::Module& m) {
     return m.attr("ego_frame").toBool() ? ObservationFrame::kHeading : ObservationFrame::kWorld;
   }
   const std::string& name = m.attr("frame").toStringRef();
-  const auto& names = observation_frame_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it == names.end()) throw std::runtime_error("unknown observation frame '" + name + "'");
-  return static_cast<ObservationFrame>(it - names.begin());
+  const std::optional<ObservationFrame> frame = observation_frame_names().find(name);
+  if (!frame) throw std::runtime_error("unknown observation frame '" + name + "'");
+  return *frame;
 }
 
 // The readers of the attribute kinds of SINAV_POLICY_MODEL_ATTRIBUTES.
@@ -120,18 +120,9 @@ constexpr size_t kMaxModelBytes = size_t{1} << 30;
 
 }  // namespace
 
-const std::vector<std::string>& policy_inference_names() {
-  static const std::vector<std::string> names = {"fused", "torchscript"};
+const NameTable<PolicyInference>& policy_inference_names() {
+  static const NameTable<PolicyInference> names("policy inference", {"fused", "torchscript"});
   return names;
-}
-
-PolicyInference parse_policy_inference(const std::string& name) {
-  const auto& names = policy_inference_names();
-  const auto it = std::find(names.begin(), names.end(), name);
-  if (it != names.end()) return static_cast<PolicyInference>(it - names.begin());
-  std::string valid;
-  for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
-  throw std::runtime_error("unknown policy inference '" + name + "' (valid: " + valid + ")");
 }
 
 std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path,

@@ -1,4 +1,4 @@
-// Loading a model for inference (src/rl/policy_runner.cc): a model trained on another layout or
+// Loading a model for inference (src/rl/policy_file.cc): a model trained on another layout or
 // kinematics is refused naming each difference; a missing, corrupt or foreign file is a clear
 // error naming it.
 #include "sinav/rl/policy_file.h"

@@ -1,6 +1,6 @@
-// The field tables (config_fields.h): docs/configs.md shows exactly what they declare, and the
-// range checks they drive reject what they say they reject.
-#include "sinav/config/config_fields.h"
+// docs/configs.md (io/config_docs.h) shows exactly what the field tables declare, and the range
+// checks they drive reject what they say they reject.
+#include "sinav/io/config_docs.h"
 
 #include <gtest/gtest.h>
 
@@ -9,6 +9,7 @@
 #include <regex>
 #include <sstream>
 
+#include "sinav/config/config_fields.h"
 #include "sinav/config/experiment_config.h"
 
 namespace sinav {
