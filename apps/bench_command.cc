@@ -143,6 +143,7 @@ int run_bench_train(const BenchTrainArgs& a) {
   if (a.json) {
     std::cout << nlohmann::json{{"case", "train"},
                                 {"blas", blas.library},
+                                {"kernels", blas.kernels},
                                 {"openblas_coretype", openblas_coretype()},
                                 {"results", results}}
                      .dump(2)
