@@ -6,10 +6,10 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
-#include <thread>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -137,7 +137,8 @@ int run_bench_train(const BenchTrainArgs& a) {
   for (const bool loaded : a.busy ? std::vector<bool>{false, true} : std::vector<bool>{false}) {
     core.busy = loaded;
     for (const std::string& backend : a.backends) {
-      for (int threads : a.threads) results.push_back(bench_train_case(a, backend, threads, loaded));
+      for (int threads : a.threads)
+        results.push_back(bench_train_case(a, backend, threads, loaded));
     }
   }
   if (a.json) {

@@ -50,8 +50,8 @@ std::vector<std::string> split_commas(const std::string& s) {
 int run_adaptation(const EvalArgs& args) {
   if (args.scenario_given) throw UsageError("--adaptation runs its own scenes: drop --scenario");
   if (args.world.humans != -1) throw UsageError("--adaptation runs its own scenes: drop --humans");
-  const std::vector<AdaptationFamily> families = adaptation_families(
-      [&](const std::string& name) { return scenario_arg(name, args.world); });
+  const std::vector<AdaptationFamily> families =
+      adaptation_families([&](const std::string& name) { return scenario_arg(name, args.world); });
   for (const AdaptationFamily& f : families) {
     check_planners_apply("--policy", args.policy.policy, args.policy.shield, f.scenario);
   }

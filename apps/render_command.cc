@@ -5,13 +5,13 @@
 
 #include "commands.h"
 #include "policy_arg.h"
-#include "world_args.h"
 #include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/eval/evaluate.h"
 #include "sinav/viz/figure.h"
 #include "sinav/viz/image.h"
 #include "sinav/viz/replay_html.h"
+#include "world_args.h"
 
 namespace sinav::cli {
 namespace {

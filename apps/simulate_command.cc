@@ -6,12 +6,12 @@
 
 #include "commands.h"
 #include "policy_arg.h"
-#include "world_args.h"
 #include "sinav/base/files.h"
 #include "sinav/base/rng.h"
 #include "sinav/env/episode.h"
 #include "sinav/env/scenario.h"
 #include "sinav/io/trajectory_csv.h"
+#include "world_args.h"
 
 namespace sinav::cli {
 namespace {

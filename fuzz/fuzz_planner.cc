@@ -1,10 +1,10 @@
-// libFuzzer target: the planners' inputs (plan/planners.h, plan/safety_shield.h). The bytes make a scene
-// within the documented limits — positions within ±100 km, 0 to 24 people near the robot or
+// libFuzzer target: the planners' inputs (plan/planners.h, plan/safety_shield.h). The bytes make a
+// scene within the documented limits — positions within ±100 km, 0 to 24 people near the robot or
 // anywhere, radii up to 10 m, time steps of 0.02 to 1 s, any robot speed, unicycle or holonomic,
-// a time limit up to 1e6 s — and a world (velocities up to 100 m/s); recorded tracks for the oracles on paths of
-// the recorded scenes' length. Every plan starts where the robot is, moves at most v_pref * dt a
-// step, stays finite, and costs a bounded number of operations (RobotPlan::work) whatever the
-// distances; a step the grid cannot take is refused with std::invalid_argument.
+// a time limit up to 1e6 s — and a world (velocities up to 100 m/s); recorded tracks for the
+// oracles on paths of the recorded scenes' length. Every plan starts where the robot is, moves at
+// most v_pref * dt a step, stays finite, and costs a bounded number of operations (RobotPlan::work)
+// whatever the distances; a step the grid cannot take is refused with std::invalid_argument.
 #include <fuzzer/FuzzedDataProvider.h>
 
 #include <algorithm>
@@ -22,8 +22,8 @@ using sinav::Vec2;
 double coordinate(FuzzedDataProvider& in) { return in.ConsumeFloatingPointInRange(-1e5, 1e5); }
 
 // A predictive plan's work: a window of at most 805 moves over 161 rows of 5 words for 2 plans of
-// at most 60 layers, the straight tail, and each person (crossing_search_test.cc's bound, wider here for any
-// time step).
+// at most 60 layers, the straight tail, and each person (crossing_search_test.cc's bound, wider
+// here for any time step).
 constexpr int64_t kMaxWork = 200'000'000;
 constexpr int64_t kWorkPerPerson = 200'000;
 

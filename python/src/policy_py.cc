@@ -26,12 +26,14 @@ void bind_policy(py::module_& m) {
            "reference); the actions agree to ~1e-6")
       .def_property_readonly("inference", &PolicyRunner::inference,
                              "'fused' or 'torchscript': which implementation acts")
-      .def_property_readonly("info", [](const PolicyRunner& r) {
-        const PolicyModelInfo& i = r.info();
-        py::dict d;  // the model file's attributes, by their names in the file
-        auto value = [](const auto& v) { return py::cast(v); };
-        auto frame = [](ObservationFrame f) { return py::cast(observation_frame_name(f)); };
-        auto cues = [](const ObservationConfig& o) { return py::cast(observation_cues(o)); };
+      .def_property_readonly(
+          "info",
+          [](const PolicyRunner& r) {
+            const PolicyModelInfo& i = r.info();
+            py::dict d;  // the model file's attributes, by their names in the file
+            auto value = [](const auto& v) { return py::cast(v); };
+            auto frame = [](ObservationFrame f) { return py::cast(observation_frame_name(f)); };
+            auto cues = [](const ObservationConfig& o) { return py::cast(observation_cues(o)); };
 #define SINAV_PUT(kind, name, member, hashed, lo, hi) \
   d[#name] = SINAV_PY_##kind(i.member);
 #define SINAV_PY_int value
@@ -39,43 +41,45 @@ void bind_policy(py::module_& m) {
 #define SINAV_PY_string value
 #define SINAV_PY_frame frame
 #define SINAV_PY_cues cues
-        SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)
+            SINAV_POLICY_MODEL_ATTRIBUTES(SINAV_PUT)
 #undef SINAV_PY_int
 #undef SINAV_PY_bool
 #undef SINAV_PY_string
 #undef SINAV_PY_frame
 #undef SINAV_PY_cues
 #undef SINAV_PUT
-        return d;
-      })
-      .def("act",
-           [](PolicyRunner& r, py::array_t<float, py::array::c_style | py::array::forcecast> obs,
-              py::array_t<float, py::array::c_style | py::array::forcecast> mask) {
-             if (obs.ndim() != 3 || obs.shape(2) != r.row_size()) {
-               throw py::value_error("obs must have shape (batch, rows, " +
-                                     std::to_string(r.row_size()) + ")");
-             }
-             if (mask.ndim() != 2 || mask.shape(0) != obs.shape(0) || mask.shape(1) != obs.shape(1)) {
-               throw py::value_error("mask must have shape (batch, rows)");
-             }
-             const int batch = static_cast<int>(obs.shape(0)), rows = static_cast<int>(obs.shape(1));
-             const float* values = obs.data();
-             for (py::ssize_t k = 0; k < obs.size(); ++k) {
-               if (!std::isfinite(values[k])) {
-                 throw py::value_error("obs holds a non-finite value (NaN or inf) at flat index " +
-                                       std::to_string(k));
-               }
-             }
-             py::array_t<float> out({static_cast<py::ssize_t>(batch), py::ssize_t{2}});
-             float* o = out.mutable_data();
-             const float* ob = obs.data();
-             const float* mk = mask.data();
-             py::gil_scoped_release nogil;
-             r.act(ob, mk, batch, rows, o);
-             return out;
-           },
-           py::arg("obs"), py::arg("mask"),
-           "Deterministic actions (batch, 2): the Gaussian mean clipped to [-1, 1].");
+            return d;
+          })
+      .def(
+          "act",
+          [](PolicyRunner& r, py::array_t<float, py::array::c_style | py::array::forcecast> obs,
+             py::array_t<float, py::array::c_style | py::array::forcecast> mask) {
+            if (obs.ndim() != 3 || obs.shape(2) != r.row_size()) {
+              throw py::value_error("obs must have shape (batch, rows, " +
+                                    std::to_string(r.row_size()) + ")");
+            }
+            if (mask.ndim() != 2 || mask.shape(0) != obs.shape(0) ||
+                mask.shape(1) != obs.shape(1)) {
+              throw py::value_error("mask must have shape (batch, rows)");
+            }
+            const int batch = static_cast<int>(obs.shape(0)), rows = static_cast<int>(obs.shape(1));
+            const float* values = obs.data();
+            for (py::ssize_t k = 0; k < obs.size(); ++k) {
+              if (!std::isfinite(values[k])) {
+                throw py::value_error("obs holds a non-finite value (NaN or inf) at flat index " +
+                                      std::to_string(k));
+              }
+            }
+            py::array_t<float> out({static_cast<py::ssize_t>(batch), py::ssize_t{2}});
+            float* o = out.mutable_data();
+            const float* ob = obs.data();
+            const float* mk = mask.data();
+            py::gil_scoped_release nogil;
+            r.act(ob, mk, batch, rows, o);
+            return out;
+          },
+          py::arg("obs"), py::arg("mask"),
+          "Deterministic actions (batch, 2): the Gaussian mean clipped to [-1, 1].");
   m.def(
       "export_policy",
       [](ExperimentConfig config, const py::dict& tensors, const std::string& path,

@@ -70,8 +70,9 @@ py::dict planner_constants() {
 }  // namespace
 
 void bind_recordings(py::module_& m) {
-  m.def("recorded_scene_names", [] { return recorded_scene_names(); },
-        "eth, hotel, univ, zara1, zara2, then the same with _reactive.");
+  m.def(
+      "recorded_scene_names", [] { return recorded_scene_names(); },
+      "eth, hotel, univ, zara1, zara2, then the same with _reactive.");
   m.def("recordings", &recordings_of, py::arg("scene"), py::arg("walks_beyond_view") = 0.0,
         "The recordings of a recorded scene as sinav reads them (data/eth_ucy/, or "
         "$SINAV_DATA_DIR/eth_ucy/): one dict per file, {name, frame_step, seconds_per_frame, "

@@ -63,8 +63,8 @@ void RangeCheck::integer(const Field& f, int64_t& v, const IntRange& r) {
 
 void RangeCheck::choice(const Field& f, int& v, const std::vector<std::string>& names) {
   if (v >= 0 && v < static_cast<int>(names.size())) return;
-  throw std::invalid_argument(path(f.key) + " is not a known value (allowed: " +
-                              join_names(names) + ")");
+  throw std::invalid_argument(path(f.key) + " is not a known value (allowed: " + join_names(names) +
+                              ")");
 }
 
 void RangeCheck::interval(const Field& f, double& lo, double& hi, const RealRange& r) {

@@ -199,9 +199,8 @@ Scene window_scene(const ScenarioSpec& spec, const RecordedScene& rs, const Reco
   s << spec.name << ": no episode found in " << kMaxDraws
     << " draws (no window with the robot's start and goal clear of everyone and at least "
     << kMinCrossings << " people crossing its path): in " << why.nobody_walks
-    << " draws nobody walked 0.5 m in the window, in " << why.not_clear
-    << " someone passed within " << rs.clearance << " m of the start or goal, in "
-    << why.few_crossings
+    << " draws nobody walked 0.5 m in the window, in " << why.not_clear << " someone passed within "
+    << rs.clearance << " m of the start or goal, in " << why.few_crossings
     << " fewer people crossed the path (the path goes through the crowd's centre: a person "
        "far from the others moves it away from where they walk)";
   throw std::runtime_error(s.str());

@@ -37,9 +37,7 @@ class DocsTable : public FieldVisitor {
   void integer(const Field& f, int64_t& v, const IntRange& r) override {
     row(f, std::to_string(v), r.allowed());
   }
-  void seed(const Field& f, uint64_t& v) override {
-    row(f, std::to_string(v), "0 to 2^64 - 1");
-  }
+  void seed(const Field& f, uint64_t& v) override { row(f, std::to_string(v), "0 to 2^64 - 1"); }
   void boolean(const Field& f, bool& v) override {
     row(f, v ? "`true`" : "`false`", "`true`, `false`");
   }
@@ -83,11 +81,16 @@ class DocsTable : public FieldVisitor {
 }  // namespace
 
 const std::vector<std::string>& config_sections_with_tables() {
-  static const std::vector<std::string> s = {"scenario",    "scenario.humans_distribution",
-                                             "scenario.robot", "sim",
-                                             "observation", "reward",
-                                             "env",         "policy",
-                                             "ppo",         "train"};
+  static const std::vector<std::string> s = {"scenario",
+                                             "scenario.humans_distribution",
+                                             "scenario.robot",
+                                             "sim",
+                                             "observation",
+                                             "reward",
+                                             "env",
+                                             "policy",
+                                             "ppo",
+                                             "train"};
   return s;
 }
 
@@ -99,8 +102,8 @@ std::string config_keys_markdown(const std::string& section) {
     for (const std::string& n : built_in_scenario_names()) kinds += "`" + n + "`, ";
     const std::vector<std::string>& scenes = recorded_scene_names();  // replayed, then reactive
     const std::string replayed = code_list({scenes.begin(), scenes.begin() + scenes.size() / 2});
-    t.rows += "| `name` | `circle_crossing` | | " + kinds +
-              "a recorded scene (" + replayed + ", each also `_reactive`), "
+    t.rows += "| `name` | `circle_crossing` | | " + kinds + "a recorded scene (" + replayed +
+              ", each also `_reactive`), "
               "a mixture of these joined by `+` with optional weights `*W` "
               "(`circle_crossing*4+hotel+univ`), or a scene file path ending in `.yaml`/`.yml` | "
               "the scenario (docs/scenarios.md). `circle_crossing` draws HO or HE with probability "

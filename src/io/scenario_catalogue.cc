@@ -77,8 +77,7 @@ const RecordedEntry* recorded_entry(const std::string& name, bool* reactive) {
   return nullptr;
 }
 
-ScenarioSpec recorded_scenario(const std::string& name, const RecordedEntry& entry,
-                               bool reactive) {
+ScenarioSpec recorded_scenario(const std::string& name, const RecordedEntry& entry, bool reactive) {
   RecordedScene rs;
   rs.files = entry.files;
   rs.people = reactive ? HumanPolicy::kReplayReactive : HumanPolicy::kReplay;
@@ -209,7 +208,8 @@ const std::vector<std::string>& recorded_scene_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
     for (const RecordedEntry& e : recorded_entries()) out.push_back(e.scene);
-    for (const RecordedEntry& e : recorded_entries()) out.push_back(e.scene + std::string(kReactive));
+    for (const RecordedEntry& e : recorded_entries())
+      out.push_back(e.scene + std::string(kReactive));
     return out;
   }();
   return names;

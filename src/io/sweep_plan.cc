@@ -1,4 +1,3 @@
-#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/sweep_plan.h"
 
 #include <filesystem>
@@ -10,6 +9,7 @@
 #include "sinav/io/config_yaml.h"
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "yaml_strict.h"
 
 namespace sinav {

@@ -77,8 +77,9 @@ void orthogonal(float* w, int rows, int cols, double gain, Rng& rng) {
 
 ParamLayout param_layout(const NetShape& s) {
   if (s.rows < 1 || s.robot_part < 0 || s.row_size < s.robot_part || s.hidden < 1) {
-    throw std::invalid_argument("nn::param_layout: rows >= 1, row_size >= robot_part >= 0 and "
-                                "hidden >= 1");
+    throw std::invalid_argument(
+        "nn::param_layout: rows >= 1, row_size >= robot_part >= 0 and "
+        "hidden >= 1");
   }
   ParamLayout l;
   const int G = 4 * s.hidden;

@@ -311,16 +311,15 @@ RobotPlan search_crossing(const Scene& scene, Vec2 from, int64_t from_step,
   const std::vector<Offset> moves = moves_within(step_cells, reach);
   const Grid g = band(from, robot.goal, length, searched, reach);
   const std::vector<Cell> goals = goal_cells(scene, g, length);
-  Sweep s = sweep(scene, g, moves, goals, from_step, last_step, known_until, person_at,
-                  &plan.work);
+  Sweep s = sweep(scene, g, moves, goals, from_step, last_step, known_until, person_at, &plan.work);
   int64_t straight_steps = 0;
   if (!s.arrived && s.end_step == known_until && s.reached.size() > 1) {
     straight_steps = end_at_horizon(scene, g, last_step, &s, &plan.work);
   }
   if (!s.arrived) end_closest(scene, g, &s, &plan.work);
   plan.first_step = from_step;
-  plan.positions = plan_positions(scene, g, from, trace_back(g, s, moves, &plan.work),
-                                  straight_steps);
+  plan.positions =
+      plan_positions(scene, g, from, trace_back(g, s, moves, &plan.work), straight_steps);
   plan.work += static_cast<int64_t>(plan.positions.size());
   plan.arrives = s.arrived;
   return plan;

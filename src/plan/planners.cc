@@ -109,8 +109,7 @@ RobotPlan plan_oracle_seen(const Scene& scene, const World& world) {
 
 RobotPlan plan_predictive(const Scene& scene, const World& world) {
   auto plan_with = [&](double growth) {
-    return search_crossing(scene, world.pos[0], world.step,
-                           predicted_people(scene, world, growth),
+    return search_crossing(scene, world.pos[0], world.step, predicted_people(scene, world, growth),
                            world.step + predict_horizon_steps(scene));
   };
   // With the wide clearance no way to the goal stays clear of the predicted people: the narrow

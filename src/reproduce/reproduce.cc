@@ -1,6 +1,5 @@
 // The pipeline of `sinav reproduce`: train every planned run (reusing finished ones, resuming
 // killed ones), evaluate the models and the robots without learning, draw, write the report.
-#include "sinav/io/scenario_catalogue.h"
 #include "sinav/reproduce/reproduce.h"
 
 #include <algorithm>
@@ -26,6 +25,7 @@
 #include "sinav/io/progress_csv.h"
 #include "sinav/io/run_dir.h"
 #include "sinav/io/run_watch.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "sinav/reproduce/reproduce_report.h"
 #include "sinav/rl/policy_file.h"
 #include "sinav/rl/torch_setup.h"
@@ -374,8 +374,8 @@ std::vector<RecordedRobot> recorded_robots(const std::vector<ReproduceRun>& runs
 
 // One figure per scene, its replayed people: the first episode of each drawn robot.
 void write_recorded_figures(const std::map<std::string, std::vector<EpisodeRecord>>& figures,
-                            const std::vector<std::string>& titles,
-                            const ReproduceOptions& options, ReproduceReport* report) {
+                            const std::vector<std::string>& titles, const ReproduceOptions& options,
+                            ReproduceReport* report) {
   for (const auto& [scene, records] : figures) {
     if (scene.find("_reactive") != std::string::npos) continue;
     const std::string path = "figures/recorded_" + scene + ".png";
@@ -389,8 +389,8 @@ void write_recorded_figures(const std::map<std::string, std::vector<EpisodeRecor
 // The recorded pedestrians (docs/recorded.md): every method with the model of each seed and the
 // robots without learning on the five ETH/UCY scenes, people replayed and reactive, in the trained
 // world's settings; one figure per scene (the first episode, the seed-0 models side by side).
-ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs, const ReproduceOptions& options,
-                              ReproduceReport* report, Log& log) {
+ReportTable evaluate_recorded(const std::vector<ReproduceRun>& runs,
+                              const ReproduceOptions& options, ReproduceReport* report, Log& log) {
   int seeds = 0;
   for (const ReproduceRun& run : runs) seeds = std::max(seeds, static_cast<int>(run.seed) + 1);
   ReportTable t = recorded_table(seeds, options.episodes);

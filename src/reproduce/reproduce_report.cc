@@ -277,9 +277,11 @@ ReportTable adaptation_table(const std::vector<MethodResults>& methods) {
           entries[k].push_back(f->bins[k].entries);
         }
       }
-      std::vector<std::string> row = {m.label, first.name,
+      std::vector<std::string> row = {m.label,
+                                      first.name,
                                       clearance_measure_names().name(first.measure),
-                                      seed_cell(slope, "%+.2f"), seed_cell(r2, "%.2f"),
+                                      seed_cell(slope, "%+.2f"),
+                                      seed_cell(r2, "%.2f"),
                                       seed_cell(collisions, "%.1f")};
       for (const std::vector<double>& c : clearance) row.push_back(seed_cell(c, "%.2f"));
       std::string e;

@@ -248,7 +248,8 @@ void register_attributes(const PolicyModelInfo& info, torch::jit::Module& m) {
 // the critic's value, forward and evaluate.
 std::string policy_script(ActorCritic& model) {
   const int hidden = model->config().lstm_hidden;
-  const std::string act = model->config().activation == Activation::kTanh ? "torch.tanh" : "torch.relu";
+  const std::string act =
+      model->config().activation == Activation::kTanh ? "torch.tanh" : "torch.relu";
   std::ostringstream s;
   s << "def features(self, obs: Tensor, mask: Tensor) -> Tensor:\n"
     << "    B = obs.size(0)\n"

@@ -52,19 +52,19 @@ class TorchScriptRunner final : public PolicyRunner {
       result = module_.forward({o, m});
     } catch (const std::exception& e) {
       // TorchScript's message is a multi-line traceback; its last line says what was raised.
-      throw std::runtime_error("policy model " + path_ + " failed in forward: " +
-                               last_line(e.what()));
+      throw std::runtime_error("policy model " + path_ +
+                               " failed in forward: " + last_line(e.what()));
     }
     if (!result.isTensor()) {
-      throw std::runtime_error("policy model " + path_ + ": forward returned " +
-                               result.tagKind() + ", expected a tensor of actions (batch, 2)");
+      throw std::runtime_error("policy model " + path_ + ": forward returned " + result.tagKind() +
+                               ", expected a tensor of actions (batch, 2)");
     }
     const torch::Tensor raw = result.toTensor();
     if (raw.dim() != 2 || raw.size(0) != batch || raw.size(1) != 2) {
       std::ostringstream shape;
       shape << raw.sizes();
-      throw std::runtime_error("policy model " + path_ + ": forward returned shape " +
-                               shape.str() + ", expected (" + std::to_string(batch) + ", 2)");
+      throw std::runtime_error("policy model " + path_ + ": forward returned shape " + shape.str() +
+                               ", expected (" + std::to_string(batch) + ", 2)");
     }
     const torch::Tensor a = raw.to(torch::kFloat).clamp(-1.0, 1.0).contiguous();
     std::copy(a.data_ptr<float>(), a.data_ptr<float>() + 2 * batch, out);
@@ -92,8 +92,8 @@ void read_int(const torch::jit::Module& m, const char* key, int64_t lo, int64_t 
   const int64_t v = m.attr(key).toInt();
   if (v < lo || v > hi) {
     throw std::runtime_error(std::string("attribute ") + key + " = " + std::to_string(v) +
-                             " is out of range [" + std::to_string(lo) + ", " +
-                             std::to_string(hi) + "]");
+                             " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                             "]");
   }
   *out = static_cast<int>(v);
 }
@@ -101,12 +101,10 @@ void read_int(const torch::jit::Module& m, const char* key, int64_t lo, int64_t 
 void read_bool(const torch::jit::Module& m, const char* key, int64_t, int64_t, bool* out) {
   *out = m.hasattr(key) && m.attr(key).toBool();
 }
-void read_string(const torch::jit::Module& m, const char* key, int64_t, int64_t,
-                 std::string* out) {
+void read_string(const torch::jit::Module& m, const char* key, int64_t, int64_t, std::string* out) {
   *out = m.attr(key).toStringRef();
 }
-void read_frame(const torch::jit::Module& m, const char*, int64_t, int64_t,
-                ObservationFrame* out) {
+void read_frame(const torch::jit::Module& m, const char*, int64_t, int64_t, ObservationFrame* out) {
   *out = model_frame(m);
 }
 // Models of the paper's rows have no `cues` attribute.
@@ -182,8 +180,8 @@ std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path,
   try {
     runner->act(obs.data(), mask.data(), 1, rows, action);
   } catch (const std::exception& e) {
-    throw std::runtime_error("policy model " + path + " fails on a zero observation: " +
-                             trim_c10(e.what()));
+    throw std::runtime_error("policy model " + path +
+                             " fails on a zero observation: " + trim_c10(e.what()));
   }
   if (inference == PolicyInference::kFused) {
     if (std::unique_ptr<PolicyRunner> fused = rl::make_fused_runner(m, info, path)) return fused;

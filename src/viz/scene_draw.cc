@@ -77,8 +77,8 @@ void agent_disc(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a, int
   set_color(cr, c, alpha);
   cairo_fill_preserve(cr);
   set_color(cr, c, solid_outline ? 1.0 : std::min(1.0, alpha + kSceneStyle.trail_outline_extra));
-  cairo_set_line_width(cr, solid_outline ? kSceneStyle.disc_outline_width
-                                         : kSceneStyle.trail_outline_width);
+  cairo_set_line_width(
+      cr, solid_outline ? kSceneStyle.disc_outline_width : kSceneStyle.trail_outline_width);
   cairo_stroke(cr);
   if (a == 0) {
     const double th = robot_heading(rec, w);
@@ -105,8 +105,8 @@ void personal_space(cairo_t* cr, const EpisodeRecord& rec, const View& v, int a,
     set_color(cr, violated ? kViolationColor : agent_color(a), outline_alpha);
     const double dash[] = {kSceneStyle.space_dash_on, kSceneStyle.space_dash_off};
     cairo_set_dash(cr, dash, 2, 0);
-    cairo_set_line_width(cr, violated ? kSceneStyle.space_outline_width_violated
-                                      : kSceneStyle.space_outline_width);
+    cairo_set_line_width(
+        cr, violated ? kSceneStyle.space_outline_width_violated : kSceneStyle.space_outline_width);
     cairo_stroke(cr);
     cairo_set_dash(cr, nullptr, 0, 0);
   } else {
@@ -151,8 +151,7 @@ void robot_goal(cairo_t* cr, double x, double y, double r) {
   set_color(cr, kRobotColor);
   cairo_set_line_width(cr, kSceneStyle.robot_goal_width);
   cairo_stroke(cr);
-  goal_cross(cr, x, y, kSceneStyle.robot_goal_cross * r, kRobotColor,
-             kSceneStyle.robot_goal_width);
+  goal_cross(cr, x, y, kSceneStyle.robot_goal_cross * r, kRobotColor, kSceneStyle.robot_goal_width);
 }
 
 void scale_bar(cairo_t* cr, const Bounds& b, const View& v) {

@@ -62,54 +62,55 @@ Vec2 contact_point(const EpisodeRecord& rec, const World& w, int i);
 // drawn with cairo read them from here; the HTML replay's canvas receives them as JSON (its
 // "style.scene"), so both painters draw one picture. Alphas in [0, 1], widths in points (the
 // canvas: CSS pixels), the rest as said.
-#define SINAV_SCENE_STYLE(X)                                                                 \
-  X(trail_alpha_base, 0.08, "a replay frame's faded past disc: alpha at the first instant")  \
-  X(trail_alpha_gain, 0.30, "... plus this times the disc's share of the time so far")       \
-  X(trail_outline_extra, 0.2, "a past disc's outline: its fill's alpha plus this")            \
-  X(trail_outline_width, 0.9, "")                                                             \
-  X(trail_space_alpha_base, 0.03, "a past personal space, as the past discs")                 \
-  X(trail_space_alpha_gain, 0.05, "")                                                         \
-  X(agent_alpha, 0.92, "a replay frame's current disc")                                       \
-  X(heading_tick, 0.92, "the robot's heading tick, in radii")                                 \
-  X(heading_width, 0.18, "its width, in radii")                                               \
-  X(space_alpha, 0.16, "a personal space now")                                               \
-  X(space_alpha_violated, 0.22, "a personal space the robot is inside now")                  \
-  X(space_outline_alpha, 0.8, "its dashed outline")                                           \
-  X(space_dash_on, 3.0, "the outline's dash")                                                 \
-  X(space_dash_off, 2.5, "the outline's gap")                                                 \
-  X(path_alpha_robot, 0.75, "the robot's trajectory")                                         \
-  X(path_alpha_human, 0.6, "a human's trajectory")                                            \
-  X(path_width_robot, 1.4, "")                                                                \
-  X(path_width_human, 1.1, "")                                                                \
+#define SINAV_SCENE_STYLE(X)                                                                     \
+  X(trail_alpha_base, 0.08, "a replay frame's faded past disc: alpha at the first instant")      \
+  X(trail_alpha_gain, 0.30, "... plus this times the disc's share of the time so far")           \
+  X(trail_outline_extra, 0.2, "a past disc's outline: its fill's alpha plus this")               \
+  X(trail_outline_width, 0.9, "")                                                                \
+  X(trail_space_alpha_base, 0.03, "a past personal space, as the past discs")                    \
+  X(trail_space_alpha_gain, 0.05, "")                                                            \
+  X(agent_alpha, 0.92, "a replay frame's current disc")                                          \
+  X(heading_tick, 0.92, "the robot's heading tick, in radii")                                    \
+  X(heading_width, 0.18, "its width, in radii")                                                  \
+  X(space_alpha, 0.16, "a personal space now")                                                   \
+  X(space_alpha_violated, 0.22, "a personal space the robot is inside now")                      \
+  X(space_outline_alpha, 0.8, "its dashed outline")                                              \
+  X(space_dash_on, 3.0, "the outline's dash")                                                    \
+  X(space_dash_off, 2.5, "the outline's gap")                                                    \
+  X(path_alpha_robot, 0.75, "the robot's trajectory")                                            \
+  X(path_alpha_human, 0.6, "a human's trajectory")                                               \
+  X(path_width_robot, 1.4, "")                                                                   \
+  X(path_width_human, 1.1, "")                                                                   \
   X(disc_outline_width, 1.4, "a disc's solid outline (a figure's last disc, a frame's current)") \
-  X(space_outline_width, 0.9, "a personal space's dashed outline ...")                        \
-  X(space_outline_width_violated, 1.4, "... while the robot is inside it")                    \
-  X(marker_per_metre, 0.09, "a human's goal cross: its half size per metre of scale ...")     \
-  X(marker_min, 3.0, "... at least")                                                          \
-  X(marker_max, 6.0, "... at most")                                                           \
-  X(goal_cross_width, 1.6, "its lines")                                                       \
-  X(start_half, 0.6, "a start square: its half side, in goal-cross sizes")                    \
-  X(start_outline_width, 1.3, "its outline")                                                  \
-  X(robot_goal_per_metre, 0.16, "the robot's goal, a ring: its radius per metre of scale ...") \
-  X(robot_goal_min, 5.0, "... at least")                                                      \
-  X(robot_goal_max, 9.0, "... at most")                                                       \
-  X(robot_goal_cross, 0.55, "its cross's half size, in ring radii")                           \
-  X(robot_goal_width, 1.4, "the ring's and the cross's lines")                                \
-  X(spark_per_metre, 0.13, "a violation spark's radius per metre of scale ...")              \
-  X(spark_min, 4.0, "... at least")                                                           \
-  X(spark_max, 9.0, "... at most")                                                            \
-  X(spark_rays, 8, "its rays")                                                                \
-  X(spark_inner, 0.38, "its inner radius, in outer radii")                                    \
-  X(spark_outline_alpha, 0.9, "its outline (spark_outline's colour)")                         \
-  X(spark_outline_width, 0.5, "")                                                             \
-  X(spark_now_width, 1.0, "the replay page's sparks of the step shown (spark_now's colour)")   \
-  X(grid_width, 0.5, "the grid's lines")                                                      \
-  X(scale_bar_fit, 0.3, "the scale bar: the longest offered length within this share of the width") \
-  X(scale_bar_inset, 12.0, "its distance from the view's lower left corner")                  \
-  X(scale_bar_thickness, 3.0, "")                                                             \
-  X(scale_bar_pad, 5.0, "the white box behind it: its margin left and right ...")             \
-  X(scale_bar_box_top, 22.0, "... its top above the bar's bottom ...")                        \
-  X(scale_bar_box_height, 28.0, "... its height ...")                                         \
+  X(space_outline_width, 0.9, "a personal space's dashed outline ...")                           \
+  X(space_outline_width_violated, 1.4, "... while the robot is inside it")                       \
+  X(marker_per_metre, 0.09, "a human's goal cross: its half size per metre of scale ...")        \
+  X(marker_min, 3.0, "... at least")                                                             \
+  X(marker_max, 6.0, "... at most")                                                              \
+  X(goal_cross_width, 1.6, "its lines")                                                          \
+  X(start_half, 0.6, "a start square: its half side, in goal-cross sizes")                       \
+  X(start_outline_width, 1.3, "its outline")                                                     \
+  X(robot_goal_per_metre, 0.16, "the robot's goal, a ring: its radius per metre of scale ...")   \
+  X(robot_goal_min, 5.0, "... at least")                                                         \
+  X(robot_goal_max, 9.0, "... at most")                                                          \
+  X(robot_goal_cross, 0.55, "its cross's half size, in ring radii")                              \
+  X(robot_goal_width, 1.4, "the ring's and the cross's lines")                                   \
+  X(spark_per_metre, 0.13, "a violation spark's radius per metre of scale ...")                  \
+  X(spark_min, 4.0, "... at least")                                                              \
+  X(spark_max, 9.0, "... at most")                                                               \
+  X(spark_rays, 8, "its rays")                                                                   \
+  X(spark_inner, 0.38, "its inner radius, in outer radii")                                       \
+  X(spark_outline_alpha, 0.9, "its outline (spark_outline's colour)")                            \
+  X(spark_outline_width, 0.5, "")                                                                \
+  X(spark_now_width, 1.0, "the replay page's sparks of the step shown (spark_now's colour)")     \
+  X(grid_width, 0.5, "the grid's lines")                                                         \
+  X(scale_bar_fit, 0.3,                                                                          \
+    "the scale bar: the longest offered length within this share of the width")                  \
+  X(scale_bar_inset, 12.0, "its distance from the view's lower left corner")                     \
+  X(scale_bar_thickness, 3.0, "")                                                                \
+  X(scale_bar_pad, 5.0, "the white box behind it: its margin left and right ...")                \
+  X(scale_bar_box_top, 22.0, "... its top above the bar's bottom ...")                           \
+  X(scale_bar_box_height, 28.0, "... its height ...")                                            \
   X(scale_bar_box_alpha, 0.8, "... and its alpha")
 
 struct SceneStyleNumbers {

@@ -1,7 +1,6 @@
 // Every built-in scenario draws valid scenes, deterministically per seed, within the SPEC's
 // time limits.
 #include "sinav/env/scenario.h"
-#include "sinav/io/scenario_catalogue.h"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include <variant>
 
 #include "fixtures.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {

@@ -128,8 +128,8 @@ TEST(Adaptation, OneBubbleForEverybodyHasSlopeZeroAndEntersTheLargerSpaces) {
 }
 
 TEST(Adaptation, MixedPairsGiveTheSecondHumanItsOwnSpace) {
-  AdaptationFamily passing{"passing", named_scenario("passing_prox"),
-                           ClearanceMeasure::kClosest, PassedHumans::kAll, true};
+  AdaptationFamily passing{"passing", named_scenario("passing_prox"), ClearanceMeasure::kClosest,
+                           PassedHumans::kAll, true};
   AdaptationOptions options;
   options.grid = {0.0, 0.8};
   const AdaptationResult r =

@@ -12,8 +12,8 @@
 #include "fixtures.h"
 #include "sinav/io/scenario_catalogue.h"
 #include "sinav/plan/planners.h"
-#include "sinav/sim/robot.h"
 #include "sinav/plan/safety_shield.h"
+#include "sinav/sim/robot.h"
 
 namespace sinav {
 namespace {

@@ -25,7 +25,8 @@ std::string read_file(const std::string& path) {
 TEST(ConfigFields, DocsTablesAreTheGeneratedOnes) {
   const std::string doc = read_file(std::string(SINAV_SOURCE_DIR) + "/docs/configs.md");
   ASSERT_FALSE(doc.empty());
-  const std::regex block(R"(<!-- sinav config keys (\S+) -->\n([\s\S]*?)<!-- end of generated table -->)");
+  const std::regex block(
+      R"(<!-- sinav config keys (\S+) -->\n([\s\S]*?)<!-- end of generated table -->)");
   std::vector<std::string> seen;
   for (auto it = std::sregex_iterator(doc.begin(), doc.end(), block); it != std::sregex_iterator();
        ++it) {
@@ -45,7 +46,8 @@ TEST(ConfigFields, EveryTableListsItsKeys) {
     EXPECT_GE(rows, 1u) << section;
   }
   EXPECT_NE(config_keys_markdown("reward").find("| `R_prox` | 1.1 |"), std::string::npos);
-  EXPECT_NE(config_keys_markdown("sim").find("| `dt` | 0.2 | s | [0.001, 10] |"), std::string::npos);
+  EXPECT_NE(config_keys_markdown("sim").find("| `dt` | 0.2 | s | [0.001, 10] |"),
+            std::string::npos);
 }
 
 TEST(ConfigFields, RangeCheckNamesTheKeyAndTheRange) {

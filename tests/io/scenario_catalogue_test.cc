@@ -3,6 +3,8 @@
 // humans' error. Mixtures (ScenarioMixture): each episode draws one part with its weight; every
 // part takes the mixture's humans, robot and sim settings; the name's errors name the part; a
 // config with a mixture reads back as it was written.
+#include "sinav/io/scenario_catalogue.h"
+
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -10,13 +12,12 @@
 #include <fstream>
 #include <string>
 #include <utility>
-#include <vector>
 #include <variant>
+#include <vector>
 
 #include "error_of.h"
 #include "fixtures.h"
 #include "sinav/io/config_yaml.h"
-#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 
 namespace sinav {
@@ -65,7 +66,8 @@ TEST(ScenarioCatalogue, AnUnknownNameListsEveryName) {
   EXPECT_NO_THROW(check_scenario_name("zara2_reactive"));
   const std::string in_config =
       error_of([] { parse_experiment_config("scenario: {name: zara3}", "c.yaml"); });
-  EXPECT_EQ(in_config, "c.yaml:1: key 'scenario.name': " + error_of([] { resolve_scenario("zara3"); }));
+  EXPECT_EQ(in_config,
+            "c.yaml:1: key 'scenario.name': " + error_of([] { resolve_scenario("zara3"); }));
 }
 
 // The number of humans is the generators' to set; the others refuse it as its own error.

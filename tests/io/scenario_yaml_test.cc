@@ -1,6 +1,5 @@
 // Scene files (src/io/scenario_yaml.cc): a good file loads every field; a malformed one fails
 // naming the file, the line and the key.
-#include "sinav/io/scenario_catalogue.h"
 #include "sinav/io/scenario_yaml.h"
 
 #include <gtest/gtest.h>
@@ -11,6 +10,7 @@
 
 #include "fixtures.h"
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {

@@ -25,8 +25,8 @@ EpisodeEnd head_on_episode(bool shield) {
   env.reset_scene(scene, obs.data(), mask.data());
   float action[2];
   while (!env.done()) {
-    const Vec2 to_goal = action_toward(env.scene(), env.world(),
-                                       preferred_velocity(env.scene(), env.world(), 0));
+    const Vec2 to_goal =
+        action_toward(env.scene(), env.world(), preferred_velocity(env.scene(), env.world(), 0));
     Vec2 a = to_goal;
     if (shield) shield_veto(env.scene(), env.world(), to_goal, kShieldPolicyHoldSeconds, &a);
     action[0] = static_cast<float>(a.x);

@@ -1,4 +1,3 @@
-#include "sinav/io/scenario_catalogue.h"
 #include "sinav/viz/replay_html.h"
 
 #include <gtest/gtest.h>
@@ -6,11 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
+#include "sinav/io/scenario_catalogue.h"
 #include "viz/scene_draw.h"
 #include "viz/viz_fixtures.h"
 

@@ -30,9 +30,9 @@ struct EnvConfig {
   RewardModel reward_model = RewardModel::kSociallyIntegrated;
   RewardWeights reward;
   InvalidActionPolicy invalid_action = InvalidActionPolicy::kReject;
-  // The safety shield (plan/safety_shield.h) inside the env: a vetoed action is replaced by the shield's
-  // before the robot moves, and the step's reward loses shield_penalty. For training a policy
-  // with the shield in the loop; evaluation puts it around the policy instead (--shield).
+  // The safety shield (plan/safety_shield.h) inside the env: a vetoed action is replaced by the
+  // shield's before the robot moves, and the step's reward loses shield_penalty. For training a
+  // policy with the shield in the loop; evaluation puts it around the policy instead (--shield).
   bool shield = false;
   double shield_penalty = 0.0;
 

@@ -5,8 +5,8 @@
 #include <functional>
 
 #include "sinav/base/name_table.h"
-#include "sinav/sim/events.h"
 #include "sinav/plan/baseline_driver.h"
+#include "sinav/sim/events.h"
 #include "sinav/sim/robot.h"
 #include "sinav/sim/sim.h"
 

@@ -68,7 +68,9 @@ struct RewardTerms {
 
 // socially_integrated, socially_aware, collision_avoidance
 const NameTable<RewardModel>& reward_model_names();
-inline const char* reward_model_name(RewardModel model) { return reward_model_names().c_str(model); }
+inline const char* reward_model_name(RewardModel model) {
+  return reward_model_names().c_str(model);
+}
 
 // The weights a training run uses `progress` (0 to 1) of the way through its reward warm-up
 // (train.reward_warmup_steps): the personal-space penalty R_prox fades in from 0 and, for the

@@ -47,9 +47,9 @@ bool someone_appeared(const Scene& scene, int64_t after, int64_t until);
 // The predictive robot's plan from the robot's position now: searched to the prediction's horizon
 // with the growing clearance (or, when no way keeps it, with kPlanClearance if that finds one or
 // stays clear longer), then a straight line to the goal. Hemmed in even so, its one move is the
-// escape (plan/escape.h) from backing away, at full speed, from the person foreseen nearest. The plan is holonomic; a unicycle follows it by
-// turning toward its next position (action_toward), and replanning every step corrects what it
-// could not follow.
+// escape (plan/escape.h) from backing away, at full speed, from the person foreseen nearest. The
+// plan is holonomic; a unicycle follows it by turning toward its next position (action_toward), and
+// replanning every step corrects what it could not follow.
 RobotPlan plan_predictive(const Scene& scene, const World& world);
 
 // The velocity that takes the robot from where it is now to the plan's next position; zero once

@@ -132,7 +132,9 @@ const NameTable<HumanAtGoal>& human_at_goal_names();          // stop, return
 inline const char* human_human_space_name(HumanHumanSpace rule) {
   return human_human_space_names().c_str(rule);
 }
-inline const char* human_at_goal_name(HumanAtGoal rule) { return human_at_goal_names().c_str(rule); }
+inline const char* human_at_goal_name(HumanAtGoal rule) {
+  return human_at_goal_names().c_str(rule);
+}
 
 // No episode runs longer than this many steps (at dt = 0.2 s, 5.6 simulated hours): a scene with
 // far-away goals or a tiny v_pref ends with a timeout instead of running for years.
