@@ -16,7 +16,7 @@
 #   aux / gap beyond the paper: the auxiliary r_prox head (ppo.aux_r_prox 1) / the nearest-human
 #             gap in every row (observation.neighbour_gap)
 # Run in parts: `sinav sweep configs/sweeps/adaptation.yaml --task I` for the cells wanted (e.g.
-# with GNU parallel, two at a time), `--report` for the page (docs/sweeps/adaptation_sweep.md).
+# with GNU parallel, two at a time), `--report` for the page (docs/sweeps/adaptation.md).
 name: adaptation
 out: runs/sweeps/adaptation
 configs: [../socially_integrated.yaml]

@@ -6,6 +6,7 @@
 
 #include "fixtures.h"
 #include "sinav/eval/adaptation_report.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {
@@ -127,8 +128,8 @@ TEST(Adaptation, OneBubbleForEverybodyHasSlopeZeroAndEntersTheLargerSpaces) {
 }
 
 TEST(Adaptation, MixedPairsGiveTheSecondHumanItsOwnSpace) {
-  AdaptationFamily passing{"passing", scenario_by_name("passing_prox"),
-                           ClearanceMeasure::kClosest, PassedHumans::kAll, true};
+  AdaptationFamily passing{"passing", named_scenario("passing_prox"), ClearanceMeasure::kClosest,
+                           PassedHumans::kAll, true};
   AdaptationOptions options;
   options.grid = {0.0, 0.8};
   const AdaptationResult r =

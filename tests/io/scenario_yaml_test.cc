@@ -10,6 +10,7 @@
 
 #include "fixtures.h"
 #include "sinav/env/scenario.h"
+#include "sinav/io/scenario_catalogue.h"
 
 namespace sinav {
 namespace {

@@ -5,12 +5,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
-#include <nlohmann/json.hpp>
-
-#include "sinav/io/eth_ucy.h"
+#include "sinav/io/scenario_catalogue.h"
 #include "viz/scene_draw.h"
 #include "viz/viz_fixtures.h"
 
@@ -107,7 +106,7 @@ TEST(ReplayHtml, DataIsWhatTheFiguresDraw) {
 // which it is present, and it has no start and goal markers.
 TEST(ReplayHtml, RecordedPeopleCarryTheirSpan) {
   EpisodeRecord rec;
-  rec.scene = make_scene(recorded_scenario("zara1"), 3);
+  rec.scene = make_scene(named_scenario("zara1"), 3);
   rec.policy = "straight";
   SimWorkspace ws;
   rec.end = run_baseline_episode(rec.scene, BaselinePolicy::kStraight, ws,
