@@ -1,4 +1,4 @@
-# People who stand (docs/adaptation.md, "Standing people"): the three learned robots of Table II
+# People who stand (docs/adaptation.md, "People who stand"): the three learned robots of Table II
 # trained on the paper's circle crossing alone (`paper`) and with a quarter of the episodes from
 # pedestrian_zone, whose standing pairs (0.1 m/s) the circle crossing never has (`zone`), in the
 # default world; each evaluated on Table II's scenes, both standing pairs and the adaptation
