@@ -300,7 +300,12 @@ got=$?
 check "a failing cell makes the sweep exit 1" test "$got" -eq 1
 check "the other cells finish" test -s "$TMP/sw/tiny/base/seed0/summary.json" -a -s "$TMP/sw/tiny/base/seed2/summary.json"
 has "$TMP/sweep.err" "cell 1 not started" && ok "the failed cell is named" || bad "the failed cell is named" "$(tail -3 "$TMP/sweep.err")"
-if pgrep -f "sweep plan.yaml --task" >/dev/null; then bad "no child outlives the sweep" "$(pgrep -af 'sweep plan.yaml')"
+# Only this sweep's children (their working directory is $TMP): other tests run sweeps beside it.
+left=""
+for pid in $(pgrep -f "sweep plan.yaml --task"); do
+  [ "$(readlink "/proc/$pid/cwd" 2>/dev/null)" = "$(readlink -f "$TMP")" ] && left="$left $pid"
+done
+if [ -n "$left" ]; then bad "no child outlives the sweep" "$(ps -o pid=,args= -p "$(echo $left | tr ' ' ',')" 2>/dev/null)"
 else ok "no child outlives the sweep"; fi
 rm -f "$TMP/sw/tiny/base/seed1"
 printf 'name: shared\nout: %s/sh\nconfigs: [tiny.yaml]\nseeds: 2\n' "$TMP" >"$TMP/shared.yaml"
