@@ -118,11 +118,6 @@ constexpr size_t kMaxModelBytes = size_t{1} << 30;
 
 }  // namespace
 
-const NameTable<PolicyInference>& policy_inference_names() {
-  static const NameTable<PolicyInference> names("policy inference", {"fused", "torchscript"});
-  return names;
-}
-
 std::unique_ptr<PolicyRunner> load_policy_runner(const std::string& path,
                                                  PolicyInference inference) {
   if (!std::filesystem::exists(path)) {

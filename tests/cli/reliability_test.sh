@@ -167,7 +167,9 @@ recording "recording: a 20 MB line" 1 "$TMP/r_long.txt"
 check "recording: the 20 MB line is cut" test "$(wc -c <"$TMP/err")" -lt 400
 recording "recording: a missing file" 1 ""
 rm -rf "$TMP/data" && mkdir -p "$TMP/data/eth_ucy" && ln -s /dev/zero "$TMP/data/eth_ucy/biwi_hotel.txt"
-(ulimit -v 3000000; SINAV_DATA_DIR="$TMP/data" timeout -k 5 60 "$SINAV" eval --policy still --scenario hotel --episodes 1 >"$TMP/out" 2>"$TMP/err")
+# A memory cap makes an unbounded read fail fast; AddressSanitizer's shadow memory cannot live under one.
+(ldd "$SINAV" 2>/dev/null | grep -q libasan || ulimit -v 3000000
+ SINAV_DATA_DIR="$TMP/data" timeout -k 5 60 "$SINAV" eval --policy still --scenario hotel --episodes 1 >"$TMP/out" 2>"$TMP/err")
 got=$?
 if [ "$got" -eq 1 ] && has "$TMP/err" "biwi_hotel.txt" && has "$TMP/err" "larger than"; then ok "recording: a link to /dev/zero"
 else bad "recording: a link to /dev/zero" "exit $got: $(head -c 300 "$TMP/err")"; fi

@@ -16,7 +16,11 @@ namespace sinav {
 // not the exporter's network falls back to TorchScript). kTorchScript: libtorch's interpreter of
 // the file's own script, the reference. Actions agree to ~1e-6 (docs/ppo.md, "Inference").
 enum class PolicyInference { kFused, kTorchScript };
-const NameTable<PolicyInference>& policy_inference_names();  // fused, torchscript
+// Inline: the CLI names the choice in a build without libtorch too.
+inline const NameTable<PolicyInference>& policy_inference_names() {
+  static const NameTable<PolicyInference> names("policy inference", {"fused", "torchscript"});
+  return names;
+}
 
 // Throws std::runtime_error naming the file if it is missing, a directory, damaged (its seal),
 // not a sinav policy, or its attributes are out of range or contradict each other.
