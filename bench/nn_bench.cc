@@ -13,6 +13,7 @@
 #include "nn/isa.h"
 #include "nn/ppo_update.h"
 #include "sinav/base/rng.h"
+#include "sinav/base/signals_held.h"
 
 namespace sinav::nn {
 namespace {
@@ -79,6 +80,7 @@ void BM_Inference(benchmark::State& state) {
   const int batch = static_cast<int>(state.range(0));
   Fixture f(batch);
   Workspace ws;
+  const SignalsHeld held;  // as the trainer holds them around its loop
   for (auto _ : state) {
     f.net.forward(f.params.data(), f.obs.data(), f.mask.data(), batch, &ws);
     benchmark::DoNotOptimize(ws.mean.data());
@@ -96,6 +98,7 @@ void BM_MinibatchGradient64(benchmark::State& state) {
   std::vector<int64_t> index(64);
   std::iota(index.begin(), index.end(), 0);
   std::vector<float> grad(f.net.num_params());
+  const SignalsHeld held;  // as the trainer holds them around its loop
   for (auto _ : state) {
     update.minibatch_gradient(f.view, index.data(), 64, f.params.data(), grad.data());
     benchmark::DoNotOptimize(grad.data());
@@ -113,6 +116,7 @@ void BM_ClipAndAdamStep(benchmark::State& state) {
   adam.exp_avg_sq.assign(f.net.num_params(), 0.0f);
   std::vector<float> grad(f.net.num_params(), 1e-3f);
   PpoConfig cfg;
+  const SignalsHeld held;  // as the trainer holds them around its loop
   for (auto _ : state) {
     clip_and_adam_step(cfg, 1e-5, grad.data(), f.params.data(), &adam, &pool);
     benchmark::DoNotOptimize(f.params.data());
@@ -125,6 +129,7 @@ void BM_Sgemm2048x256x256(benchmark::State& state) {
   const int m = 2048, n = 256, k = 256;
   std::vector<float> a(static_cast<size_t>(m) * k, 0.5f), b(static_cast<size_t>(k) * n, 0.25f);
   std::vector<float> c(static_cast<size_t>(m) * n);
+  const SignalsHeld held;  // as the trainer holds them around its loop
   for (auto _ : state) {
     gemm(false, state.range(0) != 0, m, n, k, 1.0f, a.data(), k, b.data(), n, 0.0f, c.data(), n);
     benchmark::DoNotOptimize(c.data());

@@ -4,6 +4,8 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "sinav/base/signals_held.h"
+
 namespace sinav {
 
 ThreadPool::ThreadPool(int num_threads) {
@@ -114,6 +116,9 @@ void ThreadPool::take_items() {
 }
 
 void ThreadPool::worker_loop(int worker) {
+  // A worker never takes an asynchronous signal: they go to threads that handle them, and the
+  // products it runs need none (base/signals_held.h).
+  const SignalsHeld held;
   uint64_t seen = 0;
   for (;;) {
     bool slice = false;

@@ -10,6 +10,7 @@
 
 #include "nn/actor_critic.h"
 #include "sinav/base/rng.h"
+#include "sinav/base/signals_held.h"
 #include "sinav/env/observation.h"
 
 namespace sinav::rl {
@@ -137,6 +138,7 @@ class FusedRunner final : public PolicyRunner {
       o = gathered_obs_.data();
       m = gathered_mask_.data();
     }
+    const SignalsHeld held;  // one mask change for the forward's products (base/signals_held.h)
     net.network.forward(params_.data(), o, m, batch, &net.workspace, /*with_value=*/false);
     std::copy_n(net.workspace.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, out);
   }

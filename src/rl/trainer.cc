@@ -14,6 +14,7 @@
 #include "rl/rollout.h"
 #include "sinav/base/files.h"
 #include "sinav/base/rng.h"
+#include "sinav/base/signals_held.h"
 #include "sinav/env/vec_env.h"
 #include "sinav/rl/torch_setup.h"
 
@@ -184,6 +185,9 @@ void Trainer::Impl::collect_rollout() {
 }
 
 ProgressRow Trainer::Impl::iterate() {
+  // Signals wait for the end of the iteration (which a stop waits for anyway) instead of
+  // interrupting its products: one mask change per update (base/signals_held.h).
+  const SignalsHeld held;
   collect_rollout();
   const auto t0 = Clock::now();
   const UpdateStats s = learner->update(view(), rng);
