@@ -7,6 +7,34 @@
 #include "sinav/base/signals_held.h"
 
 namespace sinav {
+namespace {
+
+// How long a thread spins for the next call (a worker) or the last item (the caller) before it
+// sleeps on a condition variable. A training loop's rounds follow each other within tens of
+// microseconds, and waking a sleeping thread costs about as much (a futex and the scheduler;
+// more in a virtual machine), which made sharing a minibatch slower than running it alone.
+constexpr auto kSpin = std::chrono::microseconds(200);
+
+void cpu_relax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
+// Spins until done() or kSpin has passed; returns done().
+template <typename Done>
+bool spin_for(const Done& done) {
+  const auto until = std::chrono::steady_clock::now() + kSpin;
+  for (;;) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+      cpu_relax();
+    }
+    if (std::chrono::steady_clock::now() >= until) return done();
+  }
+}
+
+}  // namespace
 
 ThreadPool::ThreadPool(int num_threads) {
   if (num_threads < 1) throw std::invalid_argument("threads must be >= 1");
@@ -16,7 +44,7 @@ ThreadPool::ThreadPool(int num_threads) {
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    stopping_ = true;
+    stopping_.store(true);
   }
   start_cv_.notify_all();
   for (std::thread& t : workers_) t.join();
@@ -39,34 +67,47 @@ void ThreadPool::parallel_for(int n, const std::function<void(int, int, int)>& f
     task_ = &fn;
     task_n_ = n;
     items_ = nullptr;
-    pending_ = static_cast<int>(workers_.size());
-    ++generation_;
+    pending_.store(static_cast<int>(workers_.size()));
+    generation_.fetch_add(1);
   }
   start_cv_.notify_all();
   run_slice(0);
+  spin_for([this] { return pending_.load() == 0; });
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [this] { return pending_ == 0; });
+  done_cv_.wait(lock, [this] { return pending_.load() == 0; });
   task_ = nullptr;
 }
 
+bool ShareSite::in_probe() const {
+  return calls_ >= next_probe_ && calls_ < next_probe_ + kProbeCalls;
+}
+
 bool ShareSite::solo_next() const {
-  const bool unknown = mean_s_[0] < 0.0 || mean_s_[1] < 0.0;
-  if (unknown) return mean_s_[0] >= 0.0;  // shared first, then solo once
-  const bool faster_solo = mean_s_[1] < mean_s_[0];
-  return calls_ == next_probe_ ? !faster_solo : faster_solo;
+  if (mean_s_[0] < 0.0) return false;  // shared until it is timed, then solo until it is
+  if (mean_s_[1] < 0.0) return true;
+  return in_probe() ? probe_solo_ : mean_s_[1] < mean_s_[0];
 }
 
 void ShareSite::record(bool solo, double seconds) {
-  const bool probe = calls_ == next_probe_;
-  const bool was_solo_faster = mean_s_[1] >= 0.0 && mean_s_[1] < mean_s_[0];
-  double& mean = mean_s_[solo ? 1 : 0];
-  mean = mean < 0.0 ? seconds : 0.8 * mean + 0.2 * seconds;
-  if (probe) {
-    const bool still_slower = (mean_s_[1] < mean_s_[0]) == was_solo_faster;
+  // The first call after a switch is not timed: a shared one wakes workers that slept through
+  // the solo calls (tens of µs), which the calls after it do not pay.
+  const bool timed = calls_ > 0 && solo == last_solo_;
+  last_solo_ = solo;
+  if (timed) {
+    double& mean = mean_s_[solo ? 1 : 0];
+    // A probe's first timed call replaces the old mean of its way, which may date from a machine
+    // busier (or idler) than now.
+    const bool first_of_probe = calls_ == next_probe_ + 1;
+    mean = mean < 0.0 || first_of_probe ? seconds : 0.8 * mean + 0.2 * seconds;
+  }
+  const bool known = mean_s_[0] >= 0.0 && mean_s_[1] >= 0.0;
+  if (calls_ == next_probe_ + kProbeCalls - 1) {  // a probe's last call
+    const bool still_slower = known && (mean_s_[1] < mean_s_[0]) != probe_solo_;
     probe_every_ = still_slower ? std::min(2 * probe_every_, kLastProbe) : kFirstProbe;
-    next_probe_ = calls_ + probe_every_;
+    next_probe_ = calls_ + 1 + probe_every_;
   }
   ++calls_;
+  if (calls_ == next_probe_) probe_solo_ = known && !(mean_s_[1] < mean_s_[0]);  // the other way
 }
 
 void ThreadPool::share(int n, const std::function<void(int)>& fn, ShareSite* site) {
@@ -93,13 +134,15 @@ void ThreadPool::share_items(int n, const std::function<void(int)>& fn) {
     task_ = nullptr;
     items_ = &fn;
     items_n_ = n;
-    items_next_ = items_done_ = 0;
-    ++generation_;
+    items_next_ = 0;
+    items_done_.store(0);
+    generation_.fetch_add(1);
   }
   start_cv_.notify_all();
   take_items();
+  spin_for([this, n] { return items_done_.load() == n; });
   std::unique_lock<std::mutex> lock(mutex_);
-  done_cv_.wait(lock, [this] { return items_done_ == items_n_; });
+  done_cv_.wait(lock, [this] { return items_done_.load() == items_n_; });
   items_ = nullptr;  // a worker waking later finds nothing to take
 }
 
@@ -111,7 +154,7 @@ void ThreadPool::take_items() {
     lock.unlock();
     (*fn)(item);
     lock.lock();
-    if (++items_done_ == items_n_) done_cv_.notify_one();
+    if (items_done_.fetch_add(1) + 1 == items_n_) done_cv_.notify_one();
   }
 }
 
@@ -122,11 +165,13 @@ void ThreadPool::worker_loop(int worker) {
   uint64_t seen = 0;
   for (;;) {
     bool slice = false;
+    auto woken = [&] { return stopping_.load() || generation_.load() != seen; };
+    spin_for(woken);
     {
       std::unique_lock<std::mutex> lock(mutex_);
-      start_cv_.wait(lock, [&] { return stopping_ || generation_ != seen; });
-      if (stopping_) return;
-      seen = generation_;
+      start_cv_.wait(lock, woken);
+      if (stopping_.load()) return;
+      seen = generation_.load();
       slice = task_ != nullptr;
     }
     if (!slice) {
@@ -136,7 +181,7 @@ void ThreadPool::worker_loop(int worker) {
     run_slice(worker);
     {
       std::lock_guard<std::mutex> lock(mutex_);
-      if (--pending_ == 0) done_cv_.notify_one();
+      if (pending_.fetch_sub(1) == 1) done_cv_.notify_one();
     }
   }
 }

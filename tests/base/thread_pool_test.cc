@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <functional>
 #include <thread>
 #include <vector>
 
@@ -81,6 +82,61 @@ TEST(ThreadPool, ShareHandsTheRestToTheFreeThreadWhileOneIsHeld) {
   });
   EXPECT_EQ(done.load(), kItems);
   EXPECT_TRUE(released_in_time.load());
+}
+
+// ShareSite on made-up timings. `times(solo)` gives a call's seconds; returns how the calls ran.
+std::vector<bool> drive(ShareSite* site, int calls, const std::function<double(bool, int)>& times) {
+  std::vector<bool> ran;
+  for (int i = 0; i < calls; ++i) {
+    const bool solo = site->solo_next();
+    site->record(solo, times(solo, i));
+    ran.push_back(solo);
+  }
+  return ran;
+}
+
+int solo_calls(const std::vector<bool>& ran, size_t from, size_t to) {
+  int n = 0;
+  for (size_t i = from; i < to; ++i) n += ran[i] ? 1 : 0;
+  return n;
+}
+
+// The first shared call after solo ones wakes sleeping workers and is slow; it must not decide.
+TEST(ShareSite, SharesWhenSharedIsFasterThoughItsFirstCallIsSlow) {
+  ShareSite site;
+  bool last_solo = true;
+  const std::vector<bool> ran = drive(&site, 400, [&](bool solo, int) {
+    const double t = solo ? 1.0e-3 : (last_solo ? 5.0e-3 : 0.6e-3);  // a wake-up, then fast
+    last_solo = solo;
+    return t;
+  });
+  EXPECT_LE(solo_calls(ran, 100, 400), 3 * 300 / 16) << "only probes may run solo";
+  EXPECT_FALSE(ran.back());
+}
+
+TEST(ShareSite, RunsSoloWhenThatIsFasterAndProbesLessAndLessOften) {
+  ShareSite site;
+  const std::vector<bool> ran =
+      drive(&site, 5000, [](bool solo, int) { return solo ? 1.0e-3 : 2.0e-3; });
+  const int shared_late = 5000 - 2000 - solo_calls(ran, 2000, 5000);
+  EXPECT_GT(shared_late, 0) << "it must still probe";
+  EXPECT_LE(shared_late, 3 * 3) << "probes of 3 calls at most every 1024 calls by then";
+  EXPECT_TRUE(ran.back());
+}
+
+// Sharing was slower while another job held the second core; once it is free, a probe's fresh
+// timing (not an average with the old one) brings the site back to sharing.
+TEST(ShareSite, ComesBackToSharingWhenTheMachineQuietens) {
+  ShareSite site;
+  bool last_solo = true;
+  const std::vector<bool> ran = drive(&site, 6000, [&](bool solo, int i) {
+    const bool busy = i < 3000;
+    const double shared = last_solo ? 5.0e-3 : (busy ? 3.0e-3 : 0.6e-3);
+    last_solo = solo;
+    return solo ? 1.0e-3 : shared;
+  });
+  EXPECT_GE(solo_calls(ran, 1000, 3000), 1900) << "solo while the core is busy";
+  EXPECT_LE(solo_calls(ran, 4200, 6000), 3 * 1800 / 16) << "shared again within a probe period";
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 // results are written to disjoint slots, so outcomes never depend on the thread count.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -14,19 +15,23 @@ namespace sinav {
 
 // One call site of ThreadPool::share() that runs again and again (a training loop's): it times
 // its calls both ways and runs them on the calling thread alone while that has lately been the
-// faster way, as it is when other processes keep the workers off their cores. The slower way is
-// tried again now and then, less often each time it is still slower (a shared call on a busy
-// machine can stall for a scheduler slice). Which way a call went never changes its results: the
-// items and what they write are the same.
+// faster way, as it is when other processes keep the workers off their cores. The other way is
+// tried again now and then for a few calls (its first one untimed: it wakes the workers), less
+// often each time it is still slower. Which way a call went never changes its results: the items
+// and what they write are the same.
 class ShareSite {
  public:
   bool solo_next() const;  // how the next call runs
   void record(bool solo, double seconds);
 
  private:
+  bool in_probe() const;
   static constexpr int64_t kFirstProbe = 16, kLastProbe = 1024;  // calls between probes
+  static constexpr int64_t kProbeCalls = 3;                      // a probe's calls the other way
   double mean_s_[2] = {-1.0, -1.0};  // per call, shared [0] and solo [1]; -1: not yet timed
   int64_t next_probe_ = kFirstProbe, probe_every_ = kFirstProbe, calls_ = 0;
+  bool last_solo_ = false;   // how the last call ran
+  bool probe_solo_ = false;  // how the probe's calls run
 };
 
 class ThreadPool {
@@ -62,12 +67,14 @@ class ThreadPool {
   std::condition_variable done_cv_;
   const std::function<void(int, int, int)>* task_ = nullptr;
   int task_n_ = 0;
-  // share()'s items: the next one to take and how many are done (under mutex_).
+  // share()'s items: the next one to take and how many are done (written under mutex_; the
+  // atomics are also read without it by the threads that spin before they sleep).
   const std::function<void(int)>* items_ = nullptr;
-  int items_n_ = 0, items_next_ = 0, items_done_ = 0;
-  uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stopping_ = false;
+  int items_n_ = 0, items_next_ = 0;
+  std::atomic<int> items_done_{0};
+  std::atomic<uint64_t> generation_{0};
+  std::atomic<int> pending_{0};
+  std::atomic<bool> stopping_{false};
 };
 
 }  // namespace sinav
