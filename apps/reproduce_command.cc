@@ -90,7 +90,7 @@ void add_reproduce(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "reproduce", "Train SI, SA k=0 and SA k=15, evaluate them and write the paper's Table II");
   sub->add_option("--budget", args->budget,
-                  "quick (2 M steps per run, 1 seed: about 10 minutes on 2 cores) or paper (2 M "
+                  "quick (2 M steps per run, 1 seed: about 4 minutes on 2 cores) or paper (2 M "
                   "steps, 3 seeds)")
       ->capture_default_str();
   sub->add_option("--seeds", args->seeds, "training seeds per method (default: the budget's)")
