@@ -10,6 +10,7 @@
 
 #include "nn/actor_critic.h"
 #include "nn/gemm.h"
+#include "nn/inference_weights.h"
 #include "nn/isa.h"
 #include "nn/ppo_update.h"
 #include "sinav/base/rng.h"
@@ -88,6 +89,23 @@ void BM_Inference(benchmark::State& state) {
   flops_counter(state, batch * forward_flops(f.net.shape()));
 }
 BENCHMARK(BM_Inference)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
+
+// As the training rollout runs it: from the weights as nn::InferenceWeights lays them out
+// (transposed where that keeps the bits: 16 rows here, not 8).
+void BM_InferenceRollout(benchmark::State& state) {
+  const int batch = static_cast<int>(state.range(0));
+  Fixture f(batch);
+  Workspace ws;
+  InferenceWeights weights;
+  weights.set(f.net, f.params.data());
+  const SignalsHeld held;
+  for (auto _ : state) {
+    weights.forward(f.obs.data(), f.mask.data(), batch, &ws, /*with_value=*/true);
+    benchmark::DoNotOptimize(ws.mean.data());
+  }
+  flops_counter(state, batch * forward_flops(f.net.shape()));
+}
+BENCHMARK(BM_InferenceRollout)->Arg(8)->Arg(16)->Arg(64)->Unit(benchmark::kMicrosecond);
 
 void BM_MinibatchGradient64(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));

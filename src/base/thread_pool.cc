@@ -93,15 +93,23 @@ void ShareSite::record(bool solo, double seconds) {
   // the solo calls (tens of µs), which the calls after it do not pay.
   const bool timed = calls_ > 0 && solo == last_solo_;
   last_solo_ = solo;
-  if (timed) {
+  if (timed && in_probe()) {
+    probe_s_ += seconds;
+    ++probe_timed_;
+  } else if (timed) {
     double& mean = mean_s_[solo ? 1 : 0];
-    // A probe's first timed call replaces the old mean of its way, which may date from a machine
-    // busier (or idler) than now.
-    const bool first_of_probe = calls_ == next_probe_ + 1;
-    mean = mean < 0.0 || first_of_probe ? seconds : 0.8 * mean + 0.2 * seconds;
+    mean = mean < 0.0 ? seconds : 0.8 * mean + 0.2 * seconds;
+  }
+  const bool probe_ends = calls_ == next_probe_ + kProbeCalls - 1;
+  if (probe_ends && probe_timed_ > 0) {
+    // The probe's mean replaces the old one of its way, which may date from a machine busier (or
+    // idler) than now.
+    mean_s_[probe_solo_ ? 1 : 0] = probe_s_ / probe_timed_;
+    probe_s_ = 0.0;
+    probe_timed_ = 0;
   }
   const bool known = mean_s_[0] >= 0.0 && mean_s_[1] >= 0.0;
-  if (calls_ == next_probe_ + kProbeCalls - 1) {  // a probe's last call
+  if (probe_ends) {
     const bool still_slower = known && (mean_s_[1] < mean_s_[0]) != probe_solo_;
     probe_every_ = still_slower ? std::min(2 * probe_every_, kLastProbe) : kFirstProbe;
     next_probe_ = calls_ + 1 + probe_every_;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "nn/gemm.h"
+#include "nn/isa.h"
 #include "nn/kernels.h"
 #include "sinav/base/rng.h"
 
@@ -195,10 +196,43 @@ std::vector<float> ActorCritic::initial_params(unsigned long long seed, double l
   return p;
 }
 
-void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
-                              const std::vector<int>& b, const std::vector<int>& widths, int out,
-                              int begin, int end, const Workspace& ws_in,
-                              std::vector<std::vector<float>>* act, float* result) const {
+bool ActorCritic::transposing_pays() const { return active_isa() != Isa::kBaseline; }
+
+void ActorCritic::transpose_weights(const float* params, float* out) const {
+  std::copy_n(params, layout_.total, out);
+  std::vector<int> weights{layout_.w_ih, layout_.w_hh};
+  weights.insert(weights.end(), layout_.pi_w.begin(), layout_.pi_w.end());
+  weights.insert(weights.end(), layout_.v_w.begin(), layout_.v_w.end());
+  if (layout_.aux_w >= 0) weights.push_back(layout_.aux_w);
+  for (int index : weights) {
+    const ParamTensor& t = layout_.tensors[index];
+    const long rows = t.shape[0], cols = t.shape[1];
+    const float* from = params + t.offset;
+    float* to = out + t.offset;
+    for (long r = 0; r < rows; ++r) {
+      for (long c = 0; c < cols; ++c) to[c * rows + r] = from[r * cols + c];
+    }
+  }
+}
+
+void ActorCritic::times_weights(int m, int w, const float* params, const float* transposed,
+                                const float* in, int ld_in, float beta, float* out,
+                                int ld_out) const {
+  const ParamTensor& t = layout_.tensors[w];
+  const int rows = static_cast<int>(t.shape[0]), cols = static_cast<int>(t.shape[1]);
+  if (transposed != nullptr) {
+    gemm(false, false, m, rows, cols, 1.0f, in, ld_in, transposed + t.offset, rows, beta, out,
+         ld_out);
+  } else {
+    gemm(false, true, m, rows, cols, 1.0f, in, ld_in, params + t.offset, cols, beta, out, ld_out);
+  }
+}
+
+void ActorCritic::mlp_forward(const float* params, const float* transposed,
+                              const std::vector<int>& w, const std::vector<int>& b,
+                              const std::vector<int>& widths, int out, int begin, int end,
+                              const Workspace& ws_in, std::vector<std::vector<float>>* act,
+                              float* result) const {
   const Kernels& k = kernels();
   const int m = end - begin;
   int in_width = shape_.features();
@@ -207,8 +241,7 @@ void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
     const bool output = l == widths.size();
     const int width = output ? out : widths[l];
     float* z = (output ? result : (*act)[l].data()) + static_cast<size_t>(begin) * width;
-    gemm(false, true, m, width, in_width, 1.0f, in, in_width, tensor(params, w[l]), in_width, 0.0f,
-         z, width);
+    times_weights(m, w[l], params, transposed, in, in_width, 0.0f, z, width);
     k.add_rows(z, tensor(params, b[l]), m, width, width);
     if (!output) k.activate(z, static_cast<size_t>(m) * width, shape_.tanh);
     in = z;
@@ -217,13 +250,14 @@ void ActorCritic::mlp_forward(const float* params, const std::vector<int>& w,
 }
 
 void ActorCritic::forward(const float* params, const float* obs, const float* mask, int batch,
-                          Workspace* ws, bool with_value) const {
+                          Workspace* ws, bool with_value, const float* transposed) const {
   ws->resize(shape_, batch);
-  forward_rows(params, obs, mask, 0, batch, ws, with_value);
+  forward_rows(params, obs, mask, 0, batch, ws, with_value, transposed);
 }
 
 void ActorCritic::forward_rows(const float* params, const float* obs, const float* mask, int begin,
-                               int end, Workspace* ws, bool with_value) const {
+                               int end, Workspace* ws, bool with_value,
+                               const float* transposed) const {
   const Kernels& k = kernels();
   const int T = shape_.rows, F = shape_.row_size, H = shape_.hidden, G = 4 * H;
   const int B = ws->batch, m = end - begin;
@@ -240,12 +274,11 @@ void ActorCritic::forward_rows(const float* params, const float* obs, const floa
   }
   // Input projections of every row, plus both biases.
   float* gates = ws->gates.data();
-  const float* w_ih = tensor(params, layout_.w_ih);
   for (int t = 0; t < (whole ? 1 : T); ++t) {
     const size_t row = static_cast<size_t>(t) * B + begin;
     const int rows = whole ? T * B : m;
-    gemm(false, true, rows, G, F, 1.0f, ws->x.data() + row * F, F, w_ih, F, 0.0f, gates + row * G,
-         G);
+    times_weights(rows, layout_.w_ih, params, transposed, ws->x.data() + row * F, F, 0.0f,
+                  gates + row * G, G);
     k.add_rows(gates + row * G, tensor(params, layout_.b_ih), rows, G, G);
     k.add_rows(gates + row * G, tensor(params, layout_.b_hh), rows, G, G);
   }
@@ -256,7 +289,7 @@ void ActorCritic::forward_rows(const float* params, const float* obs, const floa
   for (int t = 0; t < T; ++t) {
     float* g = gates + (static_cast<size_t>(t) * B + begin) * G;
     const float* h = ws->h.data() + t * state + first;
-    gemm(false, true, m, G, H, 1.0f, h, H, tensor(params, layout_.w_hh), H, 1.0f, g, G);
+    times_weights(m, layout_.w_hh, params, transposed, h, H, 1.0f, g, G);
     k.cell_forward(g, ws->c.data() + t * state + first, h,
                    ws->keep.data() + static_cast<size_t>(t) * B + begin, m, H,
                    ws->c.data() + (t + 1) * state + first, ws->h.data() + (t + 1) * state + first,
@@ -267,8 +300,8 @@ void ActorCritic::forward_rows(const float* params, const float* obs, const floa
     for (int t = 0; t < (whole ? 1 : T); ++t) {
       const size_t row = static_cast<size_t>(t) * B + begin;
       const int rows = whole ? T * B : m;
-      gemm(false, true, rows, 1, H, 1.0f, ws->h.data() + state + row * H, H,
-           tensor(params, layout_.aux_w), H, 0.0f, ws->aux.data() + row, 1);
+      times_weights(rows, layout_.aux_w, params, transposed, ws->h.data() + state + row * H, H,
+                    0.0f, ws->aux.data() + row, 1);
       for (int r = 0; r < rows; ++r) ws->aux[row + r] += bias;
     }
   }
@@ -279,11 +312,11 @@ void ActorCritic::forward_rows(const float* params, const float* obs, const floa
     std::copy_n(ws->h.data() + T * state + static_cast<size_t>(b) * H, H, f);
     std::copy_n(obs + (static_cast<size_t>(b) * T + (T - 1)) * F, shape_.robot_part, f + H);
   }
-  mlp_forward(params, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize, begin, end,
-              *ws, &ws->pi_act, ws->mean.data());
+  mlp_forward(params, transposed, layout_.pi_w, layout_.pi_b, shape_.policy_layers, kActionSize,
+              begin, end, *ws, &ws->pi_act, ws->mean.data());
   if (!with_value) return;
-  mlp_forward(params, layout_.v_w, layout_.v_b, shape_.value_layers, 1, begin, end, *ws, &ws->v_act,
-              ws->value.data());
+  mlp_forward(params, transposed, layout_.v_w, layout_.v_b, shape_.value_layers, 1, begin, end, *ws,
+              &ws->v_act, ws->value.data());
 }
 
 void ActorCritic::mlp_backward(const float* params, const std::vector<int>& w,

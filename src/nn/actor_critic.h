@@ -101,8 +101,9 @@ class ActorCritic {
 
   // obs (B, T, F), mask (B, T) (nullptr: every row real). Fills ws->mean (B, 2), ws->value (B)
   // (unless with_value is false: inference needs the mean only) and everything backward needs.
+  // transposed: as forward_rows's.
   void forward(const float* params, const float* obs, const float* mask, int batch, Workspace* ws,
-               bool with_value = true) const;
+               bool with_value = true, const float* transposed = nullptr) const;
 
   // Adds the gradient of L to `grad` (num_params floats) given dL/dmean (B, 2) and dL/dvalue (B)
   // of the last forward on `ws`, and dL/daux (T, B) when the aux head is there (nullptr: 0).
@@ -111,9 +112,19 @@ class ActorCritic {
                 float* grad, const float* d_aux = nullptr) const;
 
   // forward for samples [begin, end) of a batch of ws->batch (ws->resize first); obs and mask
-  // are the whole batch's.
+  // are the whole batch's. `transposed` (may be null): transpose_weights(params), which the
+  // products then read instead of params' own weights.
   void forward_rows(const float* params, const float* obs, const float* mask, int begin, int end,
-                    Workspace* ws, bool with_value = true) const;
+                    Workspace* ws, bool with_value = true, const float* transposed = nullptr) const;
+
+  // `out` (num_params floats): params with every weight matrix transposed from (out, in) to
+  // (in, out) in place of its tensor, the other tensors as they are: forward_rows's `transposed`.
+  // oneDNN's AVX2 and AVX-512 sgemm run a product of few rows with weights so laid out faster
+  // (16 x 256 x 256: 12.6 against 17.9 µs on AVX-512), to the same bits at some row counts only
+  // (nn::InferenceWeights checks). transposing_pays() is false on the SSE4.1 path, where such
+  // products run 7 % slower.
+  bool transposing_pays() const;
+  void transpose_weights(const float* params, float* out) const;
 
   // backward's first half for samples [begin, end): the gradients of every layer's output
   // (Workspace::pi_delta, v_delta, d_gates, d_aux). d_mean, d_value, d_aux: the whole batch's.
@@ -142,10 +153,14 @@ class ActorCritic {
     return params + layout_.tensors[index].offset;
   }
   float* tensor(float* params, int index) const { return params + layout_.tensors[index].offset; }
+  // out (m, rows of weight tensor `w`) = in (m, its columns) times the tensor transposed, plus
+  // beta out: from `transposed` (transpose_weights) when it is not null.
+  void times_weights(int m, int w, const float* params, const float* transposed, const float* in,
+                     int ld_in, float beta, float* out, int ld_out) const;
   // One MLP head on samples [begin, end).
-  void mlp_forward(const float* params, const std::vector<int>& w, const std::vector<int>& b,
-                   const std::vector<int>& widths, int out, int begin, int end,
-                   const Workspace& ws_in, std::vector<std::vector<float>>* act,
+  void mlp_forward(const float* params, const float* transposed, const std::vector<int>& w,
+                   const std::vector<int>& b, const std::vector<int>& widths, int out, int begin,
+                   int end, const Workspace& ws_in, std::vector<std::vector<float>>* act,
                    float* result) const;
   // Its deltas from d_out (B, out), and dL/dfeatures added (beta_features 1) or written (0).
   void mlp_backward(const float* params, const std::vector<int>& w, const std::vector<int>& widths,

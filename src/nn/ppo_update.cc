@@ -1,7 +1,9 @@
 #include "nn/ppo_update.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <stdexcept>
 
@@ -37,26 +39,25 @@ namespace {
 constexpr int kAdamSlices = 8;
 
 // Runs fn(begin, end, slice) on kAdamSlices contiguous slices of [0, n).
-void for_slices(ThreadPool* pool, ShareSite* site, size_t n,
-                const std::function<void(size_t, size_t, int)>& fn) {
+void for_slices(ThreadPool* pool, size_t n, const std::function<void(size_t, size_t, int)>& fn) {
   auto run = [&](int s) { fn(n * s / kAdamSlices, n * (s + 1) / kAdamSlices, s); };
   if (pool == nullptr) {
     for (int s = 0; s < kAdamSlices; ++s) run(s);
   } else {
-    pool->share(kAdamSlices, run, site);
+    pool->share(kAdamSlices, run);
   }
 }
 
 }  // namespace
 
 double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad, float* params,
-                          AdamState* s, ThreadPool* pool, AdamSites* sites) {
+                          AdamState* s, ThreadPool* pool) {
   const Kernels& k = kernels();
   const size_t n = s->exp_avg.size();
   double partial[kAdamSlices] = {};
-  for_slices(
-      pool, sites != nullptr ? &sites->norm : nullptr, n,
-      [&](size_t b, size_t e, int slice) { partial[slice] = k.sum_of_squares(grad + b, e - b); });
+  for_slices(pool, n, [&](size_t b, size_t e, int slice) {
+    partial[slice] = k.sum_of_squares(grad + b, e - b);
+  });
   double sq = 0.0;
   for (double p : partial) sq += p;
   const double norm = std::sqrt(sq);
@@ -68,7 +69,7 @@ double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad
   const double bias2 = 1.0 - std::pow(0.999, static_cast<double>(s->step));
   const float step_size = static_cast<float>(config.learning_rate / bias1);
   const float bias2_sqrt = static_cast<float>(std::sqrt(bias2));
-  for_slices(pool, sites != nullptr ? &sites->step : nullptr, n, [&](size_t b, size_t e, int) {
+  for_slices(pool, n, [&](size_t b, size_t e, int) {
     k.adam(grad + b, params + b, s->exp_avg.data() + b, s->exp_avg_sq.data() + b, e - b, clip,
            step_size, bias2_sqrt, static_cast<float>(eps));
   });
@@ -77,14 +78,14 @@ double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad
 
 PpoUpdate::PpoUpdate(const ActorCritic& net, const PpoConfig& config, ThreadPool* pool)
     : net_(net), config_(config), pool_(pool) {
-  parts_.resize(pool_ != nullptr ? pool_->num_threads() : 1);
+  threads_ = pool_ != nullptr ? pool_->num_threads() : 1;
   grad_.assign(net_.num_params(), 0.0f);
 }
 
 PpoUpdate::~PpoUpdate() = default;
 
-void PpoUpdate::run_part(const RolloutView& r, const int64_t* index, int begin, int end, int len,
-                         const float* params, Part* part) {
+void PpoUpdate::run_range(const RolloutView& r, const int64_t* index, int begin, int end, int len,
+                          const float* params) {
   const int rows = r.rows;
   const size_t obs_n = static_cast<size_t>(rows) * r.row_size;
   for (int k = begin; k < end; ++k) {
@@ -100,9 +101,9 @@ void PpoUpdate::run_part(const RolloutView& r, const int64_t* index, int begin, 
   const double sd[2] = {std::exp(ls[0]), std::exp(ls[1])};
   const double clip = config_.clip_range;
   const double inv_len = 1.0 / len;
-  *part = Part{};
   for (int k = begin; k < end; ++k) {
     const int64_t i = index[k];
+    SampleTerms& terms = terms_[k];
     const float* mean = ws_.mean.data() + static_cast<size_t>(k) * kActionSize;
     double z[2], log_prob = 0.0;
     for (int a = 0; a < kActionSize; ++a) {
@@ -114,7 +115,7 @@ void PpoUpdate::run_part(const RolloutView& r, const int64_t* index, int begin, 
     const double adv = normalized_adv_[k];
     const double unclipped = adv * ratio;
     const double clipped = adv * std::clamp(ratio, 1.0 - clip, 1.0 + clip);
-    part->policy_loss -= std::min(unclipped, clipped) * inv_len;
+    terms.policy_loss = -(std::min(unclipped, clipped) * inv_len);
     // d(-min(...))/d log_prob: the unclipped term carries the gradient inside the clip range
     // (where both terms agree) and wherever it is the smaller one.
     const bool inside = ratio >= 1.0 - clip && ratio <= 1.0 + clip;
@@ -122,25 +123,22 @@ void PpoUpdate::run_part(const RolloutView& r, const int64_t* index, int begin, 
     for (int a = 0; a < kActionSize; ++a) {
       d_mean_[static_cast<size_t>(k) * kActionSize + a] =
           static_cast<float>(d_log_prob * z[a] / sd[a]);
-      part->d_log_std[a] += d_log_prob * (z[a] * z[a] - 1.0);
+      terms.d_log_std[a] = d_log_prob * (z[a] * z[a] - 1.0);
     }
     const double dv = static_cast<double>(ws_.value[k]) - r.returns[i];
-    part->value_loss += dv * dv * inv_len;
+    terms.value_loss = dv * dv * inv_len;
     d_value_[k] = static_cast<float>(config_.vf_coef * 2.0 * dv * inv_len);
-    part->approx_kl += ((ratio - 1.0) - log_ratio) * inv_len;
-    part->clip_fraction += (std::fabs(ratio - 1.0) > clip ? 1.0 : 0.0) * inv_len;
+    terms.approx_kl = ((ratio - 1.0) - log_ratio) * inv_len;
+    terms.clip_fraction = (std::fabs(ratio - 1.0) > clip ? 1.0 : 0.0) * inv_len;
   }
-  // The entropy term, -ent_coef * mean(entropy), on this part's share of the minibatch.
-  for (int a = 0; a < kActionSize; ++a)
-    part->d_log_std[a] -= config_.ent_coef * (end - begin) * inv_len;
   const bool aux = net_.shape().aux_head;
-  if (aux) aux_loss_gradient(r, index, begin, end, len, part);
+  if (aux) aux_loss_gradient(r, index, begin, end, len);
   net_.backward_rows(params, d_mean_.data(), d_value_.data(), aux ? d_aux_.data() : nullptr, begin,
                      end, &ws_);
 }
 
 void PpoUpdate::aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int end,
-                                  int len, Part* part) {
+                                  int len) {
   // aux_r_prox * the mean over the minibatch's real rows of (prediction - r_prox)^2.
   const int rows = r.rows;
   const double inv_rows = aux_real_rows_ > 0 ? 1.0 / aux_real_rows_ : 0.0;
@@ -148,13 +146,80 @@ void PpoUpdate::aux_loss_gradient(const RolloutView& r, const int64_t* index, in
     const int64_t i = index[k];
     for (int t = 0; t < rows; ++t) {
       const size_t at = static_cast<size_t>(t) * len + k;  // the workspace is time-major
+      double& term = aux_terms_[static_cast<size_t>(k) * rows + t];
       d_aux_[at] = 0.0f;
+      term = 0.0;
       if (r.mask[i * rows + t] < 0.5f) continue;
       const double e = static_cast<double>(ws_.aux[at]) - r.targets[i * rows + t];
-      part->aux_loss += e * e * inv_rows;
+      term = e * e * inv_rows;
       d_aux_[at] = static_cast<float>(config_.aux_r_prox * 2.0 * e * inv_rows);
     }
   }
+}
+
+void PpoUpdate::gradients(const RolloutView& r, const int64_t* index, int len, const float* params,
+                          float* grad, int ranges, Way way) {
+  // Round 1: forward, losses and deltas on ranges of samples.
+  auto run = [&](int p) {
+    const int begin = static_cast<int>(static_cast<int64_t>(len) * p / ranges);
+    const int end = static_cast<int>(static_cast<int64_t>(len) * (p + 1) / ranges);
+    run_range(r, index, begin, end, len, params);
+  };
+  // Round 2: the weight gradients, piece by piece, written over grad.
+  auto weights = [&](int piece) { net_.weight_gradient(piece, ws_, grad, /*accumulate=*/false); };
+  if (way == Way::kShared) {
+    pool_->share(ranges, run);
+    pool_->share(net_.weight_pieces(), weights);
+    return;
+  }
+  if (way == Way::kOneRange) {
+    run_range(r, index, 0, len, len, params);
+  } else {
+    for (int p = 0; p < ranges; ++p) run(p);
+  }
+  for (int p = 0; p < net_.weight_pieces(); ++p) weights(p);
+}
+
+UpdateStats PpoUpdate::sums(const float* params, float* grad, int len) const {
+  UpdateStats s;
+  const ParamLayout& layout = net_.layout();
+  const float* log_std = params + layout.tensors[layout.log_std].offset;
+  float* g_log_std = grad + layout.tensors[layout.log_std].offset;
+  for (int a = 0; a < kActionSize; ++a) {
+    s.entropy += 0.5 + kLogSqrt2Pi + log_std[a];
+    double d = 0.0;
+    for (int k = 0; k < len; ++k) d += terms_[k].d_log_std[a];
+    // The entropy term, -ent_coef * mean(entropy): each sample's entropy grows by 1 per log_std.
+    const double inv_len = 1.0 / len;
+    d -= config_.ent_coef * len * inv_len;
+    g_log_std[a] = static_cast<float>(d);
+  }
+  for (int k = 0; k < len; ++k) {
+    s.policy_loss += terms_[k].policy_loss;
+    s.value_loss += terms_[k].value_loss;
+    s.approx_kl += terms_[k].approx_kl;
+    s.clip_fraction += terms_[k].clip_fraction;
+  }
+  for (double term : aux_terms_) s.aux_loss += term;
+  return s;
+}
+
+bool PpoUpdate::one_range_is_exact(const RolloutView& r, const int64_t* index, int len,
+                                   const float* params, int ranges) {
+  for (const auto& [seen, exact] : one_range_exact_) {
+    if (seen == len) return exact;
+  }
+  std::vector<float> split(grad_.size()), whole(grad_.size());
+  gradients(r, index, len, params, split.data(), ranges, Way::kItems);
+  const UpdateStats a = sums(params, split.data(), len);
+  gradients(r, index, len, params, whole.data(), 1, Way::kItems);
+  const UpdateStats b = sums(params, whole.data(), len);
+  const double sa[] = {a.policy_loss, a.value_loss, a.approx_kl, a.clip_fraction, a.aux_loss};
+  const double sb[] = {b.policy_loss, b.value_loss, b.approx_kl, b.clip_fraction, b.aux_loss};
+  const bool exact = std::memcmp(split.data(), whole.data(), split.size() * sizeof(float)) == 0 &&
+                     std::memcmp(sa, sb, sizeof sa) == 0;
+  one_range_exact_.emplace_back(len, exact);
+  return exact;
 }
 
 UpdateStats PpoUpdate::minibatch_gradient(const RolloutView& r, const int64_t* index, int len,
@@ -184,41 +249,22 @@ UpdateStats PpoUpdate::minibatch_gradient(const RolloutView& r, const int64_t* i
   d_mean_.resize(static_cast<size_t>(len) * kActionSize);
   d_value_.resize(len);
   d_aux_.resize(net_.shape().aux_head ? static_cast<size_t>(len) * r.rows : 0);
-  // Round 1: forward, losses and deltas on ranges of samples.
-  const int threads = static_cast<int>(parts_.size());
-  const int used = len >= 2 * threads ? threads : 1;
-  auto run = [&](int p) {
-    const int begin = static_cast<int>(static_cast<int64_t>(len) * p / used);
-    const int end = static_cast<int>(static_cast<int64_t>(len) * (p + 1) / used);
-    run_part(r, index, begin, end, len, params, &parts_[p]);
-  };
-  // Round 2: the weight gradients, piece by piece, written over grad.
-  auto weights = [&](int piece) { net_.weight_gradient(piece, ws_, grad, /*accumulate=*/false); };
-  if (used > 1) {
-    pool_->share(used, run, &rows_site_);
-    pool_->share(net_.weight_pieces(), weights, &weights_site_);
-  } else {
-    run(0);
-    for (int p = 0; p < net_.weight_pieces(); ++p) weights(p);
+  terms_.resize(len);
+  aux_terms_.resize(net_.shape().aux_head ? static_cast<size_t>(len) * r.rows : 0);
+  const int ranges = len >= 2 * threads_ ? threads_ : 1;
+  if (ranges == 1) {
+    last_solo_ = true;
+    gradients(r, index, len, params, grad, 1, Way::kItems);
+    return sums(params, grad, len);
   }
-  UpdateStats s;
-  const ParamLayout& layout = net_.layout();
-  const float* log_std = params + layout.tensors[layout.log_std].offset;
-  float* g_log_std = grad + layout.tensors[layout.log_std].offset;
-  for (int a = 0; a < kActionSize; ++a) {
-    s.entropy += 0.5 + kLogSqrt2Pi + log_std[a];
-    double d = 0.0;  // the parts in a fixed order
-    for (int p = 0; p < used; ++p) d += parts_[p].d_log_std[a];
-    g_log_std[a] = static_cast<float>(d);
-  }
-  for (int p = 0; p < used; ++p) {
-    s.policy_loss += parts_[p].policy_loss;
-    s.value_loss += parts_[p].value_loss;
-    s.approx_kl += parts_[p].approx_kl;
-    s.clip_fraction += parts_[p].clip_fraction;
-    if (net_.shape().aux_head) s.aux_loss += parts_[p].aux_loss;
-  }
-  return s;
+  const bool one_range = one_range_is_exact(r, index, len, params, ranges);
+  const bool solo = site_.solo_next();
+  const auto t0 = std::chrono::steady_clock::now();
+  const Way alone = one_range ? Way::kOneRange : Way::kItems;
+  gradients(r, index, len, params, grad, ranges, solo ? alone : Way::kShared);
+  site_.record(solo, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  last_solo_ = solo;
+  return sums(params, grad, len);
 }
 
 UpdateStats PpoUpdate::update(const RolloutView& r, Rng& rng, float* params, AdamState* adam) {
@@ -241,8 +287,8 @@ UpdateStats PpoUpdate::update(const RolloutView& r, Rng& rng, float* params, Ada
       const int len = static_cast<int>(std::min(bs, n - start));
       const UpdateStats s = minibatch_gradient(r, perm.data() + start, len, params, grad_.data());
       if (hook_) hook_(grad_.data(), num_params);
-      total.grad_norm +=
-          clip_and_adam_step(config_, 1e-5, grad_.data(), params, adam, pool_, &adam_sites_);
+      total.grad_norm += clip_and_adam_step(config_, 1e-5, grad_.data(), params, adam,
+                                            last_solo_ ? nullptr : pool_);
       total.policy_loss += s.policy_loss;
       total.value_loss += s.value_loss;
       total.entropy += s.entropy;

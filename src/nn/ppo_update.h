@@ -5,13 +5,18 @@
 // With a ThreadPool of T threads every minibatch runs in three rounds of items that the threads
 // take as they come free (ThreadPool::share): the forward and the layers' deltas on T ranges of
 // samples, the weight gradients on the network's pieces (ActorCritic::weight_gradient), and Adam
-// on fixed slices of the parameters. The items and the order their results are added in depend
-// on T only, so a run is bit-for-bit the same for a given thread count however the items fell
+// on fixed slices of the parameters. The items depend on T only and every sum runs in sample (or
+// slice) order, so a run is bit-for-bit the same for a given thread count however the items fell
 // to the threads, and a thread kept off its core by another job delays no one but itself.
+// A minibatch runs on the calling thread alone while that has lately been faster (ShareSite: a
+// busy machine), its first round then as one range of samples where that is exact: where the
+// kernels give one range the bits of T (checked once per minibatch length, by computing it both
+// ways). Then one and T threads give the same bits, too.
 #pragma once
 
 #include <cstdint>
 #include <functional>
+#include <utility>
 #include <vector>
 
 #include "nn/actor_critic.h"
@@ -58,14 +63,11 @@ struct AdamState {
 
 // One optimizer step after libtorch's clip_grad_norm_ (the gradient scaled by
 // max_grad_norm / (norm + 1e-6) when that is < 1), then Adam with eps. Returns the gradient norm
-// before clipping. The elements are cut into fixed slices shared over `pool` (may be null); the
-// norm's partial sums are added in slice order, so the result is the same on any thread count.
-// clip_and_adam_step's two rounds as call sites of ThreadPool::share (null: always shared).
-struct AdamSites {
-  ShareSite norm, step;
-};
+// before clipping. The elements are cut into fixed slices shared over `pool` (null: the calling
+// thread); the norm's partial sums are added in slice order, so the result is the same on any
+// thread count.
 double clip_and_adam_step(const PpoConfig& config, double eps, const float* grad, float* params,
-                          AdamState* state, ThreadPool* pool, AdamSites* sites = nullptr);
+                          AdamState* state, ThreadPool* pool);
 
 class PpoUpdate {
  public:
@@ -88,24 +90,40 @@ class PpoUpdate {
                                  const float* params, float* grad);
 
  private:
-  // One range of the minibatch's samples: its share of the losses and of log_std's gradient.
-  struct Part {
-    double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0, aux_loss = 0;
+  // One sample's share of the minibatch's losses and of log_std's gradient, summed in sample
+  // order after the first round (so that how the samples were split does not change the sums).
+  struct SampleTerms {
+    double policy_loss = 0, value_loss = 0, approx_kl = 0, clip_fraction = 0;
     double d_log_std[kActionSize] = {};
   };
   // Forward, losses and deltas of samples [begin, end) of the minibatch of `len`.
-  void run_part(const RolloutView& r, const int64_t* index, int begin, int end, int len,
-                const float* params, Part* part);
-  // The aux head's loss and its gradient dL/daux (rows, len) on samples [begin, end).
-  void aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int end, int len,
-                         Part* part);
+  void run_range(const RolloutView& r, const int64_t* index, int begin, int end, int len,
+                 const float* params);
+  // The aux head's squared errors and its gradient dL/daux (rows, len) on samples [begin, end).
+  void aux_loss_gradient(const RolloutView& r, const int64_t* index, int begin, int end, int len);
+  // How a minibatch's rounds run: shared over the pool, or on the calling thread as the pool's
+  // items or (exact only) with the first round as one range.
+  enum class Way { kShared, kItems, kOneRange };
+  // The first two rounds: the deltas on `ranges` ranges of samples, then the weight gradients.
+  void gradients(const RolloutView& r, const int64_t* index, int len, const float* params,
+                 float* grad, int ranges, Way way);
+  // log_std's gradient and the statistics, from the samples' terms in order.
+  UpdateStats sums(const float* params, float* grad, int len) const;
+  // Whether one range of `len` samples gives the bits of `ranges` ranges on these kernels
+  // (oneDNN's AVX-512 sgemm does on the paper's shapes, its AVX2 one does not): computed both
+  // ways the first time a length comes.
+  bool one_range_is_exact(const RolloutView& r, const int64_t* index, int len, const float* params,
+                          int ranges);
 
   const ActorCritic& net_;
   PpoConfig config_;
   ThreadPool* pool_;
-  std::vector<Part> parts_;
-  ShareSite rows_site_, weights_site_;  // the minibatch's first two rounds (ThreadPool::share)
-  AdamSites adam_sites_;
+  int threads_ = 1;
+  std::vector<SampleTerms> terms_;  // per sample of the minibatch
+  std::vector<double> aux_terms_;   // (len, rows): the aux head's squared errors, scaled
+  std::vector<std::pair<int, bool>> one_range_exact_;  // per minibatch length seen
+  ShareSite site_;                                     // whether the minibatches run shared or solo
+  bool last_solo_ = false;  // how the last minibatch ran: its Adam step runs the same way
   Workspace ws_;                                              // the whole minibatch's
   std::vector<float> obs_, mask_, d_mean_, d_value_, d_aux_;  // the minibatch's, gathered
   std::vector<float> normalized_adv_;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "nn/actor_critic.h"
+#include "nn/inference_weights.h"
 #include "sinav/base/rng.h"
 #include "sinav/base/signals_held.h"
 #include "sinav/env/observation.h"
@@ -139,14 +140,17 @@ class FusedRunner final : public PolicyRunner {
       m = gathered_mask_.data();
     }
     const SignalsHeld held;  // one mask change for the forward's products (base/signals_held.h)
-    net.network.forward(params_.data(), o, m, batch, &net.workspace, /*with_value=*/false);
+    net.weights.forward(o, m, batch, &net.workspace, /*with_value=*/false);
     std::copy_n(net.workspace.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, out);
   }
 
  private:
   struct Net {
-    explicit Net(const nn::NetShape& shape) : network(shape) {}
+    Net(const nn::NetShape& shape, const float* params) : network(shape) {
+      weights.set(network, params);
+    }
     nn::ActorCritic network;
+    nn::InferenceWeights weights;
     nn::Workspace workspace;
   };
 
@@ -156,7 +160,7 @@ class FusedRunner final : public PolicyRunner {
     if (it == nets_.end()) {
       nn::NetShape shape = shape_;
       shape.rows = rows;
-      it = nets_.emplace(rows, std::make_unique<Net>(shape)).first;
+      it = nets_.emplace(rows, std::make_unique<Net>(shape, params_.data())).first;
     }
     return *it->second;
   }

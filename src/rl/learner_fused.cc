@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "nn/inference_weights.h"
 #include "rl/learner_torch.h"
 
 namespace sinav::rl {
@@ -17,23 +18,25 @@ class FusedLearner : public Learner {
     params_.resize(net_.num_params(), 0.0f);  // the aux head's tensors (if any) start at 0
     const nn::ParamLayout& l = net_.layout();
     log_std_offset_ = l.tensors[l.log_std].offset;
+    inference_.set(net_, params_.data());
   }
 
-  // The batch is cut into one range of samples per thread, which the threads take as they come
-  // free (or the calling thread alone, when that has lately been faster: ShareSite). Each env's
-  // outputs come from one range; the ranges depend on the thread count only, so the results do
-  // too.
+  // A batch of kMinRange * threads or more is cut into one range of samples per thread, which the
+  // threads take as they come free (or the calling thread alone, when that has lately been
+  // faster: ShareSite). Each env's outputs come from one range; the ranges depend on the thread
+  // count only, so the results do too. A smaller batch (16 envs) runs whole, from the weights as
+  // nn::InferenceWeights lays them out.
   void act(const float* obs, const float* mask, int batch, float* mean, float* value) override {
     const int threads = pool_ != nullptr ? pool_->num_threads() : 1;
     const int ranges = batch >= kMinRange * threads ? threads : 1;
-    ws_.resize(net_.shape(), batch);
-    auto run = [&](int s) {
-      net_.forward_rows(params_.data(), obs, mask, batch * s / ranges, batch * (s + 1) / ranges,
-                        &ws_);
-    };
     if (ranges == 1) {
-      run(0);
+      inference_.forward(obs, mask, batch, &ws_, /*with_value=*/true);
     } else {
+      ws_.resize(net_.shape(), batch);
+      auto run = [&](int s) {
+        net_.forward_rows(params_.data(), obs, mask, batch * s / ranges, batch * (s + 1) / ranges,
+                          &ws_);
+      };
       pool_->share(ranges, run, &act_site_);
     }
     std::copy_n(ws_.mean.data(), static_cast<size_t>(batch) * nn::kActionSize, mean);
@@ -47,7 +50,9 @@ class FusedLearner : public Learner {
   bool has_aux_head() const override { return net_.shape().aux_head; }
 
   UpdateStats update(const nn::RolloutView& rollout, Rng& rng) override {
-    return update_.update(rollout, rng, params_.data(), &adam_);
+    const UpdateStats stats = update_.update(rollout, rng, params_.data(), &adam_);
+    inference_.set(net_, params_.data());  // the weights changed
+    return stats;
   }
 
   LearnerState state() const override { return {params_, adam_}; }
@@ -60,6 +65,7 @@ class FusedLearner : public Learner {
     }
     params_ = s.params;
     adam_ = s.adam;
+    inference_.set(net_, params_.data());
   }
 
  private:
@@ -73,6 +79,7 @@ class FusedLearner : public Learner {
   nn::Workspace ws_;
   ShareSite act_site_;  // act's calls (ThreadPool::share)
   std::vector<float> params_;
+  nn::InferenceWeights inference_;  // of params_: the rollout's forwards, the whole batch at once
   nn::AdamState adam_;
   size_t log_std_offset_ = 0;
 };

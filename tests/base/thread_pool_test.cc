@@ -120,8 +120,25 @@ TEST(ShareSite, RunsSoloWhenThatIsFasterAndProbesLessAndLessOften) {
       drive(&site, 5000, [](bool solo, int) { return solo ? 1.0e-3 : 2.0e-3; });
   const int shared_late = 5000 - 2000 - solo_calls(ran, 2000, 5000);
   EXPECT_GT(shared_late, 0) << "it must still probe";
-  EXPECT_LE(shared_late, 3 * 3) << "probes of 3 calls at most every 1024 calls by then";
+  EXPECT_LE(shared_late, 3 * 8) << "probes of 8 calls at most every 1024 calls by then";
   EXPECT_TRUE(ran.back());
+}
+
+// A busy machine: most shared calls are faster than solo ones, but one in four stalls (its
+// worker preempted holding an item), which makes sharing slower on the whole. A probe must see
+// the stalls, not two lucky calls, and then back off.
+TEST(ShareSite, StaysSoloWhenRareStallsMakeSharingSlowerOnTheWhole) {
+  ShareSite site;
+  bool last_solo = true;
+  int shared_calls = 0;
+  const std::vector<bool> ran = drive(&site, 5000, [&](bool solo, int) {
+    double t = 1.0e-3;
+    if (!solo) t = last_solo ? 5.0e-3 : (++shared_calls % 4 == 0 ? 4.0e-3 : 0.6e-3);
+    last_solo = solo;
+    return t;  // shared: 1.45 ms a call on average, solo 1 ms
+  });
+  const int shared_late = 3000 - solo_calls(ran, 2000, 5000);
+  EXPECT_LE(shared_late, 3 * 8) << "probes of 8 calls at most every 1024 calls by then";
 }
 
 // Sharing was slower while another job held the second core; once it is free, a probe's fresh

@@ -28,8 +28,8 @@ BELOW = {
 PROGRAMS = {
     "apps": set(),
     "python/src": set(),
-    "bench": {"nn/actor_critic.h", "nn/ppo_update.h", "nn/kernels.h", "nn/gemm.h", "nn/isa.h",
-              "rl/policy.h"},
+    "bench": {"nn/actor_critic.h", "nn/inference_weights.h", "nn/ppo_update.h", "nn/kernels.h",
+              "nn/gemm.h", "nn/isa.h", "rl/policy.h"},
     "fuzz": {"rl/checkpoint.h"},
 }
 SOURCE = re.compile(r"\.(cc|h)$")

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <vector>
 
+#include "nn/inference_weights.h"
 #include "nn/nn_fixtures.h"
 #include "sinav/base/rng.h"
 
@@ -174,6 +176,49 @@ TEST(FusedActorCritic, RangesAndPiecesInAnyOrderGiveTheWholeBatchsPasses) {
       ASSERT_NEAR(grad[t.offset + i], expected[t.offset + i],
                   1e-5 * (1.0 + std::fabs(expected[t.offset + i])))
           << t.name << " " << i;
+    }
+  }
+}
+
+// The rollout's and the evaluator's forwards read the weights transposed where that keeps the
+// bits: InferenceWeights gives the weights' own layout's bits at every batch size, on every
+// kernel path (nn_tests_avx2 and _baseline run this too; at 1 and 5 rows oneDNN's bits differ
+// between the layouts, so a check that let them through fails here), and the transposed
+// weights give the same outputs up to rounding.
+TEST(FusedActorCritic, InferenceWeightsGiveTheOwnLayoutsBits) {
+  for (const bool paper : {false, true}) {
+    NetShape shape = paper ? NetShape{} : small_shape(true);
+    shape.aux_head = true;
+    const ActorCritic net(shape);
+    Rng rng(9);
+    const std::vector<float> p = random_vector(rng, net.num_params(), 0.3);
+    std::vector<float> t(net.num_params());
+    net.transpose_weights(p.data(), t.data());
+    EXPECT_NE(t, p);
+    InferenceWeights weights;
+    weights.set(net, p.data());
+    for (int round = 0; round < 2; ++round) {  // the check, then its verdict
+      for (const int batch : {1, 5, 16}) {
+        const size_t row_values = static_cast<size_t>(shape.rows) * shape.row_size;
+        const std::vector<float> obs = random_vector(rng, batch * row_values, 1.0);
+        std::vector<float> mask(static_cast<size_t>(batch) * shape.rows, 1.0f);
+        mask[0] = 0.0f;  // padding in front of sample 0
+        Workspace own, inference, transposed;
+        net.forward(p.data(), obs.data(), mask.data(), batch, &own);
+        weights.forward(obs.data(), mask.data(), batch, &inference, true);
+        net.forward(p.data(), obs.data(), mask.data(), batch, &transposed, true, t.data());
+        const auto same = [](const std::vector<float>& a, const std::vector<float>& b) {
+          return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * 4) == 0;
+        };
+        EXPECT_TRUE(same(own.mean, inference.mean)) << paper << " " << batch;
+        EXPECT_TRUE(same(own.value, inference.value)) << paper << " " << batch;
+        for (size_t i = 0; i < own.mean.size(); ++i) {
+          ASSERT_NEAR(transposed.mean[i], own.mean[i], 1e-5) << paper << " " << batch;
+        }
+        for (size_t i = 0; i < own.value.size(); ++i) {
+          ASSERT_NEAR(transposed.value[i], own.value[i], 1e-5) << paper << " " << batch;
+        }
+      }
     }
   }
 }

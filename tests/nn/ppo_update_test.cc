@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numeric>
 #include <vector>
 
@@ -16,32 +17,40 @@ namespace {
 using test::random_vector;
 using test::small_shape;
 
+// On the paper's network and minibatch (64 samples): the shapes whose bits the kernels may or
+// may not keep when the samples are cut into ranges.
 TEST(FusedPpo, TwoThreadsGiveTheSameGradientUpToRoundingAndAreDeterministic) {
-  const ActorCritic net(small_shape(false));
+  const NetShape shape;
+  const ActorCritic net(shape);
   Rng rng(4);
-  const int n = 32;
+  const int n = 64, rows = shape.rows, row_size = shape.row_size;
   const std::vector<float> p = net.initial_params(2, -1.0);
-  const std::vector<float> obs = random_vector(rng, n * 30, 1.0);
-  const std::vector<float> mask(n * 3, 1.0f);
+  const std::vector<float> obs = random_vector(rng, static_cast<size_t>(n) * rows * row_size, 1.0);
+  const std::vector<float> mask(n * rows, 1.0f);
   const std::vector<float> actions = random_vector(rng, 2 * n, 0.5);
   const std::vector<float> logp = random_vector(rng, n, 0.3);
   const std::vector<float> adv = random_vector(rng, n, 1.0);
   const std::vector<float> ret = random_vector(rng, n, 1.0);
   const std::vector<float> values(n, 0.0f);
-  RolloutView v{n, 3, 10, obs.data(), mask.data(), actions.data(), logp.data(), adv.data(),
-                ret.data(), values.data()};
+  RolloutView v{n,           rows,       row_size,   obs.data(),   mask.data(), actions.data(),
+                logp.data(), adv.data(), ret.data(), values.data()};
   std::vector<int64_t> index(n);
   std::iota(index.begin(), index.end(), 0);
   PpoConfig cfg;
   ThreadPool two(2);
   PpoUpdate serial(net, cfg, nullptr), parallel(net, cfg, &two);
-  std::vector<float> g1(net.num_params()), g2(net.num_params()), g3(net.num_params());
+  std::vector<float> g1(net.num_params()), g2(net.num_params());
   serial.minibatch_gradient(v, index.data(), n, p.data(), g1.data());
   parallel.minibatch_gradient(v, index.data(), n, p.data(), g2.data());
-  parallel.minibatch_gradient(v, index.data(), n, p.data(), g3.data());
-  // Bit for bit for a given thread count: the first call shares its items between the threads,
-  // the second runs them all on the calling thread (ThreadPool::share's site times both ways).
-  EXPECT_EQ(g2, g3);
+  // Bit for bit for a given thread count: the first two calls share their items between the
+  // threads, the next two run on the calling thread (ShareSite: shared until that is timed, then
+  // solo until that is), as one range of samples only where that gives the same bits (on the
+  // AVX2 path of oneDNN it does not: this fails there if a solo call takes one range anyway).
+  for (int call = 1; call < 6; ++call) {
+    std::vector<float> again(net.num_params());
+    parallel.minibatch_gradient(v, index.data(), n, p.data(), again.data());
+    ASSERT_EQ(std::memcmp(again.data(), g2.data(), g2.size() * sizeof(float)), 0) << call;
+  }
   double diff = 0.0, norm = 0.0;
   for (size_t i = 0; i < g1.size(); ++i) {
     diff += (double(g1[i]) - g2[i]) * (double(g1[i]) - g2[i]);

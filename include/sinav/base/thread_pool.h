@@ -13,12 +13,15 @@
 
 namespace sinav {
 
-// One call site of ThreadPool::share() that runs again and again (a training loop's): it times
-// its calls both ways and runs them on the calling thread alone while that has lately been the
+// One call site of ThreadPool::share() that runs again and again (a training loop's), or a
+// group of calls that its owner times as one (a PPO minibatch: nn::PpoUpdate): it times its
+// calls both ways and runs them on the calling thread alone while that has lately been the
 // faster way, as it is when other processes keep the workers off their cores. The other way is
-// tried again now and then for a few calls (its first one untimed: it wakes the workers), less
-// often each time it is still slower. Which way a call went never changes its results: the items
-// and what they write are the same.
+// tried again now and then for a few calls (its first one untimed: it wakes the workers), whose
+// mean replaces that way's old one, and less often each time it is still slower. A probe is long
+// enough to meet the stalls of a busy machine: a shared call whose worker is preempted holding an
+// item takes several times the others, so a probe of two timed calls mostly missed them. Which
+// way a call went never changes its results: the items and what they write are the same.
 class ShareSite {
  public:
   bool solo_next() const;  // how the next call runs
@@ -27,8 +30,10 @@ class ShareSite {
  private:
   bool in_probe() const;
   static constexpr int64_t kFirstProbe = 16, kLastProbe = 1024;  // calls between probes
-  static constexpr int64_t kProbeCalls = 3;                      // a probe's calls the other way
+  static constexpr int64_t kProbeCalls = 8;                      // a probe's calls the other way
   double mean_s_[2] = {-1.0, -1.0};  // per call, shared [0] and solo [1]; -1: not yet timed
+  double probe_s_ = 0.0;             // the running probe's timed calls: their seconds, count
+  int64_t probe_timed_ = 0;
   int64_t next_probe_ = kFirstProbe, probe_every_ = kFirstProbe, calls_ = 0;
   bool last_solo_ = false;   // how the last call ran
   bool probe_solo_ = false;  // how the probe's calls run
