@@ -19,9 +19,9 @@ namespace sinav {
 // faster way, as it is when other processes keep the workers off their cores. The other way is
 // tried again now and then for a few calls (its first one untimed: it wakes the workers), whose
 // mean replaces that way's old one, and less often each time it is still slower. A probe is long
-// enough to meet the stalls of a busy machine: a shared call whose worker is preempted holding an
-// item takes several times the others, so a probe of two timed calls mostly missed them. Which
-// way a call went never changes its results: the items and what they write are the same.
+// enough to meet the stalls of a busy machine (a shared call whose worker is preempted holding
+// an item takes several times the others). Which way a call went never changes its results: the
+// items and what they write are the same.
 class ShareSite {
  public:
   bool solo_next() const;  // how the next call runs
