@@ -209,8 +209,15 @@ void ActorCritic::transpose_weights(const float* params, float* out) const {
     const long rows = t.shape[0], cols = t.shape[1];
     const float* from = params + t.offset;
     float* to = out + t.offset;
-    for (long r = 0; r < rows; ++r) {
-      for (long c = 0; c < cols; ++c) to[c * rows + r] = from[r * cols + c];
+    constexpr long kTile = 16;  // tiles that stay in cache: a plain loop strides every write
+    for (long r0 = 0; r0 < rows; r0 += kTile) {
+      for (long c0 = 0; c0 < cols; c0 += kTile) {
+        for (long r = r0; r < std::min(rows, r0 + kTile); ++r) {
+          for (long c = c0; c < std::min(cols, c0 + kTile); ++c) {
+            to[c * rows + r] = from[r * cols + c];
+          }
+        }
+      }
     }
   }
 }

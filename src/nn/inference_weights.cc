@@ -25,21 +25,24 @@ void InferenceWeights::forward(const float* obs, const float* mask, int batch, W
     net.forward(params_, obs, mask, batch, ws, with_value);
     return;
   }
-  if (transposed_.empty()) {
-    transposed_.resize(net.num_params());
-    net.transpose_weights(params_, transposed_.data());
-  }
   for (const auto& [size, exact] : exact_) {
-    if (size == batch) {
-      net.forward(params_, obs, mask, batch, ws, with_value, exact ? transposed_.data() : nullptr);
-      return;
-    }
+    if (size != batch) continue;
+    net.forward(params_, obs, mask, batch, ws, with_value, exact ? transposed() : nullptr);
+    return;
   }
   net.forward(params_, obs, mask, batch, ws, with_value);
-  net.forward(params_, obs, mask, batch, &check_, with_value, transposed_.data());
+  net.forward(params_, obs, mask, batch, &check_, with_value, transposed());
   const bool exact = same_bits(ws->mean, check_.mean) && same_bits(ws->h, check_.h) &&
                      (!with_value || same_bits(ws->value, check_.value));
   exact_.emplace_back(batch, exact);
+}
+
+const float* InferenceWeights::transposed() {
+  if (transposed_.empty()) {
+    transposed_.resize(net_->num_params());
+    net_->transpose_weights(params_, transposed_.data());
+  }
+  return transposed_.data();
 }
 
 }  // namespace sinav::nn

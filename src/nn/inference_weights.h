@@ -23,9 +23,11 @@ class InferenceWeights {
   void forward(const float* obs, const float* mask, int batch, Workspace* ws, bool with_value);
 
  private:
+  const float* transposed();  // made at the first forward that reads it after set()
+
   const ActorCritic* net_ = nullptr;
   const float* params_ = nullptr;
-  std::vector<float> transposed_;            // of params_, or empty until a forward needs it
+  std::vector<float> transposed_;            // of params_, or empty
   std::vector<std::pair<int, bool>> exact_;  // per batch size: whether transposed is exact
   Workspace check_;                          // the check's other forward
 };
