@@ -30,10 +30,12 @@ void InferenceWeights::forward(const float* obs, const float* mask, int batch, W
     net.forward(params_, obs, mask, batch, ws, with_value, exact ? transposed() : nullptr);
     return;
   }
-  net.forward(params_, obs, mask, batch, ws, with_value);
-  net.forward(params_, obs, mask, batch, &check_, with_value, transposed());
+  // The check runs the value head too, whatever with_value says: a batch size's verdict then
+  // holds for forwards with and without it.
+  net.forward(params_, obs, mask, batch, ws, /*with_value=*/true);
+  net.forward(params_, obs, mask, batch, &check_, /*with_value=*/true, transposed());
   const bool exact = same_bits(ws->mean, check_.mean) && same_bits(ws->h, check_.h) &&
-                     (!with_value || same_bits(ws->value, check_.value));
+                     same_bits(ws->value, check_.value);
   exact_.emplace_back(batch, exact);
 }
 
